@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(KickLab VERSION 0.1.0 LANGUAGES CXX)
+
+option(KICKLAB_WERROR "Treat compiler warnings as errors" OFF)
+option(KICKLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KICKLAB_BUILD_APP "Build the Qt labeling app" ON)
+option(KICKLAB_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(KICKLAB_CCACHE ccache)
+if(KICKLAB_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${KICKLAB_CCACHE})
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(KickLabTarget)
+
+# Data files (field geometries, kick presets, kick rules, label schemes) are read at run time
+# from KICKLAB_DATA_DIR (environment) or, by default, from the source tree's data/ folder.
+set(KICKLAB_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+enable_testing()
+find_package(GTest REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(logparsing)
+add_subdirectory(video)
+add_subdirectory(db)
+add_subdirectory(replay)
+if(KICKLAB_BUILD_APP)
+  add_subdirectory(app)
+endif()
+add_subdirectory(tests)
+if(KICKLAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

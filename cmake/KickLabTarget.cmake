@@ -1,0 +1,25 @@
+# kicklab_configure_target(<target>): house warnings, optional -Werror and sanitizers.
+function(kicklab_configure_target target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  if(KICKLAB_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(KICKLAB_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                              -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# kicklab_add_test(<name> SOURCES ... LIBS ...): one GoogleTest binary, registered with ctest.
+function(kicklab_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
+                                             KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  kicklab_configure_target(${name})
+  include(GoogleTest)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR}")
+endfunction()

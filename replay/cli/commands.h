@@ -1,0 +1,11 @@
+#pragma once
+// Each `replay` subcommand registers itself on the CLI11 app; its callback runs the library
+// function and sets `exitCode` (0 ok, 1 failure, 2 usage).
+
+#include <CLI/CLI.hpp>
+
+namespace kicklab::replay::cli {
+
+void addDecideCommand(CLI::App& app, int& exitCode);
+
+}  // namespace kicklab::replay::cli

@@ -1,0 +1,18 @@
+// `replay`: the headless front end. Parses arguments and calls the kicklab_replay library.
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"KickLab headless tools: import, sync, replay and report SPL kick decisions"};
+  app.require_subcommand(1);
+  int exitCode = 0;
+  kicklab::replay::cli::addDecideCommand(app, exitCode);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return exitCode;
+}

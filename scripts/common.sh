@@ -1,0 +1,10 @@
+# Shared by scripts/demo and scripts/test: repository root, job count, configure+build helper.
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+jobs="$(nproc 2>/dev/null || echo 2)"
+
+# kicklab_build <build-dir> [cmake -D options...]: configures (once) and builds everything.
+kicklab_build() {
+  local dir="$1"; shift
+  cmake -S "$root" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
+  cmake --build "$dir" -j "$jobs"
+}
