@@ -6,7 +6,9 @@
 namespace kicklab::core {
 namespace {
 
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 // Path parameter t in (0, 1] where start + t*d crosses segment s, or +inf.
 double hitSegment(const Vec2& start, const Vec2& d, const Segment& s) {

@@ -14,8 +14,7 @@ double ActionEvaluation::share(SampleLabel l) const {
 }
 
 double ActionEvaluation::inPlayShare() const {
-  return share(SampleLabel::Infield) + share(SampleLabel::GoalOpp) +
-         share(SampleLabel::Collision);
+  return share(SampleLabel::Infield) + share(SampleLabel::GoalOpp) + share(SampleLabel::Collision);
 }
 
 ActionEvaluation simulateAction(const WorldState& state, const KickAction& a, int samples,
@@ -42,13 +41,13 @@ ActionEvaluation simulateAction(const WorldState& state, const KickAction& a, in
   ev.ends.resize(n);
   ev.labels.resize(n);
   for (int i = 0; i < n; ++i) {
-    const ClippedTrajectory t = clipTrajectory(state.ball, Vec2(xs[i], ys[i]), field,
-                                               state.obstacles);
+    const ClippedTrajectory t =
+        clipTrajectory(state.ball, Vec2(xs[i], ys[i]), field, state.obstacles);
     xs[i] = t.end.x();
     ys[i] = t.end.y();
     ev.ends[i] = t.end;
-    ev.labels[i] = a.type == ActionType::None ? classifyPosition(t.end, field)
-                                              : classifySample(t, field);
+    ev.labels[i] =
+        a.type == ActionType::None ? classifyPosition(t.end, field) : classifySample(t, field);
     ++ev.counts[static_cast<int>(ev.labels[i])];
   }
 
@@ -63,8 +62,8 @@ ActionEvaluation simulateAction(const WorldState& state, const KickAction& a, in
     }
   }
   ev.meanPotential = used > 0 ? sum / used : std::numeric_limits<double>::infinity();
-  ev.acceptable = ev.inPlayShare() >= params.t0 - 1e-12 &&
-                  ev.share(SampleLabel::GoalOwn) <= params.t1 + 1e-12;
+  ev.acceptable =
+      ev.inPlayShare() >= params.t0 - 1e-12 && ev.share(SampleLabel::GoalOwn) <= params.t1 + 1e-12;
   return ev;
 }
 
@@ -95,8 +94,8 @@ void applySimulation(const WorldState& state, const FieldGeometry& field, Decisi
     candidates = acceptable;
   }
   d.action = ActionType::Turn;
-  d.turnAngle = normalizeAngle(detail::angleToOpponentGoal(state.ball, field) -
-                               state.robot.rotation);
+  d.turnAngle =
+      normalizeAngle(detail::angleToOpponentGoal(state.ball, field) - state.robot.rotation);
   if (candidates.empty()) return;
 
   double bestValue = std::numeric_limits<double>::infinity();
@@ -118,8 +117,8 @@ Decision decide(const WorldState& state, const FieldGeometry& field, const Decis
                 const PotentialField& potential, Rng& rng) {
   Decision d;
   d.evaluations.reserve(params.kicks.size() + 1);
-  d.evaluations.push_back(simulateAction(state, KickAction{}, params.samples, field, potential,
-                                         params, rng));
+  d.evaluations.push_back(
+      simulateAction(state, KickAction{}, params.samples, field, potential, params, rng));
   for (const KickAction& k : params.kicks)
     d.evaluations.push_back(
         simulateAction(state, k, params.samples, field, potential, params, rng));

@@ -16,7 +16,8 @@ std::array<Segment, 6> FieldGeometry::goalSegments() const {
 
 std::array<Circle, 4> FieldGeometry::posts() const {
   const double x = xOpponentGoal, w = goalHalfWidth;
-  return {{{{x, w}, postRadius}, {{x, -w}, postRadius}, {{-x, w}, postRadius}, {{-x, -w}, postRadius}}};
+  return {
+      {{{x, w}, postRadius}, {{x, -w}, postRadius}, {{-x, w}, postRadius}, {{-x, -w}, postRadius}}};
 }
 
 }  // namespace kicklab::core

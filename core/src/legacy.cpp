@@ -29,8 +29,8 @@ void applyLegacy(const WorldState& state, const FieldGeometry& field, const Deci
                  const PotentialField& potential, Decision& d) {
   const Vec2 goal(field.xOpponentGoal, 0.0);
   if ((goal - state.ball).norm() < kNearGoalDistance) {
-    const double aim = normalizeAngle(angleToOpponentGoal(state.ball, field) -
-                                      state.robot.rotation);
+    const double aim =
+        normalizeAngle(angleToOpponentGoal(state.ball, field) - state.robot.rotation);
     if (std::abs(aim) > kAimTolerance) return turnBy(d, aim);
     d.action = ActionType::KickShort;
     d.turnAngle = 0.0;

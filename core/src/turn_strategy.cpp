@@ -63,8 +63,10 @@ double bestRotation(const WorldState& state, const KickAction& kick, const Field
       minW = 0.0;
     }
     for (int i = 0; i < n; ++i) {
-      if (labels[i] == SampleLabel::GoalOpp) weights[i] = maxW;
-      else if (labels[i] != SampleLabel::Infield) weights[i] = minW;
+      if (labels[i] == SampleLabel::GoalOpp)
+        weights[i] = maxW;
+      else if (labels[i] != SampleLabel::Infield)
+        weights[i] = minW;
     }
     const double lo = *std::min_element(weights.begin(), weights.end());
     double sum = 0.0;
@@ -104,8 +106,8 @@ void applyTurnStrategy(const WorldState& state, const FieldGeometry& field,
   }
   if (best == nullptr) {
     decision.action = ActionType::Turn;
-    decision.turnAngle = normalizeAngle(angleToOpponentGoal(state.ball, field) -
-                                        state.robot.rotation);
+    decision.turnAngle =
+        normalizeAngle(angleToOpponentGoal(state.ball, field) - state.robot.rotation);
   } else if (bestAbs < params.turn.executeThreshold) {
     decision.action = best->type;
     decision.turnAngle = 0.0;

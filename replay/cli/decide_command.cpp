@@ -17,9 +17,13 @@ void addDecideCommand(CLI::App& app, int& exitCode) {
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("decide", "Decide one state: robot pose and ball on the field");
   cmd->add_option("--pose", opt->pose, "Robot pose X,Y,ROT (m, m, degrees)")
-      ->required()->delimiter(',')->expected(3);
+      ->required()
+      ->delimiter(',')
+      ->expected(3);
   cmd->add_option("--ball", opt->ball, "Ball position X,Y (field, m)")
-      ->required()->delimiter(',')->expected(2);
+      ->required()
+      ->delimiter(',')
+      ->expected(2);
   cmd->add_option("--preset", opt->preset, "Preset name or JSON file")->capture_default_str();
   cmd->add_option("--field", opt->field, "Field geometry name or JSON file")->capture_default_str();
   cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str();

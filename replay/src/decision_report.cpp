@@ -8,10 +8,9 @@ using core::SampleLabel;
 
 namespace {
 
-constexpr SampleLabel kLabels[] = {SampleLabel::Infield,  SampleLabel::GoalOpp,
-                                   SampleLabel::GoalOwn,  SampleLabel::OppOut,
-                                   SampleLabel::OwnOut,   SampleLabel::LeftOut,
-                                   SampleLabel::RightOut, SampleLabel::Collision};
+constexpr SampleLabel kLabels[] = {
+    SampleLabel::Infield, SampleLabel::GoalOpp, SampleLabel::GoalOwn,  SampleLabel::OppOut,
+    SampleLabel::OwnOut,  SampleLabel::LeftOut, SampleLabel::RightOut, SampleLabel::Collision};
 
 }  // namespace
 
@@ -44,7 +43,8 @@ nlohmann::json decisionToJson(const core::Decision& d, bool withSamples) {
 std::string formatDecision(const core::Decision& d) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "best action: %s", std::string(core::actionName(d.action)).c_str());
+  std::snprintf(line, sizeof line, "best action: %s",
+                std::string(core::actionName(d.action)).c_str());
   out += line;
   if (d.action == core::ActionType::Turn) {
     std::snprintf(line, sizeof line, " (by %.1f deg)", core::radToDeg(d.turnAngle));

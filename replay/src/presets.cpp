@@ -22,8 +22,7 @@ core::Result<std::string> readText(const fs::path& path) {
 }
 
 fs::path resolve(const std::string& nameOrPath, const char* folder) {
-  if (nameOrPath.find('/') != std::string::npos || nameOrPath.ends_with(".json"))
-    return nameOrPath;
+  if (nameOrPath.find('/') != std::string::npos || nameOrPath.ends_with(".json")) return nameOrPath;
   return dataDir() / folder / (nameOrPath + ".json");
 }
 
@@ -45,8 +44,7 @@ core::Algorithm parseAlgorithm(const std::string& s, const std::string& source) 
 }  // namespace
 
 fs::path dataDir() {
-  if (const char* env = std::getenv("KICKLAB_DATA_DIR"); env != nullptr && *env != '\0')
-    return env;
+  if (const char* env = std::getenv("KICKLAB_DATA_DIR"); env != nullptr && *env != '\0') return env;
   return KICKLAB_DEFAULT_DATA_DIR;
 }
 
@@ -64,9 +62,12 @@ core::Result<core::DecisionParams> parsePreset(const std::string& text, const st
     p.minGoalSamples = get<int>(j, "min_goal_samples", p.minGoalSamples);
     p.minGoalLikelihood = get<double>(j, "min_goal_likelihood", p.minGoalLikelihood);
     const std::string averaging = get<std::string>(j, "averaging", "in_play");
-    if (averaging == "all") p.averaging = core::Averaging::All;
-    else if (averaging == "in_play") p.averaging = core::Averaging::InPlay;
-    else return Error{source + ": averaging: unknown value '" + averaging + "' (all, in_play)"};
+    if (averaging == "all")
+      p.averaging = core::Averaging::All;
+    else if (averaging == "in_play")
+      p.averaging = core::Averaging::InPlay;
+    else
+      return Error{source + ": averaging: unknown value '" + averaging + "' (all, in_play)"};
     if (const auto t = j.find("turn"); t != j.end()) {
       p.turn.particles = get<int>(*t, "particles", p.turn.particles);
       p.turn.iterations = get<int>(*t, "iterations", p.turn.iterations);
@@ -86,8 +87,9 @@ core::Result<core::DecisionParams> parsePreset(const std::string& text, const st
       const std::string where = source + ": kicks[" + std::to_string(i) + "]";
       const auto type = core::parseActionType(k.at("type").get<std::string>());
       if (!type || *type == core::ActionType::None || *type == core::ActionType::Turn)
-        return Error{where + ": type: not a kick (kick_short, kick_long, sidekick_left, "
-                             "sidekick_right)"};
+        return Error{where +
+                     ": type: not a kick (kick_short, kick_long, sidekick_left, "
+                     "sidekick_right)"};
       core::KickAction a;
       a.type = *type;
       a.speed = k.at("speed").get<double>();

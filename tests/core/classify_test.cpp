@@ -22,9 +22,9 @@ TEST_F(Classify, EveryPositionLabel) {
 }
 
 TEST_F(Classify, GoalBoxEdges) {
-  EXPECT_EQ(at(4.99, 0.74), SampleLabel::GoalOpp);   // inside, near the back left corner
-  EXPECT_EQ(at(4.51, 0.76), SampleLabel::OppOut);    // just outside the left post
-  EXPECT_EQ(at(5.2, 0.0), SampleLabel::Infield);     // behind the goal between the posts' lines
+  EXPECT_EQ(at(4.99, 0.74), SampleLabel::GoalOpp);  // inside, near the back left corner
+  EXPECT_EQ(at(4.51, 0.76), SampleLabel::OppOut);   // just outside the left post
+  EXPECT_EQ(at(5.2, 0.0), SampleLabel::Infield);    // behind the goal between the posts' lines
   EXPECT_EQ(at(-5.2, 0.0), SampleLabel::Infield);
 }
 

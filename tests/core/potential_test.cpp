@@ -52,10 +52,10 @@ TEST(InfluencedPotential, AddsEachTeammate) {
   const InfluenceParams params;
   const InfluencedPotential p(base, {Pose2D{{0, 0}, 0}, Pose2D{{0.2, 0}, 0}}, params);
   const Vec2 x(0.3, 0.0);
-  EXPECT_NEAR(p.value(x),
-              base->value(x) + influence({{0, 0}, 0}, x, params) +
-                  influence({{0.2, 0}, 0}, x, params),
-              1e-12);
+  EXPECT_NEAR(
+      p.value(x),
+      base->value(x) + influence({{0, 0}, 0}, x, params) + influence({{0.2, 0}, 0}, x, params),
+      1e-12);
   EXPECT_LT(p.value(x), base->value(x));
 }
 

@@ -18,10 +18,10 @@ std::optional<ActionType> parseActionType(std::string_view name);
 /// A kick as a distribution over initial ball velocity and direction (robot-relative).
 struct KickAction {
   ActionType type = ActionType::None;
-  double speed = 0.0;         ///< mean initial ball speed v0 (m/s)
-  double speedStd = 0.0;      ///< standard deviation of v0 (m/s)
-  double angle = 0.0;         ///< mean direction relative to the robot heading (rad)
-  double angleStd = 0.0;      ///< standard deviation of the direction (rad)
+  double speed = 0.0;     ///< mean initial ball speed v0 (m/s)
+  double speedStd = 0.0;  ///< standard deviation of v0 (m/s)
+  double angle = 0.0;     ///< mean direction relative to the robot heading (rad)
+  double angleStd = 0.0;  ///< standard deviation of the direction (rad)
 };
 
 }  // namespace kicklab::core

@@ -12,7 +12,7 @@ namespace kicklab::core {
 enum class Contact { None, GoalFrame, Post, Obstacle };
 
 struct ClippedTrajectory {
-  Vec2 end;                       ///< final ball position (field, m)
+  Vec2 end;  ///< final ball position (field, m)
   Contact contact = Contact::None;
 };
 

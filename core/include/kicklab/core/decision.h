@@ -29,7 +29,7 @@ enum class Averaging {
 struct TurnParams {
   int particles = 60;
   int iterations = 10;
-  double jitter = 0.0872664626;        ///< rad (±5°), uniform
+  double jitter = 0.0872664626;            ///< rad (±5°), uniform
   double executeThreshold = 0.0872664626;  ///< rad (5°): below it the kick is executed
 };
 
@@ -37,13 +37,13 @@ struct TurnParams {
 struct DecisionParams {
   std::string name = "custom";
   Algorithm algorithm = Algorithm::Simulation;
-  std::vector<KickAction> kicks;     ///< kicks to evaluate (`none` is added implicitly)
+  std::vector<KickAction> kicks;  ///< kicks to evaluate (`none` is added implicitly)
   double rollingResistance = 0.0275;
-  int samples = 30;                  ///< samples per kick
-  double t0 = 0.85;                  ///< min p(INFIELD ∪ GOALOPP)
-  double t1 = 0.0;                   ///< max p(GOALOWN)
-  int minGoalSamples = 1;            ///< goal preference: at least this many GOALOPP samples ...
-  double minGoalLikelihood = 0.0;    ///< ... and at least this share (0 disables the share test)
+  int samples = 30;                ///< samples per kick
+  double t0 = 0.85;                ///< min p(INFIELD ∪ GOALOPP)
+  double t1 = 0.0;                 ///< max p(GOALOWN)
+  int minGoalSamples = 1;          ///< goal preference: at least this many GOALOPP samples ...
+  double minGoalLikelihood = 0.0;  ///< ... and at least this share (0 disables the share test)
   Averaging averaging = Averaging::InPlay;
   TurnParams turn;
 };
@@ -58,12 +58,12 @@ struct WorldState {
 /// The simulated outcome of one action.
 struct ActionEvaluation {
   ActionType type = ActionType::None;
-  std::vector<Vec2> ends;                  ///< final ball positions (field, m), one per sample
-  std::vector<SampleLabel> labels;         ///< label per sample
+  std::vector<Vec2> ends;                       ///< final ball positions (field, m), one per sample
+  std::vector<SampleLabel> labels;              ///< label per sample
   std::array<int, kSampleLabelCount> counts{};  ///< samples per label
-  double meanPotential = 0.0;              ///< value(a) of eq. 3.32 (+inf when no sample counts)
-  bool acceptable = false;                 ///< passes eq. 3.29
-  double rotation = 0.0;                   ///< turn strategy only: rotation to apply first (rad)
+  double meanPotential = 0.0;  ///< value(a) of eq. 3.32 (+inf when no sample counts)
+  bool acceptable = false;     ///< passes eq. 3.29
+  double rotation = 0.0;       ///< turn strategy only: rotation to apply first (rad)
 
   int sampleCount() const { return static_cast<int>(labels.size()); }
   double share(SampleLabel l) const;
@@ -74,7 +74,7 @@ struct ActionEvaluation {
 /// field view and reports, every action's samples and figures.
 struct Decision {
   ActionType action = ActionType::Turn;
-  double turnAngle = 0.0;     ///< when action == Turn: by how much to turn around the ball (rad)
+  double turnAngle = 0.0;  ///< when action == Turn: by how much to turn around the ball (rad)
   std::vector<ActionEvaluation> evaluations;  ///< `none` first, then the kicks in params order
 };
 

@@ -24,12 +24,12 @@ struct Circle {
 /// The playing field. All lengths in metres. The opponent goal is at +xOpponentGoal.
 struct FieldGeometry {
   std::string name = "spl2015";
-  double xOpponentGoal = 4.5;     ///< x of the opponent ground (goal) line
-  double ySideline = 3.0;         ///< y of the left side line
-  double goalHalfWidth = 0.75;    ///< y of the left goal post's centre
-  double goalDepth = 0.5;         ///< depth of the goal box behind the goal line
-  double postRadius = 0.05;       ///< goal post radius
-  double ballRadius = 0.05;       ///< ball radius
+  double xOpponentGoal = 4.5;   ///< x of the opponent ground (goal) line
+  double ySideline = 3.0;       ///< y of the left side line
+  double goalHalfWidth = 0.75;  ///< y of the left goal post's centre
+  double goalDepth = 0.5;       ///< depth of the goal box behind the goal line
+  double postRadius = 0.05;     ///< goal post radius
+  double ballRadius = 0.05;     ///< ball radius
 
   double xOwnGoal() const { return -xOpponentGoal; }
 

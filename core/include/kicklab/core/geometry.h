@@ -17,8 +17,12 @@ inline double normalizeAngle(double a) {
   return a - std::numbers::pi;
 }
 
-inline double degToRad(double deg) { return deg * std::numbers::pi / 180.0; }
-inline double radToDeg(double rad) { return rad * 180.0 / std::numbers::pi; }
+inline double degToRad(double deg) {
+  return deg * std::numbers::pi / 180.0;
+}
+inline double radToDeg(double rad) {
+  return rad * 180.0 / std::numbers::pi;
+}
 
 /// A rigid pose: position (m) and heading (rad, counter-clockwise from +x).
 struct Pose2D {

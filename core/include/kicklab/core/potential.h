@@ -21,7 +21,8 @@ class PotentialField {
   virtual void values(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, Eigen::ArrayXd& out) const;
 };
 
-/// Eq. 3.20: P(x) = -x/x_opp - N(x | (x_opp,0), diag(sx², sy²)) + N(x | (-x_opp,0), diag((1.5 sx)², sy²)).
+/// Eq. 3.20: P(x) = -x/x_opp - N(x | (x_opp,0), diag(sx², sy²)) + N(x | (-x_opp,0), diag((1.5 sx)²,
+/// sy²)).
 class StrategicPotential final : public PotentialField {
  public:
   /// Defaults: sx = x_opp / 2, sy = y_sideline / 2.5 (2.25 m and 1.2 m on the SPL field).

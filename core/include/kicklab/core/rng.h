@@ -24,7 +24,8 @@ class Rng {
   void fillNormal(Eigen::ArrayXd& out);
   /// Uniform integer in [0, n); n > 0.
   std::uint64_t below(std::uint64_t n);
-  /// A new generator whose stream is derived from this one's seed and `stream` (for per-task seeds).
+  /// A new generator whose stream is derived from this one's seed and `stream` (for per-task
+  /// seeds).
   static std::uint64_t deriveSeed(std::uint64_t seed, std::uint64_t stream);
 
  private:
