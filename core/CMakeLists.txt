@@ -9,6 +9,8 @@ add_library(kicklab_core
   src/potential.cpp
   src/rng.cpp
   src/turn_strategy.cpp
+  sim/game.cpp
+  sim/kick_record.cpp
 )
 target_include_directories(kicklab_core PUBLIC include)
 target_link_libraries(kicklab_core PUBLIC Eigen3::Eigen)

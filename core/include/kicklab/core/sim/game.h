@@ -1,0 +1,150 @@
+#pragma once
+// An abstract 2D SPL game half: two teams of five robots, 30 cycles/s, the real decision model of
+// core/ for the strikers, imperfect perception, kicks that sometimes fail. Deterministic for a
+// seed. Used by the demo generator (replay/) to write logs, video and ground truth.
+//
+// Frames and units: field coordinates of the home team (home attacks +x), metres, radians,
+// seconds of "true" game time since the simulation started (t = 0 at INITIAL).
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "kicklab/core/decision.h"
+
+namespace kicklab::core::sim {
+
+enum class GameState { Initial, Ready, Set, Playing, Finished };
+std::string_view gameStateName(GameState s);  ///< "initial", "ready", "set", "playing", "finished"
+
+enum class Team { Home, Away };
+
+/// How wrong the robots' beliefs are.
+struct PerceptionParams {
+  double poseNoise = 0.04;                ///< m, per-cycle jitter of the believed position
+  double rotationNoise = 0.03;            ///< rad, per-cycle jitter of the believed heading
+  double biasWalk = 0.003;                ///< m per cycle, random walk of the slow pose bias
+  double maxBias = 0.25;                  ///< m, the slow bias stays below this when localized
+  double delocalizationsPerMinute = 0.6;  ///< rate of delocalization episodes per robot
+  double delocalizedSeconds = 12.0;       ///< mean episode length
+  double delocalizedOffset = 1.5;         ///< m, position error during an episode
+  double ballNoise = 0.03;           ///< m, relative ball perception noise (per metre distance ×2)
+  double ballViewRange = 4.5;        ///< m: farther balls are not seen
+  double ballLossesPerMinute = 1.0;  ///< short periods without ball percepts
+  double whistleHearing = 0.8;       ///< probability that a robot hears a whistle
+  double whistleLatency = 0.05;      ///< s from the whistle's start to its detection
+};
+
+/// How often kicks fail, and how.
+struct KickFailureParams {
+  double missRate = 0.10;          ///< the foot misses the ball
+  double interferenceRange = 0.6;  ///< m: an opponent this close to the ball may interfere
+  double interferenceRate = 0.5;   ///< probability of interference when one is that close
+  double fallRate = 0.05;          ///< falls after a kick (×3 when pushed)
+  double fallenSeconds = 4.0;
+};
+
+struct GameConfig {
+  FieldGeometry field;
+  DecisionParams home;         ///< decision preset of the home team (the logged team)
+  DecisionParams away;         ///< decision preset of the opponent
+  double playSeconds = 600.0;  ///< length of the half in PLAYING time (s)
+  int cyclesPerSecond = 30;
+  std::uint64_t seed = 1;
+  double rollingResistance = 0.024;  ///< true carpet c_R for the rolling ball
+  double walkSpeed = 0.2;            ///< m/s
+  double turnSpeed = 1.0471975512;   ///< rad/s
+  double initialSeconds = 3.0, readySeconds = 10.0, setSeconds = 4.0;
+  double gameControllerDelay = 15.0;  ///< s: robots that miss the whistle learn PLAYING this late
+  PerceptionParams perception;
+  KickFailureParams failures;
+};
+
+/// What the robot's behavior is doing (maps onto behavior options in the logs).
+enum class Activity { Standing, Positioning, Approaching, Turning, Kicking, Fallen, Goalie };
+
+/// One robot in one cycle.
+struct RobotSnapshot {
+  Team team = Team::Home;
+  int number = 1;       ///< 1 = goalie
+  Pose2D pose;          ///< true pose
+  Pose2D believedPose;  ///< what the robot believes (field)
+  bool poseValid = true;
+  Vec2 believedBall = Vec2::Zero();  ///< believed ball (field)
+  bool ballKnown = false;
+  double ballAge = 0.0;                          ///< s since the ball was last seen
+  GameState believedState = GameState::Initial;  ///< the game state the robot acts on
+  Activity activity = Activity::Standing;
+  ActionType kick = ActionType::None;        ///< when Kicking: which kick
+  ActionType bestAction = ActionType::None;  ///< the last decision while attacking (turn → none)
+  bool attacking = false;                    ///< striker close to the ball: the decision runs
+  bool heardWhistle = false;                 ///< a whistle was detected this cycle
+};
+
+struct CycleSnapshot {
+  int cycle = 0;
+  double time = 0.0;                     ///< s since INITIAL
+  GameState state = GameState::Initial;  ///< the true (GameController/referee) state
+  Vec2 ball = Vec2::Zero();              ///< true ball
+  std::vector<RobotSnapshot> robots;     ///< home 1..5, then away 1..5
+};
+
+/// A kick of a home robot, with its true outcome and the labels a careful annotator would give.
+struct KickRecord {
+  int number = 0;
+  int beginCycle = 0, endCycle = 0;  ///< both inclusive (the kick option's frames)
+  ActionType action = ActionType::None;
+  Pose2D believedPose, truePose;
+  Vec2 believedBall = Vec2::Zero(), trueBall = Vec2::Zero(), ballAfter = Vec2::Zero();
+  bool missed = false, pushed = false, fell = false, delocalized = false, noBall = false;
+  bool goal = false, ownGoal = false;
+  std::optional<SampleLabel> out;  ///< OPPOUT, OWNOUT, LEFTOUT or RIGHTOUT when it went out
+  /// The 15 labels of the default scheme, by key (badView, nokick, ..., ballToOppGoal).
+  std::vector<std::pair<std::string_view, bool>> labels(const FieldGeometry& field) const;
+  bool moved() const;
+  bool inDesiredDirection() const;
+};
+
+enum class WhistleKind { Playing, Goal };
+struct Whistle {
+  double time = 0.0;
+  WhistleKind kind = WhistleKind::Playing;
+};
+struct StateChange {
+  double time = 0.0;
+  GameState state = GameState::Initial;
+};
+struct Goal {
+  double time = 0.0;
+  Team scorer = Team::Home;
+};
+
+class GameSimulator {
+ public:
+  explicit GameSimulator(GameConfig config);
+  ~GameSimulator();
+  GameSimulator(const GameSimulator&) = delete;
+  GameSimulator& operator=(const GameSimulator&) = delete;
+
+  /// Advances one cycle and describes it in `out`. Returns false once the half is FINISHED (the
+  /// FINISHED cycle itself is still reported once).
+  bool step(CycleSnapshot& out);
+
+  const GameConfig& config() const;
+  /// Home kicks whose outcome is known so far (all of them after the last step).
+  const std::vector<KickRecord>& kicks() const;
+  const std::vector<Whistle>& whistles() const;
+  const std::vector<StateChange>& stateChanges() const;
+  const std::vector<Goal>& goals() const;
+  /// Number of times the ball left the field.
+  int outs() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace kicklab::core::sim
