@@ -1,12 +1,17 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Gui)
 
 add_library(kicklab_replay
   src/decision_report.cpp
   src/presets.cpp
+  src/sync_model.cpp
+  src/demo/audio_track.cpp
+  src/demo/field_camera.cpp
+  src/demo/field_renderer.cpp
 )
 target_include_directories(kicklab_replay PUBLIC include)
-target_link_libraries(kicklab_replay PUBLIC kicklab_core nlohmann_json::nlohmann_json)
+target_link_libraries(kicklab_replay PUBLIC kicklab_core nlohmann_json::nlohmann_json PRIVATE Qt5::Gui)
 target_compile_definitions(kicklab_replay PRIVATE KICKLAB_DEFAULT_DATA_DIR="${KICKLAB_DATA_DIR}")
 kicklab_configure_target(kicklab_replay)
 

@@ -1,0 +1,61 @@
+#pragma once
+// Log ↔ video synchronisation (DESIGN.md §7): t_video = (1 + drift) · t_log + offset, found from
+// anchors — pairs of a moment in the robot log and the same moment in the video.
+// Times in seconds: log time since the robot started, video time since the first frame.
+
+#include <string>
+#include <vector>
+
+#include "kicklab/core/result.h"
+
+namespace kicklab::replay {
+
+/// One moment in a robot log, as import finds it.
+struct LogMoment {
+  double time = 0.0;  ///< s, robot clock
+  std::string kind;   ///< "whistle", "state:ready", "state:set", "state:playing", ...
+};
+
+/// One moment in the video timeline: a whistle heard in its audio, or a GameController event
+/// already mapped onto the video clock.
+struct VideoMoment {
+  double time = 0.0;  ///< s, video clock
+  std::string kind;   ///< "whistle", "gc:ready", "gc:playing", "gc:goal", "video-start"
+  double strength = 1.0;
+};
+
+struct SyncAnchor {
+  double logTime = 0.0;
+  double videoTime = 0.0;
+  std::string kind;       ///< e.g. "whistle", "gc:ready~state:ready", "manual"
+  double weight = 1.0;    ///< stronger anchors weigh more in the fit
+  double residual = 0.0;  ///< s, videoTime − model(logTime) after the fit
+  bool used = true;       ///< false when rejected as an outlier
+};
+
+struct SyncResult {
+  double offset = 0.0;  ///< s
+  double drift = 0.0;   ///< dimensionless (1e-6 = 1 ppm)
+  std::string method;   ///< "auto", "manual", "video-start"
+  double rms = 0.0;     ///< s, weighted RMS residual of the used anchors
+  std::vector<SyncAnchor> anchors;
+
+  double toVideo(double logTime) const { return (1.0 + drift) * logTime + offset; }
+  double toLog(double videoTime) const { return (videoTime - offset) / (1.0 + drift); }
+};
+
+/// Robust weighted fit of `anchors`: one anchor fixes the offset (drift 0), two or more with
+/// enough time between them fix both. Anchors farther than `rejectSeconds` (and 4 × the median
+/// residual) from the model are marked unused and refitted without. Error when nothing is left.
+core::Result<SyncResult> fitSync(std::vector<SyncAnchor> anchors, double rejectSeconds = 0.15);
+
+/// Automatic anchors for one robot log: whistles heard by the robot are paired with whistles in
+/// the video, game-state changes with GameController events (on the video clock) of the same
+/// state. The pairing uses the offset that most pairs agree on (voting within `tolerance` s).
+/// `whistleLatency` (s) is subtracted from robot whistle detections. Video start is the weakest
+/// anchor: it pairs the robot's first READY with video time 0 when nothing else matches.
+core::Result<SyncResult> autoSync(const std::vector<LogMoment>& log,
+                                  const std::vector<VideoMoment>& video,
+                                  double whistleLatency = 0.05, double tolerance = 0.4);
+
+}  // namespace kicklab::replay

@@ -1,0 +1,162 @@
+#include "kicklab/replay/sync_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace kicklab::replay {
+namespace {
+
+constexpr double kMinDriftSpan = 60.0;       // s of log time needed before drift is estimated
+constexpr double kMaxPlausibleDrift = 5e-4;  // robot clocks drift tens of ppm, never 500
+
+// Weighted least squares of v = a·l + b over the used anchors; false when degenerate.
+bool fitLine(const std::vector<SyncAnchor>& anchors, double& a, double& b) {
+  double sw = 0, sl = 0, sv = 0;
+  for (const auto& x : anchors)
+    if (x.used) {
+      sw += x.weight;
+      sl += x.weight * x.logTime;
+      sv += x.weight * x.videoTime;
+    }
+  if (sw <= 0) return false;
+  const double ml = sl / sw, mv = sv / sw;
+  double sll = 0, slv = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& x : anchors)
+    if (x.used) {
+      sll += x.weight * (x.logTime - ml) * (x.logTime - ml);
+      slv += x.weight * (x.logTime - ml) * (x.videoTime - mv);
+      lo = std::min(lo, x.logTime);
+      hi = std::max(hi, x.logTime);
+    }
+  a = 1.0;
+  if (hi - lo >= kMinDriftSpan && sll > 0) {
+    const double slope = slv / sll;
+    if (std::abs(slope - 1.0) <= kMaxPlausibleDrift) a = slope;
+  }
+  b = mv - a * ml;
+  return true;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+bool compatible(const LogMoment& l, const VideoMoment& v) {
+  if (l.kind == "whistle") return v.kind == "whistle";
+  if (l.kind.rfind("state:", 0) == 0) return v.kind == "gc:" + l.kind.substr(6);
+  return false;
+}
+
+double pairWeight(const LogMoment& l, const VideoMoment& v) {
+  // Whistles are heard within a frame; GameController packets reach robots up to ~0.5 s late.
+  return l.kind == "whistle" ? 1.0 * std::clamp(v.strength, 0.2, 1.0) : 0.1;
+}
+
+}  // namespace
+
+core::Result<SyncResult> fitSync(std::vector<SyncAnchor> anchors, double rejectSeconds) {
+  if (anchors.empty()) return core::Error{"sync: no anchors to fit"};
+  // Start from the median offset (robust to a minority of wrong pairs), then alternate between
+  // rejecting anchors far from the model and refitting on the rest.
+  SyncResult r;
+  {
+    std::vector<double> offsets;
+    for (const auto& x : anchors) offsets.push_back(x.videoTime - x.logTime);
+    r.offset = median(offsets);
+    r.drift = 0.0;
+  }
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    std::vector<double> magnitudes;
+    for (auto& x : anchors) magnitudes.push_back(std::abs(x.videoTime - r.toVideo(x.logTime)));
+    const double limit = std::max(rejectSeconds, 4.0 * median(magnitudes));
+    bool changed = false;
+    for (size_t i = 0; i < anchors.size(); ++i) {
+      const bool keep = magnitudes[i] <= limit;
+      changed |= keep != anchors[i].used;
+      anchors[i].used = keep;
+    }
+    if (std::none_of(anchors.begin(), anchors.end(), [](const auto& x) { return x.used; }))
+      return core::Error{"sync: anchors disagree; no consistent offset (residuals above " +
+                         std::to_string(limit) + " s)"};
+    double a = 1.0, b = 0.0;
+    if (!fitLine(anchors, a, b)) return core::Error{"sync: every anchor was rejected"};
+    const bool moved = std::abs(a - 1.0 - r.drift) > 1e-12 || std::abs(b - r.offset) > 1e-9;
+    r.drift = a - 1.0;
+    r.offset = b;
+    if (!changed && !moved && iteration > 0) break;
+  }
+  for (auto& x : anchors) x.residual = x.videoTime - r.toVideo(x.logTime);
+  double sw = 0, s2 = 0;
+  for (const auto& x : anchors)
+    if (x.used) {
+      sw += x.weight;
+      s2 += x.weight * x.residual * x.residual;
+    }
+  r.rms = sw > 0 ? std::sqrt(s2 / sw) : 0.0;
+  r.anchors = std::move(anchors);
+  return r;
+}
+
+core::Result<SyncResult> autoSync(const std::vector<LogMoment>& log,
+                                  const std::vector<VideoMoment>& video, double whistleLatency,
+                                  double tolerance) {
+  const auto logTime = [&](const LogMoment& l) {
+    return l.kind == "whistle" ? l.time - whistleLatency : l.time;
+  };
+  // Vote: every compatible pair proposes an offset; count how many log moments it explains.
+  double bestOffset = 0.0, bestScore = 0.0;
+  for (const auto& l : log)
+    for (const auto& v : video) {
+      if (!compatible(l, v)) continue;
+      const double offset = v.time - logTime(l);
+      double score = 0.0;
+      for (const auto& l2 : log) {
+        double w = 0.0;
+        for (const auto& v2 : video)
+          if (compatible(l2, v2) && std::abs(v2.time - logTime(l2) - offset) < tolerance)
+            w = std::max(w, pairWeight(l2, v2));
+        score += w;
+      }
+      if (score > bestScore + 1e-9) {
+        bestScore = score;
+        bestOffset = offset;
+      }
+    }
+
+  std::vector<SyncAnchor> anchors;
+  for (const auto& l : log) {
+    const VideoMoment* match = nullptr;
+    double nearest = tolerance;
+    for (const auto& v : video) {
+      const double d = std::abs(v.time - logTime(l) - bestOffset);
+      if (compatible(l, v) && d < nearest) {
+        nearest = d;
+        match = &v;
+      }
+    }
+    if (match != nullptr)
+      anchors.push_back({logTime(l), match->time, l.kind == "whistle" ? "whistle" : match->kind,
+                         pairWeight(l, *match)});
+  }
+  std::string method = "auto";
+  if (anchors.empty()) {
+    // Weakest anchor: recordings start at READY.
+    const auto ready = std::find_if(log.begin(), log.end(),
+                                    [](const LogMoment& l) { return l.kind == "state:ready"; });
+    if (ready == log.end())
+      return core::Error{
+          "sync: too little to sync: no whistle or game-state change in the log "
+          "matches the video, and the log never enters READY"};
+    anchors.push_back({ready->time, 0.0, "video-start", 0.05});
+    method = "video-start";
+  }
+  auto fit = fitSync(std::move(anchors));
+  if (!fit) return fit;
+  fit->method = method;
+  return fit;
+}
+
+}  // namespace kicklab::replay

@@ -1,0 +1,3 @@
+kicklab_add_test(kicklab_replay_tests
+  SOURCES sync_model_test.cpp
+  LIBS kicklab_replay)
