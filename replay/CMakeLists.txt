@@ -1,23 +1,28 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Gui)
+find_package(yaml-cpp REQUIRED)
 
 add_library(kicklab_replay
   src/decision_report.cpp
   src/presets.cpp
   src/sync_model.cpp
   src/demo/audio_track.cpp
+  src/demo/demo_game.cpp
+  src/demo/gc_log_writer.cpp
+  src/demo/robot_log.cpp
   src/demo/field_camera.cpp
   src/demo/field_renderer.cpp
 )
 target_include_directories(kicklab_replay PUBLIC include)
-target_link_libraries(kicklab_replay PUBLIC kicklab_core nlohmann_json::nlohmann_json PRIVATE Qt5::Gui)
+target_link_libraries(kicklab_replay PUBLIC kicklab_core nlohmann_json::nlohmann_json PRIVATE Qt5::Gui kicklab_logparsing kicklab_video yaml-cpp)
 target_compile_definitions(kicklab_replay PRIVATE KICKLAB_DEFAULT_DATA_DIR="${KICKLAB_DATA_DIR}")
 kicklab_configure_target(kicklab_replay)
 
 add_executable(replay
   cli/main.cpp
   cli/decide_command.cpp
+  cli/demo_command.cpp
 )
-target_link_libraries(replay PRIVATE kicklab_replay CLI11::CLI11)
+target_link_libraries(replay PRIVATE kicklab_replay CLI11::CLI11 Qt5::Gui)
 kicklab_configure_target(replay)

@@ -60,7 +60,7 @@ struct Robot {
   GameState believedState = GameState::Initial;
   std::vector<PendingState> pending;
   bool heardWhistle = false;
-  bool heardWhistlePending = false;
+  std::vector<double> whistleDetections;  // true times at which queued whistles are detected
   Activity activity = Activity::Standing;
   ActionType kick = ActionType::None;
   ActionType bestAction = ActionType::None;
@@ -142,7 +142,7 @@ struct GameSimulator::Impl {
     for (Robot& r : robots) {
       if (whistle) {
         if (rng.uniform() < cfg.perception.whistleHearing)
-          r.pending.push_back({now() + cfg.perception.whistleLatency, s, true});
+          r.pending.push_back({now() + whistleLatency(), s, true});
         else
           r.pending.push_back({now() + cfg.gameControllerDelay, s, false});
       } else {
@@ -164,8 +164,12 @@ struct GameSimulator::Impl {
     goals.push_back({now(), scorer});
     whistles.push_back({now(), WhistleKind::Goal});
     for (Robot& r : robots)
-      if (rng.uniform() < cfg.perception.whistleHearing) r.heardWhistlePending = true;
+      if (rng.uniform() < cfg.perception.whistleHearing)
+        r.whistleDetections.push_back(now() + whistleLatency());
   }
+
+  // The detector needs a few audio windows: the configured latency plus up to one cycle.
+  double whistleLatency() { return cfg.perception.whistleLatency + rng.uniform(0.0, dt); }
 
   void advanceGameFlow() {
     const double inState = now() - stateSince;
@@ -275,8 +279,12 @@ struct GameSimulator::Impl {
   bool ballKnown(const Robot& r) const { return now() - r.lastSeen < 3.0; }
 
   void updateBelievedState(Robot& r) {
-    r.heardWhistle = r.heardWhistlePending;
-    r.heardWhistlePending = false;
+    r.heardWhistle = false;
+    std::erase_if(r.whistleDetections, [&](double at) {
+      const bool due = at <= now() + 1e-9;
+      r.heardWhistle |= due;
+      return due;
+    });
     auto it = r.pending.begin();
     while (it != r.pending.end()) {
       if (it->at <= now() + 1e-9) {

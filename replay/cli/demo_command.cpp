@@ -1,0 +1,92 @@
+#include <unistd.h>
+
+#include <QGuiApplication>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include "commands.h"
+#include "kicklab/replay/demo_game.h"
+#include "kicklab/replay/presets.h"
+
+namespace kicklab::replay::cli {
+
+void addDemoCommand(CLI::App& app, int& exitCode) {
+  struct Options {
+    std::string out = "demo-out";
+    std::uint64_t seed = 1;
+    double minutes = 3.0;
+    std::string size = "1280x720";
+    std::string home, away = "legacy";
+    std::string x264Preset = "ultrafast";
+  };
+  auto opt = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand(
+      "demo", "Generate synthetic games: logs, GameController log, video with audio, truth.json");
+  cmd->add_option("--out", opt->out, "Output folder (one sub-folder per game)")
+      ->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--minutes", opt->minutes, "PLAYING time per half (min)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 60.0));
+  cmd->add_option("--size", opt->size, "Video size WxH")->capture_default_str();
+  cmd->add_option("--home", opt->home,
+                  "Only one game, the home team deciding with this preset (default: two games, "
+                  "legacy as 'old' and rc15 as 'new')");
+  cmd->add_option("--away", opt->away, "Opponent preset for --home")->capture_default_str();
+  cmd->add_option("--x264-preset", opt->x264Preset, "x264 speed preset")->capture_default_str();
+  cmd->callback([opt, &exitCode] {
+    DemoVideoSettings video;
+    if (std::sscanf(opt->size.c_str(), "%dx%d", &video.width, &video.height) != 2 ||
+        video.width < 64 || video.height < 64 || video.width % 2 || video.height % 2) {
+      std::cerr << "replay demo: --size " << opt->size << ": expected even WxH, at least 64x64\n";
+      exitCode = 2;
+      return;
+    }
+    video.x264Preset = opt->x264Preset;
+    std::vector<DemoGameSpec> games;
+    if (opt->home.empty()) {
+      auto d = defaultDemoGames(opt->seed, opt->minutes);
+      if (!d) {
+        std::cerr << "replay demo: " << d.error() << "\n";
+        exitCode = 1;
+        return;
+      }
+      games = std::move(*d);
+    } else {
+      auto home = loadPreset(opt->home);
+      auto away = loadPreset(opt->away);
+      if (!home || !away) {
+        std::cerr << "replay demo: " << (!home ? home.error() : away.error()) << "\n";
+        exitCode = 1;
+        return;
+      }
+      games.push_back({home->name + "-demo-half1", home->name, *home, *away, opt->seed,
+                       opt->minutes});
+    }
+    // Rendering needs Qt's font machinery, not a display.
+    if (std::getenv("QT_QPA_PLATFORM") == nullptr) setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    int argc = 1;
+    char name[] = "replay";
+    char* argv[] = {name, nullptr};
+    QGuiApplication qt(argc, argv);
+    for (const auto& g : games) {
+      const bool tty = isatty(fileno(stderr));
+      auto status = generateDemoGame(g, video, opt->out, [tty](const std::string& n, double f) {
+        if (tty)
+          std::fprintf(stderr, "\r%s: %3.0f %%", n.c_str(), 100 * f);
+        else if (f >= 1.0)
+          std::fprintf(stderr, "%s: done\n", n.c_str());
+      });
+      if (tty) std::fprintf(stderr, "\n");
+      if (!status) {
+        std::cerr << "replay demo: " << status.error() << "\n";
+        exitCode = 1;
+        return;
+      }
+      std::cout << (std::filesystem::path(opt->out) / g.name).string() << "\t" << g.group << "\n";
+    }
+  });
+}
+
+}  // namespace kicklab::replay::cli

@@ -1,0 +1,240 @@
+#include "kicklab/replay/demo_game.h"
+
+#include <QImage>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "audio_track.h"
+#include "field_renderer.h"
+#include "gc_log_writer.h"
+#include "kicklab/core/sim/game.h"
+#include "kicklab/replay/presets.h"
+#include "kicklab/video/video_encoder.h"
+#include "robot_log.h"
+
+namespace kicklab::replay {
+namespace fs = std::filesystem;
+using core::sim::GameSimulator;
+using core::sim::Team;
+using nlohmann::json;
+
+namespace {
+
+constexpr std::array<const char*, 5> kPlayers{"Anna", "Bert", "Carl", "Dora", "Emil"};
+constexpr int kAudioRate = 48000;
+
+// Which scheme group a default label key belongs to, in the labeling tool's JSON.
+const char* labelGroup(std::string_view key) {
+  static const std::map<std::string_view, const char*> groups{
+      {"badView", "basisLabels"},      {"nokick", "basisLabels"},
+      {"delocalized", "basisLabels"},  {"noBall", "basisLabels"},
+      {"moved", "situationLabels"},    {"touch", "situationLabels"},
+      {"pushed", "situationLabels"},   {"fall", "situationLabels"},
+      {"balldirection", "situationLabels"}, {"oppgoal", "resultLabels"},
+      {"sideOut", "resultLabels"},     {"ownOut", "resultLabels"},
+      {"oppOut", "resultLabels"},      {"ballToOwnGoal", "resultLabels"},
+      {"ballToOppGoal", "resultLabels"}};
+  return groups.at(key);
+}
+
+core::sim::GameConfig gameConfig(const DemoGameSpec& spec) {
+  core::sim::GameConfig c;
+  c.home = spec.home;
+  c.away = spec.away;
+  c.playSeconds = spec.minutes * 60.0;
+  c.seed = spec.seed;
+  return c;
+}
+
+core::Status writeJson(const fs::path& path, const json& j) {
+  std::ofstream out(path);
+  out << j.dump(2) << "\n";
+  out.close();
+  if (!out) return core::Error{path.string() + ": cannot write"};
+  return core::Ok{};
+}
+
+struct RobotFolder {
+  std::string folder;  // game_logs/<player>_<number>_<NaoXXXX>_<yymmdd-hhmm>
+  demo::RobotClock clock;
+};
+
+}  // namespace
+
+core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings& videoSettings,
+                              const fs::path& outDir, const DemoProgress& progress) {
+  const fs::path dir = outDir / spec.name;
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  for (const char* sub : {"game_logs", "gc_logs", "videos"}) fs::create_directories(dir / sub, ec);
+  if (ec) return core::Error{dir.string() + ": cannot create folder: " + ec.message()};
+
+  // Pass 1: play the half once for what must be known up front (whistles for the sound track,
+  // the GameController log, kick outcomes). The simulation is deterministic, so pass 2 replays it.
+  const core::sim::GameConfig config = gameConfig(spec);
+  GameSimulator truthRun(config);
+  core::sim::CycleSnapshot snap;
+  int cycles = 0;
+  while (truthRun.step(snap)) ++cycles;
+  double videoStart = 0.0;
+  for (const auto& c : truthRun.stateChanges())
+    if (c.state == core::sim::GameState::Ready) {
+      videoStart = c.time;
+      break;
+    }
+
+  core::Rng clockRng(core::Rng::deriveSeed(spec.seed, 0xC10C));
+  const std::string stamp = "150720-1400";
+  std::vector<RobotFolder> robots;
+  std::vector<demo::RobotLog> logs;
+  for (int n = 1; n <= 5; ++n) {
+    RobotFolder r;
+    r.folder = std::string("game_logs/") + kPlayers[n - 1] + "_" + std::to_string(n) + "_Nao02" +
+               std::to_string(20 + n) + "_" + stamp;
+    r.clock.bootTime = -clockRng.uniform(60.0, 900.0);
+    r.clock.drift = clockRng.uniform(-40e-6, 40e-6);
+    r.clock.phase = clockRng.uniform(0.0, 1.0 / config.cyclesPerSecond);
+    r.clock.frameBase =
+        static_cast<std::uint32_t>(std::lround(-r.clock.bootTime * config.cyclesPerSecond));
+    auto log = demo::RobotLog::create(dir / r.folder / "game.log", r.clock);
+    if (!log) return core::Error{log.error()};
+    logs.push_back(std::move(*log));
+    robots.push_back(r);
+  }
+
+  const double gcStart = -clockRng.uniform(30.0, 120.0);
+  if (auto s = demo::writeGcLog(dir / "gc_logs" / ("gc_" + stamp + ".yaml"), truthRun,
+                                {gcStart, "2015-07-20T14:00:00Z"}, "NaoTH", "Opponents");
+      !s)
+    return s;
+
+  std::vector<double> whistleVideoTimes;
+  for (const auto& w : truthRun.whistles()) whistleVideoTimes.push_back(w.time - videoStart);
+
+  video::EncoderSettings es;
+  es.width = videoSettings.width;
+  es.height = videoSettings.height;
+  es.fps = config.cyclesPerSecond;
+  es.gop = videoSettings.gop;
+  es.preset = videoSettings.x264Preset;
+  es.crf = videoSettings.crf;
+  es.audioSampleRate = kAudioRate;
+  const fs::path videoPath = dir / "videos" / (spec.name + ".mp4");
+  auto encoder = video::VideoEncoder::open(videoPath.string(), es);
+  if (!encoder) return core::Error{encoder.error()};
+  demo::FieldRenderer renderer(config.field, es.width, es.height);
+  demo::AudioSynth audio(whistleVideoTimes, core::Rng::deriveSeed(spec.seed, 0xA0D10));
+  std::vector<float> chunk(kAudioRate / config.cyclesPerSecond);
+
+  // Pass 2: write every robot's frames and, from READY on, the video with its sound.
+  GameSimulator game(config);
+  int cycle = 0;
+  while (game.step(snap)) {
+    for (int n = 0; n < 5; ++n)
+      if (auto s = logs[n].write(snap.cycle, snap.time, snap.robots[n]); !s)
+        return core::Error{(dir / robots[n].folder / "game.log").string() + ": " + s.error()};
+    if (snap.time + 1e-9 >= videoStart) {
+      const QImage& frame = renderer.render(snap);
+      if (auto s = encoder->addFrame(frame.constBits(), static_cast<int>(frame.bytesPerLine())); !s)
+        return core::Error{s.error()};
+      audio.generate(chunk.data(), chunk.size());
+      if (auto s = encoder->addAudio(chunk.data(), chunk.size()); !s) return core::Error{s.error()};
+    }
+    if (progress && cycle % 300 == 0) progress(spec.name, double(cycle) / cycles);
+    ++cycle;
+  }
+  if (auto s = encoder->finish(); !s) return core::Error{s.error()};
+  for (auto& l : logs)
+    if (auto s = l.close(); !s) return s;
+
+  // Ground truth, and the labels a careful annotator would give, as the labeling tool's JSON.
+  json truth;
+  truth["game"] = spec.name;
+  truth["group"] = spec.group;
+  truth["home_preset"] = spec.home.name;
+  truth["away_preset"] = spec.away.name;
+  truth["seed"] = spec.seed;
+  truth["minutes"] = spec.minutes;
+  truth["note"] = "synthetic ground truth of a simulated game; labels by annotator 'truth'";
+  truth["video"] = {{"path", "videos/" + spec.name + ".mp4"},
+                    {"fps", config.cyclesPerSecond},
+                    {"start_true_time_s", videoStart}};
+  truth["whistles_video_s"] = whistleVideoTimes;
+  json goals = json::array();
+  for (const auto& g : truthRun.goals())
+    goals.push_back({{"video_s", g.time - videoStart}, {"scorer", g.scorer == Team::Home ? "home" : "away"}});
+  truth["goals"] = goals;
+  truth["outs"] = truthRun.outs();
+  std::vector<json> intervals(5, json::array());
+  json kicks = json::array();
+  for (const auto& k : truthRun.kicks()) {
+    const RobotFolder& r = robots[k.number - 1];
+    json labels = json::object(), grouped = {{"basisLabels", json::array()},
+                                             {"situationLabels", json::array()},
+                                             {"resultLabels", json::array()},
+                                             {"comment", ""}};
+    for (const auto& [key, value] : k.labels(config.field)) {
+      labels[std::string(key)] = value;
+      if (value) grouped[labelGroup(key)].push_back(std::string(key));
+    }
+    const std::uint32_t begin = r.clock.frameBase + k.beginCycle;
+    const std::uint32_t end = r.clock.frameBase + k.endCycle;
+    kicks.push_back({{"robot", k.number},
+                     {"log", r.folder + "/game.log"},
+                     {"action", core::actionName(k.action)},
+                     {"begin_frame", begin},
+                     {"end_frame", end},
+                     {"video_s", k.beginCycle / double(config.cyclesPerSecond) - videoStart},
+                     {"missed", k.missed},
+                     {"pushed", k.pushed},
+                     {"fell", k.fell},
+                     {"goal", k.goal},
+                     {"out", k.out ? std::string(core::labelName(*k.out)) : ""},
+                     {"labels", labels}});
+    intervals[k.number - 1].push_back(
+        {{"type", core::actionName(k.action)},
+         {"begin", begin},
+         {"end", end},
+         {"pose",
+          {{"x", k.believedPose.translation.x() * 1000.0},
+           {"y", k.believedPose.translation.y() * 1000.0},
+           {"r", core::radToDeg(k.believedPose.rotation)}}},
+         {"ball", {{"x", k.believedBall.x() * 1000.0}, {"y", k.believedBall.y() * 1000.0}}},
+         {"labels", grouped}});
+  }
+  truth["kicks"] = kicks;
+  json robotsJson = json::array();
+  for (int n = 0; n < 5; ++n) {
+    const auto& c = robots[n].clock;
+    robotsJson.push_back({{"number", n + 1},
+                          {"player", kPlayers[n]},
+                          {"log", robots[n].folder + "/game.log"},
+                          {"offset_s", c.videoOffset(videoStart) - c.phase},
+                          {"drift", c.videoDrift()},
+                          {"drift_ppm", c.videoDrift() * 1e6},
+                          {"first_frame", c.frameBase}});
+    if (auto s = writeJson(dir / robots[n].folder / "labels-truth.json",
+                           {{"intervals", intervals[n]}});
+        !s)
+      return s;
+  }
+  truth["robots"] = robotsJson;
+  if (progress) progress(spec.name, 1.0);
+  return writeJson(dir / "truth.json", truth);
+}
+
+core::Result<std::vector<DemoGameSpec>> defaultDemoGames(std::uint64_t seed, double minutes) {
+  auto legacy = loadPreset("legacy");
+  if (!legacy) return core::Error{legacy.error()};
+  auto rc15 = loadPreset("rc15");
+  if (!rc15) return core::Error{rc15.error()};
+  std::vector<DemoGameSpec> games;
+  games.push_back({"GO15-demo-half1", "old", *legacy, *legacy, seed, minutes});
+  games.push_back({"RC15-demo-half1", "new", *rc15, *legacy, seed + 1, minutes});
+  return games;
+}
+
+}  // namespace kicklab::replay
