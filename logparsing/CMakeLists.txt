@@ -1,1 +1,23 @@
-# Filled by its issue; see docs/architecture.md.
+# kicklab_logparsing: NaoTH game.log reader/writer, behavior reconstruction, kick events,
+# GameController log readers (DESIGN.md §3, §4).
+find_package(Protobuf REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+add_subdirectory(proto)
+
+add_library(kicklab_logparsing
+  src/behavior_writer.cpp
+  src/log_index.cpp
+  src/log_problem.cpp
+  src/log_reader.cpp
+  src/log_writer.cpp
+  src/representations.cpp
+)
+target_include_directories(kicklab_logparsing PUBLIC include)
+target_link_libraries(kicklab_logparsing PUBLIC kicklab_core
+                      PRIVATE kicklab_logparsing_proto nlohmann_json::nlohmann_json yaml-cpp)
+kicklab_configure_target(kicklab_logparsing)
+if(KICKLAB_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_compile_options(kicklab_logparsing PRIVATE -fsanitize=fuzzer-no-link)
+endif()

@@ -1,0 +1,109 @@
+#include "kicklab/log/log_reader.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace kicklab::log {
+using core::Error;
+
+// A read-only mapping of a whole file; unmaps and closes in its destructor.
+struct LogReader::Mapping {
+  struct FdCloser {
+    void operator()(const int* fd) const {
+      ::close(*fd);
+      delete fd;
+    }
+  };
+  void* address = MAP_FAILED;
+  std::size_t length = 0;
+  ~Mapping() {
+    if (address != MAP_FAILED) ::munmap(address, length);
+  }
+};
+
+LogReader::LogReader(std::string file, std::unique_ptr<Mapping> mapping, std::string owned,
+                     const ProblemSink& onProblem)
+    : file_(std::move(file)), mapping_(std::move(mapping)), owned_(std::move(owned)) {
+  if (mapping_) {
+    data_ = std::string_view(static_cast<const char*>(mapping_->address), mapping_->length);
+  } else {
+    data_ = owned_;
+  }
+  index_ = buildIndex(data_, file_, onProblem);
+}
+
+LogReader::LogReader(LogReader&& other) noexcept
+    : file_(std::move(other.file_)),
+      mapping_(std::move(other.mapping_)),
+      owned_(std::move(other.owned_)),
+      index_(std::move(other.index_)) {
+  // A moved std::string may use its small buffer: rebind the view to this object's storage.
+  data_ = mapping_ ? other.data_ : std::string_view(owned_);
+}
+
+LogReader& LogReader::operator=(LogReader&& other) noexcept {
+  file_ = std::move(other.file_);
+  mapping_ = std::move(other.mapping_);
+  owned_ = std::move(other.owned_);
+  index_ = std::move(other.index_);
+  data_ = mapping_ ? other.data_ : std::string_view(owned_);
+  return *this;
+}
+
+LogReader::~LogReader() = default;
+
+core::Result<LogReader> LogReader::open(const std::filesystem::path& path,
+                                        const ProblemSink& onProblem) {
+  const std::string file = path.string();
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return Error{file + ": cannot open: " + std::strerror(errno)};
+  const std::unique_ptr<const int, Mapping::FdCloser> fdOwner(new int(fd));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return Error{file + ": cannot stat: " + std::strerror(errno)};
+  if (!S_ISREG(st.st_mode)) return Error{file + ": not a regular file"};
+  std::unique_ptr<Mapping> mapping;
+  if (st.st_size > 0) {
+    mapping = std::make_unique<Mapping>();
+    mapping->length = static_cast<std::size_t>(st.st_size);
+    mapping->address = ::mmap(nullptr, mapping->length, PROT_READ, MAP_PRIVATE, fd, 0);
+    if (mapping->address == MAP_FAILED) {
+      return Error{file + ": cannot map: " + std::strerror(errno)};
+    }
+    // Indexing reads front to back; let the kernel read ahead.
+    ::madvise(mapping->address, mapping->length, MADV_SEQUENTIAL);
+  }
+  return LogReader(file, std::move(mapping), {}, onProblem);
+}
+
+LogReader LogReader::fromBuffer(std::string name, std::string data, const ProblemSink& onProblem) {
+  return LogReader(std::move(name), nullptr, std::move(data), onProblem);
+}
+
+std::string LogReader::describe(const EntryRef& entry, const FrameRef& frame,
+                                const std::string& cause) const {
+  return formatProblem(file_, entry.offset, frame.number, cause);
+}
+
+template <typename T>
+core::Result<T> LogReader::decode(const FrameRef& frame) const {
+  const EntryRef* entry = index_.findEntry(frame, T::kName);
+  if (entry == nullptr) {
+    return Error{formatProblem(file_, frame.begin, frame.number,
+                               "no " + std::string(T::kName) + " in this frame")};
+  }
+  auto value = decodeRepresentation<T>(payload(*entry));
+  if (!value) return Error{describe(*entry, frame, value.error())};
+  return value;
+}
+
+template core::Result<FrameInfo> LogReader::decode<FrameInfo>(const FrameRef&) const;
+template core::Result<RobotPose> LogReader::decode<RobotPose>(const FrameRef&) const;
+template core::Result<BallModel> LogReader::decode<BallModel>(const FrameRef&) const;
+template core::Result<WhistlePercept> LogReader::decode<WhistlePercept>(const FrameRef&) const;
+
+}  // namespace kicklab::log

@@ -1,0 +1,184 @@
+#include "kicklab/log/log_reader.h"
+
+#include <gtest/gtest.h>
+
+#include "wire.h"
+
+namespace kicklab::log {
+namespace {
+
+// Three frames written by hand: 10 (FrameInfo), 11 (BallModel, an unknown one, FrameInfo),
+// 13 (RobotPose, FrameInfo).
+std::string threeFrames() {
+  using namespace wire;
+  return entry(10, "FrameInfo", frameInfo(10, 1000)) +
+         entry(11, "BallModel", vint(1, 1) + vint(2, 1) + len(3, vec2(500, -250))) +
+         entry(11, "CameraMatrix", "\x01\x02\x03") + entry(11, "FrameInfo", frameInfo(11, 1033)) +
+         entry(13, "RobotPose",
+               len(1, len(1, vec2(-1200, 300)) + f64(2, 1.5)) + vint(2, 1) + vint(99, 7)) +
+         entry(13, "FrameInfo", frameInfo(13, 1100));
+}
+
+std::vector<std::string> messages(const LogIndex& index) {
+  std::vector<std::string> out;
+  for (const auto& p : index.problems()) out.push_back(p.message);
+  return out;
+}
+
+TEST(LogReader, EmptyBufferHasNoFramesAndNoProblems) {
+  const auto r = LogReader::fromBuffer("empty.log", "");
+  EXPECT_TRUE(r.index().frames().empty());
+  EXPECT_TRUE(r.index().problems().empty());
+}
+
+TEST(LogReader, IndexesHandWrittenFrames) {
+  const std::string bytes = threeFrames();
+  const auto r = LogReader::fromBuffer("hand.log", bytes);
+  const auto& idx = r.index();
+  ASSERT_EQ(idx.frames().size(), 3u);
+  EXPECT_TRUE(idx.problems().empty());
+  EXPECT_EQ(idx.frames()[0].number, 10u);
+  EXPECT_EQ(idx.frames()[1].number, 11u);
+  EXPECT_EQ(idx.frames()[2].number, 13u);
+  EXPECT_EQ(idx.frames()[0].begin, 0u);
+  EXPECT_EQ(idx.frames()[2].end, bytes.size());
+  EXPECT_EQ(idx.frames()[1].begin, idx.frames()[0].end);
+  EXPECT_EQ(idx.entries(idx.frames()[1]).size(), 3u);
+  EXPECT_EQ(idx.names().size(), 4u);
+  EXPECT_NE(idx.findEntry(idx.frames()[1], "CameraMatrix"), nullptr);
+  EXPECT_EQ(idx.findEntry(idx.frames()[0], "CameraMatrix"), nullptr);
+  EXPECT_EQ(idx.findFrame(12), nullptr);
+  ASSERT_NE(idx.findFrame(13), nullptr);
+  EXPECT_EQ(r.payload(*idx.findEntry(idx.frames()[1], "CameraMatrix")), "\x01\x02\x03");
+}
+
+TEST(LogReader, DecodesRepresentationsOnDemand) {
+  const auto r = LogReader::fromBuffer("hand.log", threeFrames());
+  const auto& frames = r.index().frames();
+  const auto info = r.decode<FrameInfo>(frames[1]);
+  ASSERT_TRUE(info.ok()) << info.error();
+  EXPECT_EQ(info->frameNumber, 11u);
+  EXPECT_EQ(info->timeMs, 1033u);
+  const auto ball = r.decode<BallModel>(frames[1]);
+  ASSERT_TRUE(ball.ok()) << ball.error();
+  EXPECT_TRUE(ball->valid);
+  EXPECT_TRUE(ball->knows);
+  EXPECT_DOUBLE_EQ(ball->position.x, 500);
+  EXPECT_DOUBLE_EQ(ball->position.y, -250);
+  const auto pose = r.decode<RobotPose>(frames[2]);  // carries an unknown field 99
+  ASSERT_TRUE(pose.ok()) << pose.error();
+  EXPECT_DOUBLE_EQ(pose->translation.x, -1200);
+  EXPECT_DOUBLE_EQ(pose->translation.y, 300);
+  EXPECT_DOUBLE_EQ(pose->rotation, 1.5);
+  EXPECT_TRUE(pose->valid);
+  const auto missing = r.decode<BallModel>(frames[0]);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error(), "hand.log: byte 0, frame 10: no BallModel in this frame");
+}
+
+TEST(LogReader, UndecodablePayloadNamesFileOffsetAndFrame) {
+  using namespace wire;
+  const std::string first = entry(5, "FrameInfo", frameInfo(5, 50));
+  // A length-delimited field claiming 100 bytes in a 3-byte payload.
+  const std::string bad = entry(6, "BallModel", key(3, 2) + varint(100) + "x");
+  const auto r =
+      LogReader::fromBuffer("bad.log", first + bad + entry(6, "FrameInfo", frameInfo(6, 83)));
+  ASSERT_EQ(r.index().frames().size(), 2u);
+  const auto ball = r.decode<BallModel>(r.index().frames()[1]);
+  ASSERT_FALSE(ball.ok());
+  EXPECT_EQ(ball.error(), "bad.log: byte " + std::to_string(first.size()) +
+                              ", frame 6: cannot decode BallModel payload (3 bytes)");
+  EXPECT_TRUE(r.decode<FrameInfo>(r.index().frames()[1]).ok());
+}
+
+TEST(LogReader, TruncatedLastEntryKeepsCompleteFramesAndReportsOnce) {
+  const std::string bytes = threeFrames();
+  const auto r = LogReader::fromBuffer("cut.log", bytes.substr(0, bytes.size() - 3));
+  ASSERT_EQ(r.index().frames().size(), 2u);
+  const auto& last = r.index().frames().back();
+  const std::uint64_t cutEntry = r.index().frames()[1].end +
+                                 wire::entry(13, "RobotPose", "").size() +
+                                 (wire::len(1, wire::len(1, wire::vec2(0, 0)) + wire::f64(2, 0)) +
+                                  wire::vint(2, 1) + wire::vint(99, 7))
+                                     .size();
+  EXPECT_EQ(last.number, 11u);
+  ASSERT_EQ(messages(r.index()).size(), 1u);
+  EXPECT_EQ(messages(r.index())[0],
+            "cut.log: byte " + std::to_string(cutEntry) + ", frame 13: truncated at byte " +
+                std::to_string(cutEntry) + ": cut-off entry (file ends at byte " +
+                std::to_string(bytes.size() - 3) + "); frame 13 dropped");
+}
+
+TEST(LogReader, ReportsStructuralProblemsAndKeepsWhatCameBefore) {
+  using namespace wire;
+  const std::string good =
+      entry(1, "FrameInfo", frameInfo(1, 10)) + entry(2, "FrameInfo", frameInfo(2, 20));
+  const std::string off = std::to_string(good.size());
+  struct Case {
+    std::string tail;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {entry(1, "FrameInfo", frameInfo(1, 30)),
+       "x.log: byte " + off +
+           ", frame 1: frame number 1 is smaller than the previous 2; reading stopped"},
+      {u32(3) + "Frame\x01Info" + '\0' + u32(0),
+       "x.log: byte " + off +
+           ", frame 3: representation name is not printable (byte 1); reading stopped"},
+      {u32(3) + std::string(300, 'A') + '\0' + u32(0),
+       "x.log: byte " + off +
+           ", frame 3: representation name has no '\\0' within 255 bytes; reading stopped"},
+      {u32(3) + '\0' + u32(0),
+       "x.log: byte " + off + ", frame 3: empty representation name; reading stopped"},
+      {u32(3) + "FrameInfo" + '\0' + u32(0xfffffff0u) + "abcd",
+       "x.log: byte " + off +
+           ", frame 3: corrupt size 4294967280 of 'FrameInfo' (limit 268435456); reading stopped"},
+  };
+  for (const auto& c : cases) {
+    const auto r =
+        LogReader::fromBuffer("x.log", good + c.tail + entry(9, "FrameInfo", frameInfo(9, 90)));
+    ASSERT_EQ(r.index().frames().size(), 2u) << c.expected;
+    EXPECT_EQ(r.index().frames()[1].number, 2u);
+    ASSERT_EQ(messages(r.index()).size(), 1u);
+    EXPECT_EQ(messages(r.index())[0], c.expected);
+  }
+}
+
+TEST(LogReader, ProblemInsideAFrameDropsThatFrame) {
+  using namespace wire;
+  const std::string bytes = entry(1, "FrameInfo", frameInfo(1, 10)) + entry(2, "BallModel", "") +
+                            u32(2) + "Bad\x7f" + '\0' + u32(0);
+  std::vector<LogProblem> seen;
+  const auto r =
+      LogReader::fromBuffer("y.log", bytes, [&](const LogProblem& p) { seen.push_back(p); });
+  ASSERT_EQ(r.index().frames().size(), 1u);
+  EXPECT_EQ(r.index().entryCount(), 1u);
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0].frame, 2u);
+  EXPECT_EQ(seen[0].message, "y.log: byte " +
+                                 std::to_string(entry(1, "FrameInfo", frameInfo(1, 10)).size() +
+                                                entry(2, "BallModel", "").size()) +
+                                 ", frame 2: representation name is not printable (byte 127); "
+                                 "reading stopped, frame 2 dropped");
+}
+
+TEST(LogReader, LastFrameWithoutFrameInfoCountsAsCutOff) {
+  using namespace wire;
+  const std::string bytes = entry(1, "BallModel", "") + entry(1, "FrameInfo", frameInfo(1, 10)) +
+                            entry(2, "BallModel", "");
+  const auto r = LogReader::fromBuffer("z.log", bytes);
+  ASSERT_EQ(r.index().frames().size(), 1u);
+  ASSERT_EQ(messages(r.index()).size(), 1u);
+  EXPECT_EQ(messages(r.index())[0],
+            "z.log: byte " + std::to_string(bytes.size()) + ", frame 2: truncated at byte " +
+                std::to_string(bytes.size()) + ": last frame 2 has no FrameInfo; frame dropped");
+}
+
+TEST(LogReader, OpenReportsMissingFile) {
+  const auto r = LogReader::open("/nonexistent/game.log");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), "/nonexistent/game.log: cannot open: No such file or directory");
+}
+
+}  // namespace
+}  // namespace kicklab::log
