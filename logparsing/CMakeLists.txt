@@ -7,7 +7,12 @@ find_package(yaml-cpp REQUIRED)
 add_subdirectory(proto)
 
 add_library(kicklab_logparsing
+  src/behavior.cpp
   src/behavior_writer.cpp
+  src/kick_events.cpp
+  src/kick_rules.cpp
+  src/log_analysis.cpp
+  src/logged_state.cpp
   src/log_index.cpp
   src/log_problem.cpp
   src/log_reader.cpp

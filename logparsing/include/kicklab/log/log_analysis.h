@@ -1,0 +1,36 @@
+#pragma once
+// One pass over a log: behavior reconstruction, LoggedState per frame and kick events; what
+// import uses. Problems (undecodable payloads, bad ids, frames without FrameInfo) are reported
+// with file, byte offset and frame; the frame is skipped and the pass continues.
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "kicklab/log/behavior.h"
+#include "kicklab/log/kick_events.h"
+#include "kicklab/log/kick_rules.h"
+#include "kicklab/log/log_reader.h"
+#include "kicklab/log/logged_state.h"
+
+namespace kicklab::log {
+
+/// Called for every frame that has a BehaviorStateSparse and a model; `behavior` is reused
+/// between calls (copy what you keep).
+using BehaviorVisitor = std::function<void(const FrameRef& frame, const BehaviorFrame& behavior)>;
+
+/// Reconstructs every frame's behavior in order. Returns the number of frames visited.
+std::size_t forEachBehaviorFrame(const LogReader& reader, const BehaviorVisitor& visit,
+                                 const ProblemSink& onProblem = {});
+
+struct LogAnalysis {
+  std::vector<LoggedState> states;  ///< one per behavior frame, in log order
+  std::vector<KickEvent> events;
+  std::vector<LogProblem> problems;            ///< indexing and decoding problems, in order
+  std::shared_ptr<const BehaviorModel> model;  ///< the last BehaviorStateComplete's model
+};
+
+LogAnalysis analyzeLog(const LogReader& reader, const KickRules& rules,
+                       const ProblemSink& onProblem = {});
+
+}  // namespace kicklab::log

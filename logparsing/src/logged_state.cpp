@@ -1,0 +1,65 @@
+#include "kicklab/log/logged_state.h"
+
+namespace kicklab::log {
+
+namespace {
+
+std::optional<SymbolRef> find(const BehaviorModel& model, std::string_view name, SymbolType type) {
+  const auto ref = model.findSymbol(name);
+  return ref && ref->type == type ? ref : std::nullopt;
+}
+
+constexpr double kMmToM = 0.001;
+
+}  // namespace
+
+LoggedStateExtractor::LoggedStateExtractor(const BehaviorModel& model)
+    : poseX_(find(model, "robot_pose.x", SymbolType::Decimal)),
+      poseY_(find(model, "robot_pose.y", SymbolType::Decimal)),
+      poseRotation_(find(model, "robot_pose.rotation", SymbolType::Decimal)),
+      poseValid_(find(model, "robot_pose.is_valid", SymbolType::Boolean)),
+      ballX_(find(model, "ball.position.field.x", SymbolType::Decimal)),
+      ballY_(find(model, "ball.position.field.y", SymbolType::Decimal)),
+      ballKnown_(find(model, "ball.know_where_itis", SymbolType::Boolean)),
+      ballAge_(find(model, "ball.time_since_last_seen", SymbolType::Decimal)),
+      gameState_(find(model, "game.state", SymbolType::Enum)),
+      bestAction_(find(model, "attack.best_action", SymbolType::Enum)) {}
+
+LoggedState LoggedStateExtractor::extract(const BehaviorFrame& frame, const BallModel* ball,
+                                          const RobotPose* pose) const {
+  LoggedState s;
+  s.frame = frame.frameNumber;
+  s.timeMs = frame.timeMs;
+  if (poseX_ && poseY_) {
+    s.hasPose = true;
+    s.robotPose.translation = core::Vec2(frame.decimal(*poseX_), frame.decimal(*poseY_)) * kMmToM;
+    s.robotPose.rotation = poseRotation_ ? core::degToRad(frame.decimal(*poseRotation_)) : 0.0;
+    s.poseValid = poseValid_ && frame.boolean(*poseValid_);
+  } else if (pose != nullptr) {
+    s.hasPose = true;
+    s.robotPose.translation = core::Vec2(pose->translation.x, pose->translation.y) * kMmToM;
+    s.robotPose.rotation = pose->rotation;  // RobotPose carries radians already
+    s.poseValid = pose->valid;
+  }
+  if (ballX_ && ballY_) {
+    s.hasBall = true;
+    s.ballField = core::Vec2(frame.decimal(*ballX_), frame.decimal(*ballY_)) * kMmToM;
+    s.ballRelative = s.robotPose.toLocal(s.ballField);
+  }
+  if (ball != nullptr) s.ballRelative = core::Vec2(ball->position.x, ball->position.y) * kMmToM;
+  s.ballKnown = ballKnown_ ? frame.boolean(*ballKnown_) : (ball != nullptr && ball->knows);
+  if (ballAge_) s.ballAge = frame.decimal(*ballAge_) * 0.001;
+  if (gameState_) {
+    const auto name = frame.model->elementName(frame.model->enumerationOf(*gameState_),
+                                               frame.enumValue(*gameState_));
+    if (name) s.gameState = *name;
+  }
+  if (bestAction_) {
+    const auto name = frame.model->elementName(frame.model->enumerationOf(*bestAction_),
+                                               frame.enumValue(*bestAction_));
+    if (name) s.bestAction = core::parseActionType(*name);
+  }
+  return s;
+}
+
+}  // namespace kicklab::log
