@@ -1,1 +1,17 @@
-# Filled by its issue; see docs/architecture.md.
+# kicklab_video: frame-accurate FFmpeg access, audio/whistles, encoding. Stands alone (no core).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET
+  libavformat libavcodec libswscale libavutil libswresample)
+find_package(Threads REQUIRED)
+
+add_library(kicklab_video
+  src/av_handles.cpp
+  src/video_info.cpp
+  src/frame_index.cpp
+  src/frame_index_cache.cpp
+  src/video_encoder.cpp
+  src/libav_log.cpp
+)
+target_include_directories(kicklab_video PUBLIC include)
+target_link_libraries(kicklab_video PRIVATE PkgConfig::FFMPEG Threads::Threads)
+kicklab_configure_target(kicklab_video)

@@ -1,0 +1,76 @@
+#include "kicklab/video/video_info.h"
+
+#include <cmath>
+
+#include "av_handles.h"
+
+namespace kicklab::video {
+
+using namespace detail;
+
+namespace {
+
+double seconds(std::int64_t ts, AVRational tb) {
+  return ts == AV_NOPTS_VALUE ? 0.0 : static_cast<double>(ts) * av_q2d(tb);
+}
+
+StreamKind kindOf(AVMediaType t) {
+  switch (t) {
+    case AVMEDIA_TYPE_VIDEO:
+      return StreamKind::kVideo;
+    case AVMEDIA_TYPE_AUDIO:
+      return StreamKind::kAudio;
+    case AVMEDIA_TYPE_SUBTITLE:
+      return StreamKind::kSubtitle;
+    case AVMEDIA_TYPE_DATA:
+      return StreamKind::kData;
+    default:
+      return StreamKind::kOther;
+  }
+}
+
+}  // namespace
+
+Result<VideoInfo> probeVideo(const std::string& path) {
+  InputContextPtr fmt;
+  if (auto err = openInput(path, fmt); !err.empty()) return Error{err};
+  VideoInfo info;
+  info.path = path;
+  info.container = fmt->iformat->name;
+  info.durationSeconds =
+      fmt->duration == AV_NOPTS_VALUE ? 0.0 : static_cast<double>(fmt->duration) / AV_TIME_BASE;
+  info.startSeconds =
+      fmt->start_time == AV_NOPTS_VALUE ? 0.0 : static_cast<double>(fmt->start_time) / AV_TIME_BASE;
+  for (unsigned i = 0; i < fmt->nb_streams; ++i) {
+    const AVStream* st = fmt->streams[i];
+    StreamInfo s;
+    s.index = static_cast<int>(i);
+    s.kind = kindOf(st->codecpar->codec_type);
+    s.codec = avcodec_get_name(st->codecpar->codec_id);
+    s.width = st->codecpar->width;
+    s.height = st->codecpar->height;
+    s.sampleRate = st->codecpar->sample_rate;
+    s.channels = st->codecpar->ch_layout.nb_channels;
+    s.startSeconds = seconds(st->start_time, st->time_base);
+    s.durationSeconds = seconds(st->duration, st->time_base);
+    info.streams.push_back(s);
+  }
+  info.videoStream = av_find_best_stream(fmt.get(), AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  info.audioStream = av_find_best_stream(fmt.get(), AVMEDIA_TYPE_AUDIO, -1, -1, nullptr, 0);
+  if (info.audioStream < 0) info.audioStream = -1;
+  if (info.videoStream < 0) return Error{path + ": no video stream"};
+  AVStream* vs = fmt->streams[info.videoStream];
+  info.width = vs->codecpar->width;
+  info.height = vs->codecpar->height;
+  const AVRational guessed = av_guess_frame_rate(fmt.get(), vs, nullptr);
+  info.frameRateNum = guessed.num;
+  info.frameRateDen = guessed.den > 0 ? guessed.den : 1;
+  info.frameRate = guessed.den > 0 ? av_q2d(guessed) : 0.0;
+  if (vs->avg_frame_rate.num > 0 && vs->r_frame_rate.num > 0) {
+    const double avg = av_q2d(vs->avg_frame_rate), base = av_q2d(vs->r_frame_rate);
+    info.variableFrameRate = std::abs(avg - base) > 1e-3 * base;
+  }
+  return info;
+}
+
+}  // namespace kicklab::video
