@@ -11,6 +11,8 @@ add_library(kicklab_video
   src/frame_index_cache.cpp
   src/video_encoder.cpp
   src/libav_log.cpp
+  src/frame_decoder.cpp
+  src/frame_reader.cpp
 )
 target_include_directories(kicklab_video PUBLIC include)
 target_link_libraries(kicklab_video PRIVATE PkgConfig::FFMPEG Threads::Threads)

@@ -27,5 +27,9 @@ std::string crc32Hex(const std::uint8_t* data, std::size_t size);
 
 }  // namespace kicklab::video::testing
 
-#define KICKLAB_REQUIRE_FFMPEG() \
-  if (!::kicklab::video::testing::haveFfmpeg()) GTEST_SKIP() << "ffmpeg CLI not found on PATH"
+#define KICKLAB_REQUIRE_FFMPEG()                                \
+  do {                                                          \
+    if (!::kicklab::video::testing::haveFfmpeg()) {             \
+      GTEST_SKIP() << "ffmpeg CLI not found on PATH; skipping"; \
+    }                                                           \
+  } while (0)
