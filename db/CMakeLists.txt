@@ -1,1 +1,11 @@
-# Filled by its issue; see docs/architecture.md.
+find_package(SQLite3 REQUIRED)
+
+add_library(kicklab_db
+  src/annotations.cpp
+  src/database.cpp
+  src/records.cpp
+  src/schema.cpp
+)
+target_include_directories(kicklab_db PUBLIC include)
+target_link_libraries(kicklab_db PRIVATE SQLite::SQLite3)
+kicklab_configure_target(kicklab_db)

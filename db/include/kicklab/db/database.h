@@ -1,0 +1,118 @@
+#pragma once
+// The KickLab database: one SQLite file (WAL mode, foreign keys on, busy timeout) with typed
+// access. No SQLite type appears here.
+//
+// Contracts
+// - open() creates a new file or migrates an older KickLab schema (PRAGMA user_version) in one
+//   transaction, keeping all data. A newer schema version, a foreign SQLite database or a
+//   corrupt file is refused with a one-line error and left byte-for-byte unchanged.
+// - Every label change (setLabel, setComment, putAnnotation) is its own committed transaction
+//   with audit rows, durable before the call returns (synchronous=FULL). Called inside an open
+//   Transaction it becomes a savepoint of that transaction instead.
+// - Upserts use natural keys (see records.h): re-importing never duplicates rows and never
+//   drops annotations. Each upsert that changes a row appends an audit row.
+// - Concurrency: several processes may use one file; writers serialise through SQLite's lock
+//   with a busy timeout (OpenOptions::busyTimeoutMs). A Database object is not thread-safe:
+//   use one per thread.
+// - All SQL runs through prepared statements with bound parameters.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kicklab/db/records.h"
+#include "kicklab/db/result.h"
+
+namespace kicklab::db {
+
+class Transaction;
+
+/// The schema version this build writes.
+inline constexpr int kSchemaVersion = 2;
+
+struct OpenOptions {
+  /// Milliseconds to wait for another process's lock before failing with "database is locked".
+  int busyTimeoutMs = 10000;
+  /// Schema version to create or migrate to; lower than kSchemaVersion only for migration tests
+  /// and tools. A file already newer than this is refused.
+  int schemaVersion = kSchemaVersion;
+  /// Wall clock (ms since the Unix epoch) for updated/created/audit times; empty = system clock.
+  std::function<std::int64_t()> nowMs;
+};
+
+class Database {
+ public:
+  /// Opens or creates `path` (":memory:" for an in-memory database).
+  static Result<Database> open(const std::string& path, const OpenOptions& options = {});
+
+  Database(Database&&) noexcept;
+  Database& operator=(Database&&) noexcept;
+  ~Database();
+
+  const std::string& path() const;
+  Result<int> schemaVersion();
+  /// PRAGMA integrity_check; an error lists the first problems.
+  Status integrityCheck();
+
+  /// Starts a write transaction (BEGIN IMMEDIATE; a savepoint when one is already open). The
+  /// guard rolls back in its destructor unless committed. The Database must outlive it.
+  Result<Transaction> begin();
+
+  // --- Upserts by natural key; each returns the row id. ---
+  Result<std::int64_t> upsertGame(const Game& game);
+  Result<std::int64_t> upsertVideo(const Video& video);
+  Result<std::int64_t> upsertRobotLog(const RobotLog& log);
+  Result<std::int64_t> upsertKickEvent(const KickEvent& event);
+  Result<std::int64_t> upsertReplayedDecision(const ReplayedDecision& decision);
+  /// Inserts or updates the scheme and its labels (by key); labels no longer listed are kept
+  /// (annotations may use them).
+  Result<std::int64_t> upsertLabelScheme(const LabelScheme& scheme);
+  /// Appends a sync result (history is kept).
+  Result<std::int64_t> addSyncResult(const SyncResult& sync);
+
+  // --- Reads. ---
+  Result<std::vector<Game>> games();
+  Result<std::optional<Game>> findGame(const std::string& name, int half);
+  Result<std::vector<Video>> videos(std::int64_t gameId);
+  Result<std::vector<RobotLog>> robotLogs(std::int64_t gameId);
+  Result<std::optional<RobotLog>> findRobotLog(std::int64_t gameId, const std::string& path);
+  Result<std::vector<KickEvent>> kickEvents(std::int64_t robotLogId);
+  Result<std::optional<KickEvent>> findKickEvent(std::int64_t robotLogId, std::int64_t beginFrame);
+  Result<std::optional<SyncResult>> latestSync(std::int64_t robotLogId);
+  Result<std::vector<ReplayedDecision>> replayedDecisions(std::int64_t eventId);
+  /// All replayed decisions of all events.
+  Result<std::vector<ReplayedDecision>> allReplayedDecisions();
+  Result<std::vector<std::string>> labelSchemeNames();
+  Result<std::optional<LabelScheme>> labelScheme(const std::string& name);
+  Result<std::optional<Annotation>> annotation(std::int64_t eventId, const std::string& annotator);
+  Result<std::vector<Annotation>> annotations(std::int64_t eventId);
+  /// Every annotation with its event, robot log and game, ordered by game, log, event, annotator.
+  Result<std::vector<EventAnnotation>> eventAnnotations();
+  /// Audit rows with id > afterId, oldest first.
+  Result<std::vector<AuditEntry>> audit(std::int64_t afterId = 0);
+
+  // --- Label changes: each one committed (with its audit row) before the call returns. ---
+  /// Sets (on) or clears one label. Unknown key for the scheme, unknown event, or an existing
+  /// annotation made with another scheme: error, nothing changes. Setting a set label is a no-op.
+  Status setLabel(const AnnotationRef& ref, const std::string& key, bool on);
+  Status setComment(const AnnotationRef& ref, const std::string& comment);
+  /// Makes the annotation exactly `labels` + `comment` (one audit row per changed label).
+  Status putAnnotation(const AnnotationRef& ref, const std::vector<std::string>& labels,
+                       const std::string& comment);
+
+  struct Impl;
+
+ private:
+  explicit Database(std::unique_ptr<Impl> impl);
+  friend class Transaction;
+  std::unique_ptr<Impl> impl_;
+};
+
+std::string toString(LabelGroup group);
+/// "basis", "situation" or "result"; anything else is an error naming `text`.
+Result<LabelGroup> parseLabelGroup(const std::string& text);
+
+}  // namespace kicklab::db

@@ -1,0 +1,325 @@
+// Annotations: label changes (each its own committed transaction with audit rows) and reads.
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "database_impl.h"
+#include "kicklab/db/database.h"
+#include "kicklab/db/transaction.h"
+
+namespace kicklab::db {
+
+namespace {
+
+using detail::Query;
+
+struct SchemeLabels {
+  std::int64_t schemeId = 0;
+  std::map<std::string, std::int64_t> idByKey;
+};
+
+Result<SchemeLabels> schemeLabels(Database::Impl& impl, const std::string& scheme) {
+  auto s = impl.prepare(
+      "SELECT s.id, l.id, l.key FROM label_schemes s LEFT JOIN labels l ON l.scheme_id = s.id "
+      "WHERE s.name = ?1",
+      "read label scheme");
+  if (!s) return Error{s.error()};
+  Query q(*s);
+  q.bind(1, scheme);
+  SchemeLabels out;
+  int rc = SQLITE_ROW;
+  bool found = false;
+  while ((rc = q.step()) == SQLITE_ROW) {
+    found = true;
+    out.schemeId = q.i64(0);
+    if (!q.isNull(1)) out.idByKey.emplace(q.text(2), q.i64(1));
+  }
+  if (rc != SQLITE_DONE) return impl.error("read label scheme " + scheme);
+  if (!found) return impl.error("label change", "unknown label scheme '" + scheme + "'");
+  return out;
+}
+
+// Finds or creates the annotation row of `ref`; checks the event exists and the scheme matches.
+Result<std::int64_t> ensureAnnotation(Database::Impl& impl, const AnnotationRef& ref,
+                                      std::int64_t schemeId) {
+  if (ref.annotator.empty()) return impl.error("label change", "empty annotator name");
+  {
+    auto s = impl.prepare(
+        "SELECT a.id, a.scheme_id, s.name FROM annotations a JOIN label_schemes s ON s.id = "
+        "a.scheme_id WHERE a.event_id = ?1 AND a.annotator = ?2",
+        "find annotation");
+    if (!s) return Error{s.error()};
+    Query q(*s);
+    q.bind(1, ref.eventId).bind(2, ref.annotator);
+    const int rc = q.step();
+    if (rc == SQLITE_ROW) {
+      if (q.i64(1) != schemeId) {
+        return impl.error("label change", "annotation of event " + std::to_string(ref.eventId) +
+                                              " by " + ref.annotator + " uses scheme '" +
+                                              q.text(2) + "', not '" + ref.scheme + "'");
+      }
+      return q.i64(0);
+    }
+    if (rc != SQLITE_DONE) return impl.error("find annotation");
+  }
+  {
+    auto s = impl.prepare("SELECT 1 FROM kick_events WHERE id = ?1", "find kick event");
+    if (!s) return Error{s.error()};
+    Query q(*s);
+    q.bind(1, ref.eventId);
+    const int rc = q.step();
+    if (rc == SQLITE_DONE) {
+      return impl.error("label change", "unknown kick event " + std::to_string(ref.eventId));
+    }
+    if (rc != SQLITE_ROW) return impl.error("find kick event");
+  }
+  auto s = impl.prepare(
+      "INSERT INTO annotations(event_id, annotator, scheme_id, updated_ms) VALUES(?1, ?2, ?3, ?4) "
+      "RETURNING id",
+      "create annotation");
+  if (!s) return Error{s.error()};
+  Query q(*s);
+  q.bind(1, ref.eventId).bind(2, ref.annotator).bind(3, schemeId).bind(4, impl.nowMs());
+  if (q.step() != SQLITE_ROW) return impl.error("create annotation");
+  const std::int64_t id = q.i64(0);
+  while (q.step() == SQLITE_ROW) {
+  }
+  return id;
+}
+
+Status touch(Database::Impl& impl, std::int64_t annotationId) {
+  auto s = impl.prepare("UPDATE annotations SET updated_ms = ?2 WHERE id = ?1", "touch annotation");
+  if (!s) return Error{s.error()};
+  Query q(*s);
+  q.bind(1, annotationId).bind(2, impl.nowMs());
+  if (q.step() != SQLITE_DONE) return impl.error("touch annotation");
+  return Ok{};
+}
+
+// Sets or clears one label inside the caller's transaction; returns whether it changed.
+Result<bool> applyLabel(Database::Impl& impl, const AnnotationRef& ref, std::int64_t annotationId,
+                        std::int64_t labelId, const std::string& key, bool on) {
+  auto s = impl.prepare(on ? "INSERT OR IGNORE INTO annotation_labels(annotation_id, label_id) "
+                             "VALUES(?1, ?2)"
+                           : "DELETE FROM annotation_labels WHERE annotation_id = ?1 AND "
+                             "label_id = ?2",
+                        on ? "set label" : "clear label");
+  if (!s) return Error{s.error()};
+  {
+    Query q(*s);
+    q.bind(1, annotationId).bind(2, labelId);
+    if (q.step() != SQLITE_DONE) return impl.error(on ? "set label " : "clear label " + key);
+  }
+  if (sqlite3_changes(impl.conn.get()) == 0) return false;
+  if (auto a = impl.audit(ref.annotator, on ? "set_label" : "clear_label", "annotations",
+                          annotationId, key);
+      !a) {
+    return Error{a.error()};
+  }
+  return true;
+}
+
+Result<bool> applyComment(Database::Impl& impl, const AnnotationRef& ref, std::int64_t annotationId,
+                          const std::string& comment) {
+  auto s = impl.prepare("UPDATE annotations SET comment = ?2 WHERE id = ?1 AND comment IS NOT ?2",
+                        "set comment");
+  if (!s) return Error{s.error()};
+  {
+    Query q(*s);
+    q.bind(1, annotationId).bind(2, comment);
+    if (q.step() != SQLITE_DONE) return impl.error("set comment");
+  }
+  if (sqlite3_changes(impl.conn.get()) == 0) return false;
+  if (auto a = impl.audit(ref.annotator, "set_comment", "annotations", annotationId, comment); !a) {
+    return Error{a.error()};
+  }
+  return true;
+}
+
+Result<std::int64_t> labelId(Database::Impl& impl, const SchemeLabels& labels,
+                             const AnnotationRef& ref, const std::string& key) {
+  const auto it = labels.idByKey.find(key);
+  if (it == labels.idByKey.end()) {
+    return impl.error("label change", "unknown label '" + key + "' in scheme '" + ref.scheme + "'");
+  }
+  return it->second;
+}
+
+}  // namespace
+
+Status Database::setLabel(const AnnotationRef& ref, const std::string& key, bool on) {
+  auto tx = begin();
+  if (!tx) return Error{tx.error()};
+  auto labels = schemeLabels(*impl_, ref.scheme);
+  if (!labels) return Error{labels.error()};
+  auto label = labelId(*impl_, *labels, ref, key);
+  if (!label) return Error{label.error()};
+  auto annotationId = ensureAnnotation(*impl_, ref, labels->schemeId);
+  if (!annotationId) return Error{annotationId.error()};
+  auto changed = applyLabel(*impl_, ref, *annotationId, *label, key, on);
+  if (!changed) return Error{changed.error()};
+  if (*changed) {
+    if (auto t = touch(*impl_, *annotationId); !t) return t;
+  }
+  return tx->commit();
+}
+
+Status Database::setComment(const AnnotationRef& ref, const std::string& comment) {
+  auto tx = begin();
+  if (!tx) return Error{tx.error()};
+  auto labels = schemeLabels(*impl_, ref.scheme);
+  if (!labels) return Error{labels.error()};
+  auto annotationId = ensureAnnotation(*impl_, ref, labels->schemeId);
+  if (!annotationId) return Error{annotationId.error()};
+  auto changed = applyComment(*impl_, ref, *annotationId, comment);
+  if (!changed) return Error{changed.error()};
+  if (*changed) {
+    if (auto t = touch(*impl_, *annotationId); !t) return t;
+  }
+  return tx->commit();
+}
+
+Status Database::putAnnotation(const AnnotationRef& ref, const std::vector<std::string>& labels,
+                               const std::string& comment) {
+  auto tx = begin();
+  if (!tx) return Error{tx.error()};
+  auto scheme = schemeLabels(*impl_, ref.scheme);
+  if (!scheme) return Error{scheme.error()};
+  std::map<std::int64_t, std::string> wanted;
+  for (const std::string& key : labels) {
+    auto id = labelId(*impl_, *scheme, ref, key);
+    if (!id) return Error{id.error()};
+    wanted.emplace(*id, key);
+  }
+  auto annotationId = ensureAnnotation(*impl_, ref, scheme->schemeId);
+  if (!annotationId) return Error{annotationId.error()};
+  bool any = false;
+  for (const auto& [key, id] : scheme->idByKey) {
+    auto changed = applyLabel(*impl_, ref, *annotationId, id, key, wanted.count(id) > 0);
+    if (!changed) return Error{changed.error()};
+    any = any || *changed;
+  }
+  auto changed = applyComment(*impl_, ref, *annotationId, comment);
+  if (!changed) return Error{changed.error()};
+  if (any || *changed) {
+    if (auto t = touch(*impl_, *annotationId); !t) return t;
+  }
+  return tx->commit();
+}
+
+namespace {
+
+// Label keys (scheme order) per annotation id, optionally only those of one event.
+Result<std::map<std::int64_t, std::vector<std::string>>> labelsByAnnotation(Database::Impl& impl,
+                                                                            std::int64_t eventId) {
+  auto s = impl.prepare(
+      "SELECT al.annotation_id, l.key FROM annotation_labels al JOIN labels l ON l.id = "
+      "al.label_id JOIN annotations a ON a.id = al.annotation_id WHERE ?1 = 0 OR a.event_id = ?1 "
+      "ORDER BY al.annotation_id, l.ord, l.key",
+      "read annotation labels");
+  if (!s) return Error{s.error()};
+  Query q(*s);
+  q.bind(1, eventId);
+  std::map<std::int64_t, std::vector<std::string>> out;
+  int rc = SQLITE_ROW;
+  while ((rc = q.step()) == SQLITE_ROW) out[q.i64(0)].push_back(q.text(1));
+  if (rc != SQLITE_DONE) return impl.error("read annotation labels");
+  return out;
+}
+
+Annotation readAnnotation(const Query& q, int c) {
+  Annotation a;
+  a.id = q.i64(c);
+  a.eventId = q.i64(c + 1);
+  a.annotator = q.text(c + 2);
+  a.scheme = q.text(c + 3);
+  a.comment = q.text(c + 4);
+  a.updatedMs = q.i64(c + 5);
+  return a;
+}
+const char* const kAnnotationColumns =
+    "a.id, a.event_id, a.annotator, s.name, a.comment, a.updated_ms";
+
+}  // namespace
+
+Result<std::vector<Annotation>> Database::annotations(std::int64_t eventId) {
+  auto labels = labelsByAnnotation(*impl_, eventId);
+  if (!labels) return Error{labels.error()};
+  auto s = impl_->prepare(std::string("SELECT ") + kAnnotationColumns +
+                              " FROM annotations a JOIN label_schemes s ON s.id = a.scheme_id "
+                              "WHERE a.event_id = ?1 ORDER BY a.annotator",
+                          "list annotations");
+  if (!s) return Error{s.error()};
+  Query q(*s);
+  q.bind(1, eventId);
+  std::vector<Annotation> out;
+  int rc = SQLITE_ROW;
+  while ((rc = q.step()) == SQLITE_ROW) {
+    out.push_back(readAnnotation(q, 0));
+    out.back().labels = (*labels)[out.back().id];
+  }
+  if (rc != SQLITE_DONE) return impl_->error("list annotations");
+  return out;
+}
+
+Result<std::optional<Annotation>> Database::annotation(std::int64_t eventId,
+                                                       const std::string& annotator) {
+  auto all = annotations(eventId);
+  if (!all) return Error{all.error()};
+  for (auto& a : *all) {
+    if (a.annotator == annotator) return std::optional<Annotation>(std::move(a));
+  }
+  return std::optional<Annotation>{};
+}
+
+Result<std::vector<EventAnnotation>> Database::eventAnnotations() {
+  auto labels = labelsByAnnotation(*impl_, 0);
+  if (!labels) return Error{labels.error()};
+  const std::string sql =
+      std::string("SELECT ") + detail::kGameColumnsOf +
+      ", r.id, r.game_id, r.path, r.content_hash, r.player_number, r.robot_name, r.first_frame, "
+      "r.last_frame, r.begin_ms, r.end_ms, e.id, e.robot_log_id, e.begin_frame, e.end_frame, "
+      "e.begin_ms, e.end_ms, e.action, e.logged_best_action, e.pose_x, e.pose_y, e.pose_rot, "
+      "e.ball_x, e.ball_y, " +
+      kAnnotationColumns +
+      " FROM annotations a JOIN label_schemes s ON s.id = a.scheme_id JOIN kick_events e ON "
+      "e.id = a.event_id JOIN robot_logs r ON r.id = e.robot_log_id JOIN games g ON g.id = "
+      "r.game_id ORDER BY g.name, g.half, r.player_number, r.path, e.begin_frame, a.annotator";
+  auto s = impl_->prepare(sql, "list event annotations");
+  if (!s) return Error{s.error()};
+  Query q(*s);
+  std::vector<EventAnnotation> out;
+  int rc = SQLITE_ROW;
+  while ((rc = q.step()) == SQLITE_ROW) {
+    EventAnnotation ea;
+    ea.game = detail::readGameAt(q, 0);
+    ea.robotLog = detail::readRobotLogAt(q, 8);
+    ea.event = detail::readKickEventAt(q, 18);
+    ea.annotation = readAnnotation(q, 31);
+    ea.annotation.labels = (*labels)[ea.annotation.id];
+    out.push_back(std::move(ea));
+  }
+  if (rc != SQLITE_DONE) return impl_->error("list event annotations");
+  return out;
+}
+
+Result<std::vector<AuditEntry>> Database::audit(std::int64_t afterId) {
+  auto s = impl_->prepare(
+      "SELECT id, at_ms, actor, action, entity, entity_id, detail FROM audit WHERE id > ?1 "
+      "ORDER BY id",
+      "read audit");
+  if (!s) return Error{s.error()};
+  Query q(*s);
+  q.bind(1, afterId);
+  std::vector<AuditEntry> out;
+  int rc = SQLITE_ROW;
+  while ((rc = q.step()) == SQLITE_ROW) {
+    out.push_back(
+        AuditEntry{q.i64(0), q.i64(1), q.text(2), q.text(3), q.text(4), q.i64(5), q.text(6)});
+  }
+  if (rc != SQLITE_DONE) return impl_->error("read audit");
+  return out;
+}
+
+}  // namespace kicklab::db

@@ -1,0 +1,456 @@
+// Upserts by natural key and reads of games, media, robot logs, sync results, kick events,
+// replayed decisions and label schemes.
+
+#include <functional>
+
+#include "database_impl.h"
+#include "kicklab/db/database.h"
+#include "kicklab/db/transaction.h"
+
+namespace kicklab::db {
+
+namespace {
+
+using detail::Query;
+using Binder = std::function<void(Query&)>;
+
+// Runs `upsertSql` (INSERT ... ON CONFLICT DO UPDATE ... WHERE <changed> RETURNING id) in its
+// own transaction. A returned row means the row was inserted or changed, which is audited; no
+// row means it was already up to date, and `selectSql` finds its id.
+Result<std::int64_t> upsertRow(Database& db, Database::Impl& impl, const std::string& upsertSql,
+                               const Binder& bindUpsert, const std::string& selectSql,
+                               const Binder& bindSelect, const std::string& entity,
+                               const std::string& detail) {
+  auto tx = db.begin();
+  if (!tx) return Error{tx.error()};
+  auto s = impl.prepare(upsertSql, "upsert " + entity);
+  if (!s) return Error{s.error()};
+  std::int64_t id = 0;
+  bool changed = false;
+  {
+    Query q(*s);
+    bindUpsert(q);
+    const int rc = q.step();
+    if (rc == SQLITE_ROW) {
+      id = q.i64(0);
+      changed = true;
+      while (q.step() == SQLITE_ROW) {
+      }
+    } else if (rc != SQLITE_DONE) {
+      return impl.error("upsert " + entity + " " + detail);
+    }
+  }
+  if (!changed) {
+    auto sel = impl.prepare(selectSql, "find " + entity);
+    if (!sel) return Error{sel.error()};
+    Query q(*sel);
+    bindSelect(q);
+    if (q.step() != SQLITE_ROW) return impl.error("find " + entity + " " + detail);
+    id = q.i64(0);
+  } else if (auto a = impl.audit("import", "upsert", entity, id, detail); !a) {
+    return Error{a.error()};
+  }
+  if (auto c = tx->commit(); !c) return Error{c.error()};
+  return id;
+}
+
+// Keeps the stored text when the new one is empty.
+std::string keep(const std::string& column) {
+  return column + " = CASE WHEN excluded." + column + " = '' THEN " + column + " ELSE excluded." +
+         column + " END";
+}
+std::string differs(const std::string& column) {
+  return "(excluded." + column + " <> '' AND excluded." + column + " IS NOT " + column + ")";
+}
+
+Game readGame(const Query& q, int c) {
+  Game g;
+  g.id = q.i64(c);
+  g.name = q.text(c + 1);
+  g.half = q.i32(c + 2);
+  g.event = q.text(c + 3);
+  g.date = q.text(c + 4);
+  g.teamA = q.text(c + 5);
+  g.teamB = q.text(c + 6);
+  g.groupTag = q.text(c + 7);
+  return g;
+}
+const char* const kGameColumns = "id, name, half, event, date, team_a, team_b, group_tag";
+
+RobotLog readRobotLog(const Query& q, int c) {
+  RobotLog r;
+  r.id = q.i64(c);
+  r.gameId = q.i64(c + 1);
+  r.path = q.text(c + 2);
+  r.contentHash = q.text(c + 3);
+  r.playerNumber = q.i32(c + 4);
+  r.robotName = q.text(c + 5);
+  r.firstFrame = q.i64(c + 6);
+  r.lastFrame = q.i64(c + 7);
+  r.beginMs = q.i64(c + 8);
+  r.endMs = q.i64(c + 9);
+  return r;
+}
+const char* const kRobotLogColumns =
+    "id, game_id, path, content_hash, player_number, robot_name, first_frame, last_frame, "
+    "begin_ms, end_ms";
+
+KickEvent readKickEvent(const Query& q, int c) {
+  KickEvent e;
+  e.id = q.i64(c);
+  e.robotLogId = q.i64(c + 1);
+  e.beginFrame = q.i64(c + 2);
+  e.endFrame = q.i64(c + 3);
+  e.beginMs = q.i64(c + 4);
+  e.endMs = q.i64(c + 5);
+  e.action = q.text(c + 6);
+  e.loggedBestAction = q.text(c + 7);
+  e.poseX = q.f64(c + 8);
+  e.poseY = q.f64(c + 9);
+  e.poseRot = q.f64(c + 10);
+  e.ballX = q.f64(c + 11);
+  e.ballY = q.f64(c + 12);
+  return e;
+}
+const char* const kKickEventColumns =
+    "id, robot_log_id, begin_frame, end_frame, begin_ms, end_ms, action, logged_best_action, "
+    "pose_x, pose_y, pose_rot, ball_x, ball_y";
+
+ReplayedDecision readDecision(const Query& q) {
+  ReplayedDecision d;
+  d.id = q.i64(0);
+  d.eventId = q.i64(1);
+  d.parameterSet = q.text(2);
+  d.chosenAction = q.text(3);
+  d.perActionJson = q.text(4);
+  d.seed = static_cast<std::uint64_t>(q.i64(5));
+  return d;
+}
+
+// Collects every row of a query into a vector.
+template <typename T, typename Read>
+Result<std::vector<T>> readAll(Database::Impl& impl, const std::string& sql, const Binder& bind,
+                               const std::string& what, Read read) {
+  auto s = impl.prepare(sql, what);
+  if (!s) return Error{s.error()};
+  Query q(*s);
+  bind(q);
+  std::vector<T> out;
+  int rc = SQLITE_ROW;
+  while ((rc = q.step()) == SQLITE_ROW) out.push_back(read(q));
+  if (rc != SQLITE_DONE) return impl.error(what);
+  return out;
+}
+
+template <typename T>
+Result<std::optional<T>> first(Result<std::vector<T>> all) {
+  if (!all) return Error{all.error()};
+  if (all->empty()) return std::optional<T>{};
+  return std::optional<T>{std::move(all->front())};
+}
+
+const Binder kNoBind = [](Query&) {};
+
+}  // namespace
+
+Result<std::int64_t> Database::upsertGame(const Game& g) {
+  if (g.name.empty()) return impl_->error("upsert game", "empty game name");
+  const std::string sql =
+      "INSERT INTO games(name, half, event, date, team_a, team_b, group_tag) "
+      "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7) ON CONFLICT(name, half) DO UPDATE SET " +
+      keep("event") + ", " + keep("date") + ", " + keep("team_a") + ", " + keep("team_b") + ", " +
+      keep("group_tag") + " WHERE " + differs("event") + " OR " + differs("date") + " OR " +
+      differs("team_a") + " OR " + differs("team_b") + " OR " + differs("group_tag") +
+      " RETURNING id";
+  return upsertRow(
+      *this, *impl_, sql,
+      [&](Query& q) {
+        q.bind(1, g.name).bind(2, g.half).bind(3, g.event).bind(4, g.date).bind(5, g.teamA);
+        q.bind(6, g.teamB).bind(7, g.groupTag);
+      },
+      "SELECT id FROM games WHERE name = ?1 AND half = ?2",
+      [&](Query& q) { q.bind(1, g.name).bind(2, g.half); }, "games",
+      g.name + " half " + std::to_string(g.half));
+}
+
+Result<std::int64_t> Database::upsertVideo(const Video& v) {
+  const std::string sql =
+      "INSERT INTO videos(game_id, path, size_bytes, mtime_ns, hash) VALUES(?1, ?2, ?3, ?4, ?5) "
+      "ON CONFLICT(game_id, path) DO UPDATE SET size_bytes = excluded.size_bytes, "
+      "mtime_ns = excluded.mtime_ns, " +
+      keep("hash") +
+      " WHERE size_bytes IS NOT excluded.size_bytes OR mtime_ns IS NOT excluded.mtime_ns OR " +
+      differs("hash") + " RETURNING id";
+  return upsertRow(
+      *this, *impl_, sql,
+      [&](Query& q) {
+        q.bind(1, v.gameId).bind(2, v.path).bind(3, v.sizeBytes).bind(4, v.mtimeNs).bind(5, v.hash);
+      },
+      "SELECT id FROM videos WHERE game_id = ?1 AND path = ?2",
+      [&](Query& q) { q.bind(1, v.gameId).bind(2, v.path); }, "videos", v.path);
+}
+
+Result<std::int64_t> Database::upsertRobotLog(const RobotLog& r) {
+  const std::string sql =
+      "INSERT INTO robot_logs(game_id, path, content_hash, player_number, robot_name, "
+      "first_frame, last_frame, begin_ms, end_ms) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9) "
+      "ON CONFLICT(game_id, path) DO UPDATE SET " +
+      keep("content_hash") + ", " + keep("robot_name") +
+      ", player_number = excluded.player_number, first_frame = excluded.first_frame, "
+      "last_frame = excluded.last_frame, begin_ms = excluded.begin_ms, end_ms = excluded.end_ms "
+      "WHERE " +
+      differs("content_hash") + " OR " + differs("robot_name") +
+      " OR player_number IS NOT excluded.player_number OR first_frame IS NOT "
+      "excluded.first_frame OR last_frame IS NOT excluded.last_frame OR begin_ms IS NOT "
+      "excluded.begin_ms OR end_ms IS NOT excluded.end_ms RETURNING id";
+  return upsertRow(
+      *this, *impl_, sql,
+      [&](Query& q) {
+        q.bind(1, r.gameId).bind(2, r.path).bind(3, r.contentHash).bind(4, r.playerNumber);
+        q.bind(5, r.robotName).bind(6, r.firstFrame).bind(7, r.lastFrame).bind(8, r.beginMs);
+        q.bind(9, r.endMs);
+      },
+      "SELECT id FROM robot_logs WHERE game_id = ?1 AND path = ?2",
+      [&](Query& q) { q.bind(1, r.gameId).bind(2, r.path); }, "robot_logs", r.path);
+}
+
+Result<std::int64_t> Database::upsertKickEvent(const KickEvent& e) {
+  const std::string sql =
+      "INSERT INTO kick_events(robot_log_id, begin_frame, end_frame, begin_ms, end_ms, action, "
+      "logged_best_action, pose_x, pose_y, pose_rot, ball_x, ball_y) "
+      "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12) "
+      "ON CONFLICT(robot_log_id, begin_frame) DO UPDATE SET end_frame = excluded.end_frame, "
+      "begin_ms = excluded.begin_ms, end_ms = excluded.end_ms, " +
+      keep("action") + ", " + keep("logged_best_action") +
+      ", pose_x = excluded.pose_x, pose_y = excluded.pose_y, pose_rot = excluded.pose_rot, "
+      "ball_x = excluded.ball_x, ball_y = excluded.ball_y WHERE end_frame IS NOT "
+      "excluded.end_frame OR begin_ms IS NOT excluded.begin_ms OR end_ms IS NOT excluded.end_ms "
+      "OR " +
+      differs("action") + " OR " + differs("logged_best_action") +
+      " OR pose_x IS NOT excluded.pose_x OR pose_y IS NOT excluded.pose_y OR pose_rot IS NOT "
+      "excluded.pose_rot OR ball_x IS NOT excluded.ball_x OR ball_y IS NOT excluded.ball_y "
+      "RETURNING id";
+  return upsertRow(
+      *this, *impl_, sql,
+      [&](Query& q) {
+        q.bind(1, e.robotLogId).bind(2, e.beginFrame).bind(3, e.endFrame).bind(4, e.beginMs);
+        q.bind(5, e.endMs).bind(6, e.action).bind(7, e.loggedBestAction).bind(8, e.poseX);
+        q.bind(9, e.poseY).bind(10, e.poseRot).bind(11, e.ballX).bind(12, e.ballY);
+      },
+      "SELECT id FROM kick_events WHERE robot_log_id = ?1 AND begin_frame = ?2",
+      [&](Query& q) { q.bind(1, e.robotLogId).bind(2, e.beginFrame); }, "kick_events",
+      "log " + std::to_string(e.robotLogId) + " frame " + std::to_string(e.beginFrame));
+}
+
+Result<std::int64_t> Database::upsertReplayedDecision(const ReplayedDecision& d) {
+  const std::string sql =
+      "INSERT INTO replayed_decisions(event_id, parameter_set, chosen_action, per_action_json, "
+      "seed) VALUES(?1, ?2, ?3, ?4, ?5) ON CONFLICT(event_id, parameter_set) DO UPDATE SET "
+      "chosen_action = excluded.chosen_action, per_action_json = excluded.per_action_json, "
+      "seed = excluded.seed WHERE chosen_action IS NOT excluded.chosen_action OR "
+      "per_action_json IS NOT excluded.per_action_json OR seed IS NOT excluded.seed RETURNING id";
+  return upsertRow(
+      *this, *impl_, sql,
+      [&](Query& q) {
+        q.bind(1, d.eventId).bind(2, d.parameterSet).bind(3, d.chosenAction);
+        q.bind(4, d.perActionJson).bind(5, static_cast<std::int64_t>(d.seed));
+      },
+      "SELECT id FROM replayed_decisions WHERE event_id = ?1 AND parameter_set = ?2",
+      [&](Query& q) { q.bind(1, d.eventId).bind(2, d.parameterSet); }, "replayed_decisions",
+      d.parameterSet + " event " + std::to_string(d.eventId));
+}
+
+Result<std::int64_t> Database::upsertLabelScheme(const LabelScheme& scheme) {
+  if (scheme.name.empty()) return impl_->error("upsert label scheme", "empty scheme name");
+  auto tx = begin();
+  if (!tx) return Error{tx.error()};
+  auto id = upsertRow(
+      *this, *impl_,
+      "INSERT INTO label_schemes(name, description) VALUES(?1, ?2) ON CONFLICT(name) DO UPDATE "
+      "SET description = excluded.description WHERE description IS NOT excluded.description "
+      "RETURNING id",
+      [&](Query& q) { q.bind(1, scheme.name).bind(2, scheme.description); },
+      "SELECT id FROM label_schemes WHERE name = ?1", [&](Query& q) { q.bind(1, scheme.name); },
+      "label_schemes", scheme.name);
+  if (!id) return id;
+  for (const LabelDef& l : scheme.labels) {
+    if (l.key.empty()) return impl_->error("upsert label scheme " + scheme.name, "empty label key");
+    auto labelId = upsertRow(
+        *this, *impl_,
+        "INSERT INTO labels(scheme_id, key, grp, text, hotkey, ord) VALUES(?1, ?2, ?3, ?4, ?5, ?6) "
+        "ON CONFLICT(scheme_id, key) DO UPDATE SET grp = excluded.grp, text = excluded.text, "
+        "hotkey = excluded.hotkey, ord = excluded.ord WHERE grp IS NOT excluded.grp OR text IS "
+        "NOT excluded.text OR hotkey IS NOT excluded.hotkey OR ord IS NOT excluded.ord "
+        "RETURNING id",
+        [&](Query& q) {
+          q.bind(1, *id).bind(2, l.key).bind(3, toString(l.group)).bind(4, l.text);
+          q.bind(5, l.hotkey).bind(6, l.order);
+        },
+        "SELECT id FROM labels WHERE scheme_id = ?1 AND key = ?2",
+        [&](Query& q) { q.bind(1, *id).bind(2, l.key); }, "labels", scheme.name + "/" + l.key);
+    if (!labelId) return labelId;
+  }
+  if (auto c = tx->commit(); !c) return Error{c.error()};
+  return id;
+}
+
+Result<std::int64_t> Database::addSyncResult(const SyncResult& s) {
+  auto tx = begin();
+  if (!tx) return Error{tx.error()};
+  auto st = impl_->prepare(
+      "INSERT INTO sync_results(robot_log_id, offset_ms, drift, method, residual_ms, "
+      "anchors_json, created_ms) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7) RETURNING id",
+      "add sync result");
+  if (!st) return Error{st.error()};
+  std::int64_t id = 0;
+  {
+    Query q(*st);
+    q.bind(1, s.robotLogId).bind(2, s.offsetMs).bind(3, s.drift).bind(4, s.method);
+    q.bind(5, s.residualMs).bind(6, s.anchorsJson);
+    q.bind(7, s.createdMs != 0 ? s.createdMs : impl_->nowMs());
+    if (q.step() != SQLITE_ROW) return impl_->error("add sync result");
+    id = q.i64(0);
+    while (q.step() == SQLITE_ROW) {
+    }
+  }
+  if (auto a = impl_->audit("sync", "add", "sync_results", id, s.method); !a) {
+    return Error{a.error()};
+  }
+  if (auto c = tx->commit(); !c) return Error{c.error()};
+  return id;
+}
+
+Result<std::vector<Game>> Database::games() {
+  return readAll<Game>(*impl_,
+                       std::string("SELECT ") + kGameColumns + " FROM games ORDER BY name, half",
+                       kNoBind, "list games", [](const Query& q) { return readGame(q, 0); });
+}
+
+Result<std::optional<Game>> Database::findGame(const std::string& name, int half) {
+  return first(readAll<Game>(
+      *impl_, std::string("SELECT ") + kGameColumns + " FROM games WHERE name = ?1 AND half = ?2",
+      [&](Query& q) { q.bind(1, name).bind(2, half); }, "find game",
+      [](const Query& q) { return readGame(q, 0); }));
+}
+
+Result<std::vector<Video>> Database::videos(std::int64_t gameId) {
+  return readAll<Video>(
+      *impl_,
+      "SELECT id, game_id, path, size_bytes, mtime_ns, hash FROM videos WHERE game_id = ?1 "
+      "ORDER BY path",
+      [&](Query& q) { q.bind(1, gameId); }, "list videos",
+      [](const Query& q) {
+        return Video{q.i64(0), q.i64(1), q.text(2), q.i64(3), q.i64(4), q.text(5)};
+      });
+}
+
+Result<std::vector<RobotLog>> Database::robotLogs(std::int64_t gameId) {
+  return readAll<RobotLog>(
+      *impl_,
+      std::string("SELECT ") + kRobotLogColumns +
+          " FROM robot_logs WHERE game_id = ?1 ORDER BY player_number, path",
+      [&](Query& q) { q.bind(1, gameId); }, "list robot logs",
+      [](const Query& q) { return readRobotLog(q, 0); });
+}
+
+Result<std::optional<RobotLog>> Database::findRobotLog(std::int64_t gameId,
+                                                       const std::string& path) {
+  return first(readAll<RobotLog>(
+      *impl_,
+      std::string("SELECT ") + kRobotLogColumns +
+          " FROM robot_logs WHERE game_id = ?1 AND path = ?2",
+      [&](Query& q) { q.bind(1, gameId).bind(2, path); }, "find robot log",
+      [](const Query& q) { return readRobotLog(q, 0); }));
+}
+
+Result<std::vector<KickEvent>> Database::kickEvents(std::int64_t robotLogId) {
+  return readAll<KickEvent>(
+      *impl_,
+      std::string("SELECT ") + kKickEventColumns +
+          " FROM kick_events WHERE robot_log_id = ?1 ORDER BY begin_frame",
+      [&](Query& q) { q.bind(1, robotLogId); }, "list kick events",
+      [](const Query& q) { return readKickEvent(q, 0); });
+}
+
+Result<std::optional<KickEvent>> Database::findKickEvent(std::int64_t robotLogId,
+                                                         std::int64_t beginFrame) {
+  return first(readAll<KickEvent>(
+      *impl_,
+      std::string("SELECT ") + kKickEventColumns +
+          " FROM kick_events WHERE robot_log_id = ?1 AND begin_frame = ?2",
+      [&](Query& q) { q.bind(1, robotLogId).bind(2, beginFrame); }, "find kick event",
+      [](const Query& q) { return readKickEvent(q, 0); }));
+}
+
+Result<std::optional<SyncResult>> Database::latestSync(std::int64_t robotLogId) {
+  return first(readAll<SyncResult>(
+      *impl_,
+      "SELECT id, robot_log_id, offset_ms, drift, method, residual_ms, anchors_json, created_ms "
+      "FROM sync_results WHERE robot_log_id = ?1 ORDER BY id DESC LIMIT 1",
+      [&](Query& q) { q.bind(1, robotLogId); }, "read sync result",
+      [](const Query& q) {
+        return SyncResult{q.i64(0),  q.i64(1), q.f64(2),  q.f64(3),
+                          q.text(4), q.f64(5), q.text(6), q.i64(7)};
+      }));
+}
+
+Result<std::vector<ReplayedDecision>> Database::replayedDecisions(std::int64_t eventId) {
+  return readAll<ReplayedDecision>(
+      *impl_,
+      "SELECT id, event_id, parameter_set, chosen_action, per_action_json, seed FROM "
+      "replayed_decisions WHERE event_id = ?1 ORDER BY parameter_set",
+      [&](Query& q) { q.bind(1, eventId); }, "list replayed decisions", readDecision);
+}
+
+Result<std::vector<ReplayedDecision>> Database::allReplayedDecisions() {
+  return readAll<ReplayedDecision>(
+      *impl_,
+      "SELECT id, event_id, parameter_set, chosen_action, per_action_json, seed FROM "
+      "replayed_decisions ORDER BY event_id, parameter_set",
+      kNoBind, "list replayed decisions", readDecision);
+}
+
+Result<std::vector<std::string>> Database::labelSchemeNames() {
+  return readAll<std::string>(*impl_, "SELECT name FROM label_schemes ORDER BY name", kNoBind,
+                              "list label schemes", [](const Query& q) { return q.text(0); });
+}
+
+Result<std::optional<LabelScheme>> Database::labelScheme(const std::string& name) {
+  auto head = first(readAll<LabelScheme>(
+      *impl_, "SELECT id, name, description FROM label_schemes WHERE name = ?1",
+      [&](Query& q) { q.bind(1, name); }, "read label scheme",
+      [](const Query& q) {
+        return LabelScheme{q.i64(0), q.text(1), q.text(2), {}};
+      }));
+  if (!head || !head->has_value()) return head;
+  std::string groupError;
+  auto labels = readAll<LabelDef>(
+      *impl_,
+      "SELECT key, grp, text, hotkey, ord FROM labels WHERE scheme_id = ?1 ORDER BY ord, key",
+      [&](Query& q) { q.bind(1, (*head)->id); }, "read labels",
+      [&](const Query& q) {
+        auto group = parseLabelGroup(q.text(1));
+        if (!group) groupError = group.error();
+        return LabelDef{q.text(0), group ? *group : LabelGroup::kBasis, q.text(2), q.text(3),
+                        q.i32(4)};
+      });
+  if (!labels) return Error{labels.error()};
+  if (!groupError.empty()) return impl_->error("read labels of " + name, groupError);
+  (*head)->labels = std::move(*labels);
+  return head;
+}
+
+// Used by annotations.cpp for the joined report query.
+namespace detail {
+Game readGameAt(const Query& q, int c) {
+  return readGame(q, c);
+}
+RobotLog readRobotLogAt(const Query& q, int c) {
+  return readRobotLog(q, c);
+}
+KickEvent readKickEventAt(const Query& q, int c) {
+  return readKickEvent(q, c);
+}
+}  // namespace detail
+
+}  // namespace kicklab::db

@@ -1,0 +1,123 @@
+#include "schema.h"
+
+namespace kicklab::db::detail {
+
+namespace {
+
+// Version 1: games, media, robot logs, sync, kick events, label schemes, annotations, audit.
+const std::vector<std::string_view> kVersion1 = {
+    R"(CREATE TABLE games(
+         id INTEGER PRIMARY KEY,
+         name TEXT NOT NULL,
+         half INTEGER NOT NULL DEFAULT 0,
+         event TEXT NOT NULL DEFAULT '',
+         date TEXT NOT NULL DEFAULT '',
+         team_a TEXT NOT NULL DEFAULT '',
+         team_b TEXT NOT NULL DEFAULT '',
+         group_tag TEXT NOT NULL DEFAULT '',
+         UNIQUE(name, half)))",
+    R"(CREATE TABLE videos(
+         id INTEGER PRIMARY KEY,
+         game_id INTEGER NOT NULL REFERENCES games(id),
+         path TEXT NOT NULL,
+         size_bytes INTEGER NOT NULL DEFAULT 0,
+         mtime_ns INTEGER NOT NULL DEFAULT 0,
+         hash TEXT NOT NULL DEFAULT '',
+         UNIQUE(game_id, path)))",
+    R"(CREATE TABLE robot_logs(
+         id INTEGER PRIMARY KEY,
+         game_id INTEGER NOT NULL REFERENCES games(id),
+         path TEXT NOT NULL,
+         content_hash TEXT NOT NULL DEFAULT '',
+         player_number INTEGER NOT NULL DEFAULT 0,
+         robot_name TEXT NOT NULL DEFAULT '',
+         first_frame INTEGER NOT NULL DEFAULT 0,
+         last_frame INTEGER NOT NULL DEFAULT 0,
+         begin_ms INTEGER NOT NULL DEFAULT 0,
+         end_ms INTEGER NOT NULL DEFAULT 0,
+         UNIQUE(game_id, path)))",
+    R"(CREATE TABLE sync_results(
+         id INTEGER PRIMARY KEY,
+         robot_log_id INTEGER NOT NULL REFERENCES robot_logs(id),
+         offset_ms REAL NOT NULL,
+         drift REAL NOT NULL,
+         method TEXT NOT NULL,
+         residual_ms REAL NOT NULL,
+         anchors_json TEXT NOT NULL DEFAULT '[]',
+         created_ms INTEGER NOT NULL))",
+    R"(CREATE INDEX sync_results_log ON sync_results(robot_log_id))",
+    R"(CREATE TABLE kick_events(
+         id INTEGER PRIMARY KEY,
+         robot_log_id INTEGER NOT NULL REFERENCES robot_logs(id),
+         begin_frame INTEGER NOT NULL,
+         end_frame INTEGER NOT NULL,
+         begin_ms INTEGER NOT NULL,
+         end_ms INTEGER NOT NULL,
+         action TEXT NOT NULL,
+         logged_best_action TEXT NOT NULL DEFAULT '',
+         pose_x REAL NOT NULL DEFAULT 0,
+         pose_y REAL NOT NULL DEFAULT 0,
+         pose_rot REAL NOT NULL DEFAULT 0,
+         ball_x REAL NOT NULL DEFAULT 0,
+         ball_y REAL NOT NULL DEFAULT 0,
+         UNIQUE(robot_log_id, begin_frame)))",
+    R"(CREATE TABLE label_schemes(
+         id INTEGER PRIMARY KEY,
+         name TEXT NOT NULL UNIQUE,
+         description TEXT NOT NULL DEFAULT ''))",
+    R"(CREATE TABLE labels(
+         id INTEGER PRIMARY KEY,
+         scheme_id INTEGER NOT NULL REFERENCES label_schemes(id),
+         key TEXT NOT NULL,
+         grp TEXT NOT NULL CHECK(grp IN ('basis', 'situation', 'result')),
+         text TEXT NOT NULL DEFAULT '',
+         hotkey TEXT NOT NULL DEFAULT '',
+         ord INTEGER NOT NULL DEFAULT 0,
+         UNIQUE(scheme_id, key)))",
+    R"(CREATE TABLE annotations(
+         id INTEGER PRIMARY KEY,
+         event_id INTEGER NOT NULL REFERENCES kick_events(id),
+         annotator TEXT NOT NULL,
+         scheme_id INTEGER NOT NULL REFERENCES label_schemes(id),
+         comment TEXT NOT NULL DEFAULT '',
+         updated_ms INTEGER NOT NULL,
+         UNIQUE(event_id, annotator)))",
+    R"(CREATE TABLE annotation_labels(
+         annotation_id INTEGER NOT NULL REFERENCES annotations(id),
+         label_id INTEGER NOT NULL REFERENCES labels(id),
+         PRIMARY KEY(annotation_id, label_id)) WITHOUT ROWID)",
+    R"(CREATE TABLE audit(
+         id INTEGER PRIMARY KEY,
+         at_ms INTEGER NOT NULL,
+         actor TEXT NOT NULL,
+         action TEXT NOT NULL,
+         entity TEXT NOT NULL,
+         entity_id INTEGER NOT NULL,
+         detail TEXT NOT NULL DEFAULT ''))",
+};
+
+// Version 2: replayed decisions per parameter set; the audit trail becomes append-only.
+const std::vector<std::string_view> kVersion2 = {
+    R"(CREATE TABLE replayed_decisions(
+         id INTEGER PRIMARY KEY,
+         event_id INTEGER NOT NULL REFERENCES kick_events(id),
+         parameter_set TEXT NOT NULL,
+         chosen_action TEXT NOT NULL,
+         per_action_json TEXT NOT NULL DEFAULT '{}',
+         seed INTEGER NOT NULL DEFAULT 0,
+         UNIQUE(event_id, parameter_set)))",
+    R"(CREATE INDEX annotations_annotator ON annotations(annotator))",
+    R"(CREATE TRIGGER audit_no_update BEFORE UPDATE ON audit
+       BEGIN SELECT RAISE(ABORT, 'audit is append-only'); END)",
+    R"(CREATE TRIGGER audit_no_delete BEFORE DELETE ON audit
+       BEGIN SELECT RAISE(ABORT, 'audit is append-only'); END)",
+};
+
+}  // namespace
+
+const std::vector<std::vector<std::string_view>>& migrationSteps() {
+  static const std::vector<std::vector<std::string_view>> steps = {kVersion1, kVersion2};
+  return steps;
+}
+
+}  // namespace kicklab::db::detail

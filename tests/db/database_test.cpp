@@ -1,0 +1,267 @@
+#include "kicklab/db/database.h"
+
+#include <gtest/gtest.h>
+
+#include "db_fixture.h"
+#include "kicklab/db/transaction.h"
+
+namespace kicklab::db {
+namespace {
+
+using test::seed;
+
+Database openMemory() {
+  OpenOptions o;
+  std::int64_t clock = 1000;
+  o.nowMs = [clock]() mutable { return clock++; };
+  auto db = Database::open(":memory:", o);
+  EXPECT_TRUE(db) << db.error();
+  return std::move(db).value();
+}
+
+TEST(Database, CreatesLatestSchema) {
+  test::TempDir dir;
+  auto db = Database::open(dir.file("k.db").string());
+  ASSERT_TRUE(db) << db.error();
+  auto v = db->schemaVersion();
+  ASSERT_TRUE(v);
+  EXPECT_EQ(*v, kSchemaVersion);
+  EXPECT_TRUE(db->integrityCheck());
+}
+
+TEST(Database, UpsertsAreIdempotentAndKeepLabels) {
+  Database db = openMemory();
+  const auto s = seed(db);
+  const AnnotationRef ref{s.events[1], "anna", "test"};
+  ASSERT_TRUE(db.setLabel(ref, "moved", true));
+  ASSERT_TRUE(db.setComment(ref, "nice kick"));
+
+  const auto again = seed(db);  // re-import of the same game
+  EXPECT_EQ(again.game, s.game);
+  EXPECT_EQ(again.log, s.log);
+  EXPECT_EQ(again.events, s.events);
+  auto events = db.kickEvents(s.log);
+  ASSERT_TRUE(events);
+  EXPECT_EQ(events->size(), 3u);
+  auto a = db.annotation(s.events[1], "anna");
+  ASSERT_TRUE(a && a->has_value());
+  EXPECT_EQ((*a)->labels, std::vector<std::string>{"moved"});
+  EXPECT_EQ((*a)->comment, "nice kick");
+}
+
+TEST(Database, UpsertUpdatesChangedFieldsAndKeepsGroupTag) {
+  Database db = openMemory();
+  const auto s = seed(db);
+  Game g;
+  g.name = "2015-07-22_RC15_NaoDevils";
+  g.half = 1;
+  g.teamA = "NaoTH";  // group tag left empty: keeps "new"
+  auto id = db.upsertGame(g);
+  ASSERT_TRUE(id);
+  EXPECT_EQ(*id, s.game);
+  auto stored = db.findGame(g.name, 1);
+  ASSERT_TRUE(stored && stored->has_value());
+  EXPECT_EQ((*stored)->groupTag, "new");
+  EXPECT_EQ((*stored)->teamA, "NaoTH");
+  EXPECT_EQ((*stored)->event, "RC15");
+
+  KickEvent e;
+  e.robotLogId = s.log;
+  e.beginFrame = 200;
+  e.endFrame = 230;
+  e.action = "kick_long";
+  e.loggedBestAction = "kick_long";
+  auto eid = db.upsertKickEvent(e);
+  ASSERT_TRUE(eid);
+  EXPECT_EQ(*eid, s.events[1]);
+  auto found = db.findKickEvent(s.log, 200);
+  ASSERT_TRUE(found && found->has_value());
+  EXPECT_EQ((*found)->endFrame, 230);
+  EXPECT_EQ((*found)->action, "kick_long");
+}
+
+TEST(Database, UnchangedUpsertWritesNoAudit) {
+  Database db = openMemory();
+  seed(db);
+  auto before = db.audit();
+  ASSERT_TRUE(before);
+  seed(db);
+  auto after = db.audit();
+  ASSERT_TRUE(after);
+  EXPECT_EQ(after->size(), before->size());
+}
+
+TEST(Database, LabelChangesAreAudited) {
+  Database db = openMemory();
+  const auto s = seed(db);
+  auto start = db.audit();
+  ASSERT_TRUE(start);
+  const std::int64_t last = start->back().id;
+  const AnnotationRef ref{s.events[0], "bob", "test"};
+  ASSERT_TRUE(db.setLabel(ref, "moved", true));
+  ASSERT_TRUE(db.setLabel(ref, "moved", true));  // no-op, no audit row
+  ASSERT_TRUE(db.setLabel(ref, "oppgoal", true));
+  ASSERT_TRUE(db.setLabel(ref, "moved", false));
+  ASSERT_TRUE(db.setComment(ref, "pushed?"));
+  auto rows = db.audit(last);
+  ASSERT_TRUE(rows);
+  ASSERT_EQ(rows->size(), 4u);
+  EXPECT_EQ((*rows)[0].action, "set_label");
+  EXPECT_EQ((*rows)[0].detail, "moved");
+  EXPECT_EQ((*rows)[0].actor, "bob");
+  EXPECT_EQ((*rows)[1].detail, "oppgoal");
+  EXPECT_EQ((*rows)[2].action, "clear_label");
+  EXPECT_EQ((*rows)[3].action, "set_comment");
+  EXPECT_EQ((*rows)[3].detail, "pushed?");
+  auto a = db.annotation(s.events[0], "bob");
+  ASSERT_TRUE(a && a->has_value());
+  EXPECT_EQ((*a)->labels, std::vector<std::string>{"oppgoal"});
+}
+
+TEST(Database, BadLabelChangesAreRejectedWithoutChange) {
+  Database db = openMemory();
+  const auto s = seed(db);
+  auto start = db.audit();
+  ASSERT_TRUE(start);
+  auto unknownKey = db.setLabel({s.events[0], "bob", "test"}, "nokick", true);
+  ASSERT_FALSE(unknownKey);
+  EXPECT_NE(unknownKey.error().find("unknown label 'nokick'"), std::string::npos);
+  auto unknownEvent = db.setLabel({99999, "bob", "test"}, "moved", true);
+  ASSERT_FALSE(unknownEvent);
+  EXPECT_NE(unknownEvent.error().find("unknown kick event 99999"), std::string::npos);
+  auto unknownScheme = db.setLabel({s.events[0], "bob", "nope"}, "moved", true);
+  EXPECT_FALSE(unknownScheme);
+  EXPECT_FALSE(db.setLabel({s.events[0], "", "test"}, "moved", true));
+  auto badPut = db.putAnnotation({s.events[0], "bob", "test"}, {"moved", "bogus"}, "x");
+  EXPECT_FALSE(badPut);
+  auto after = db.audit();
+  ASSERT_TRUE(after);
+  EXPECT_EQ(after->size(), start->size());
+  auto a = db.annotations(s.events[0]);
+  ASSERT_TRUE(a);
+  EXPECT_TRUE(a->empty());
+}
+
+TEST(Database, PutAnnotationReplacesTheLabelSet) {
+  Database db = openMemory();
+  const auto s = seed(db);
+  const AnnotationRef ref{s.events[2], "carl", "test"};
+  ASSERT_TRUE(db.putAnnotation(ref, {"moved", "oppgoal"}, "first"));
+  ASSERT_TRUE(db.putAnnotation(ref, {"delocalized", "oppgoal"}, "second"));
+  auto a = db.annotation(s.events[2], "carl");
+  ASSERT_TRUE(a && a->has_value());
+  // Scheme order: delocalized (0), moved (1), oppgoal (2).
+  EXPECT_EQ((*a)->labels, (std::vector<std::string>{"delocalized", "oppgoal"}));
+  EXPECT_EQ((*a)->comment, "second");
+}
+
+TEST(Database, SchemeMismatchIsRejected) {
+  Database db = openMemory();
+  const auto s = seed(db);
+  LabelScheme other = test::smallScheme();
+  other.name = "other";
+  ASSERT_TRUE(db.upsertLabelScheme(other));
+  ASSERT_TRUE(db.setLabel({s.events[0], "bob", "test"}, "moved", true));
+  auto r = db.setLabel({s.events[0], "bob", "other"}, "moved", true);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("uses scheme 'test'"), std::string::npos);
+}
+
+TEST(Database, LabelSchemeRoundTrip) {
+  Database db = openMemory();
+  ASSERT_TRUE(db.upsertLabelScheme(test::smallScheme()));
+  auto s = db.labelScheme("test");
+  ASSERT_TRUE(s && s->has_value());
+  ASSERT_EQ((*s)->labels.size(), 3u);
+  EXPECT_EQ((*s)->labels[0].key, "delocalized");
+  EXPECT_EQ((*s)->labels[0].group, LabelGroup::kBasis);
+  EXPECT_EQ((*s)->labels[0].hotkey, "d");
+  EXPECT_EQ((*s)->labels[2].group, LabelGroup::kResult);
+  auto missing = db.labelScheme("none");
+  ASSERT_TRUE(missing);
+  EXPECT_FALSE(missing->has_value());
+}
+
+TEST(Database, TransactionGuardRollsBackUnlessCommitted) {
+  Database db = openMemory();
+  const auto s = seed(db);
+  {
+    auto tx = db.begin();
+    ASSERT_TRUE(tx) << tx.error();
+    ASSERT_TRUE(db.setLabel({s.events[0], "dora", "test"}, "moved", true));
+  }  // destroyed without commit
+  auto a = db.annotations(s.events[0]);
+  ASSERT_TRUE(a);
+  EXPECT_TRUE(a->empty());
+  {
+    auto tx = db.begin();
+    ASSERT_TRUE(tx);
+    ASSERT_TRUE(db.setLabel({s.events[0], "dora", "test"}, "moved", true));
+    ASSERT_TRUE(tx->commit());
+  }
+  a = db.annotations(s.events[0]);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->size(), 1u);
+}
+
+TEST(Database, SyncHistoryAndReplayedDecisions) {
+  Database db = openMemory();
+  const auto s = seed(db);
+  SyncResult a;
+  a.robotLogId = s.log;
+  a.offsetMs = 1200.5;
+  a.method = "whistle";
+  ASSERT_TRUE(db.addSyncResult(a));
+  a.offsetMs = 1190.0;
+  a.method = "manual";
+  a.anchorsJson = R"([{"kind":"manual","residual_ms":0}])";
+  ASSERT_TRUE(db.addSyncResult(a));
+  auto latest = db.latestSync(s.log);
+  ASSERT_TRUE(latest && latest->has_value());
+  EXPECT_EQ((*latest)->method, "manual");
+  EXPECT_DOUBLE_EQ((*latest)->offsetMs, 1190.0);
+  EXPECT_GT((*latest)->createdMs, 0);
+
+  ReplayedDecision d{0, s.events[0], "rc15", "kick_long", R"({"kick_long":0.9})", 7};
+  auto id1 = db.upsertReplayedDecision(d);
+  ASSERT_TRUE(id1);
+  d.chosenAction = "kick_short";
+  auto id2 = db.upsertReplayedDecision(d);
+  ASSERT_TRUE(id2);
+  EXPECT_EQ(*id1, *id2);
+  auto all = db.replayedDecisions(s.events[0]);
+  ASSERT_TRUE(all);
+  ASSERT_EQ(all->size(), 1u);
+  EXPECT_EQ((*all)[0].chosenAction, "kick_short");
+  EXPECT_EQ((*all)[0].seed, 7u);
+}
+
+TEST(Database, ForeignKeysAreEnforced) {
+  Database db = openMemory();
+  RobotLog r;
+  r.gameId = 4242;
+  r.path = "x/game.log";
+  auto id = db.upsertRobotLog(r);
+  ASSERT_FALSE(id);
+  EXPECT_NE(id.error().find("FOREIGN KEY"), std::string::npos);
+}
+
+TEST(Database, EventAnnotationsJoinContext) {
+  Database db = openMemory();
+  const auto s = seed(db);
+  ASSERT_TRUE(db.setLabel({s.events[0], "anna", "test"}, "moved", true));
+  ASSERT_TRUE(db.setLabel({s.events[0], "bob", "test"}, "oppgoal", true));
+  ASSERT_TRUE(db.setComment({s.events[2], "anna", "test"}, "unclear"));
+  auto rows = db.eventAnnotations();
+  ASSERT_TRUE(rows);
+  ASSERT_EQ(rows->size(), 3u);
+  EXPECT_EQ((*rows)[0].game.groupTag, "new");
+  EXPECT_EQ((*rows)[0].robotLog.robotName, "Nao0225");
+  EXPECT_EQ((*rows)[0].annotation.annotator, "anna");
+  EXPECT_EQ((*rows)[1].annotation.labels, std::vector<std::string>{"oppgoal"});
+  EXPECT_EQ((*rows)[2].event.beginFrame, 300);
+  EXPECT_EQ((*rows)[2].annotation.comment, "unclear");
+}
+
+}  // namespace
+}  // namespace kicklab::db

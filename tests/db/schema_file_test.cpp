@@ -1,0 +1,168 @@
+// Migrations and bad files: a v1 database upgrades keeping its data; corrupt, foreign and newer
+// files are refused with one line and left byte-for-byte unchanged. Raw SQLite is used only to
+// build and tamper with files.
+
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <fstream>
+#include <iterator>
+
+#include "db_fixture.h"
+#include "kicklab/db/database.h"
+
+namespace kicklab::db {
+namespace {
+
+std::string readBytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void rawExec(const std::filesystem::path& p, const std::string& sql) {
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(p.string().c_str(), &raw), SQLITE_OK);
+  char* err = nullptr;
+  const int rc = sqlite3_exec(raw, sql.c_str(), nullptr, nullptr, &err);
+  const std::string message = err != nullptr ? err : "";
+  sqlite3_free(err);
+  sqlite3_close(raw);
+  ASSERT_EQ(rc, SQLITE_OK) << message;
+}
+
+TEST(Migration, V1DatabaseUpgradesKeepingData) {
+  test::TempDir dir;
+  const auto file = dir.file("v1.db");
+  test::Seeded s;
+  {
+    OpenOptions v1;
+    v1.schemaVersion = 1;
+    auto db = Database::open(file.string(), v1);
+    ASSERT_TRUE(db) << db.error();
+    auto v = db->schemaVersion();
+    ASSERT_TRUE(v);
+    EXPECT_EQ(*v, 1);
+    s = test::seed(*db);
+    ASSERT_TRUE(db->putAnnotation({s.events[0], "anna", "test"}, {"moved", "oppgoal"}, "v1"));
+    // Version 1 has no replayed decisions yet.
+    EXPECT_FALSE(db->upsertReplayedDecision({0, s.events[0], "rc15", "kick_long", "{}", 1}));
+  }
+  auto db = Database::open(file.string());
+  ASSERT_TRUE(db) << db.error();
+  auto v = db->schemaVersion();
+  ASSERT_TRUE(v);
+  EXPECT_EQ(*v, kSchemaVersion);
+  auto a = db->annotation(s.events[0], "anna");
+  ASSERT_TRUE(a && a->has_value());
+  EXPECT_EQ((*a)->labels, (std::vector<std::string>{"moved", "oppgoal"}));
+  EXPECT_EQ((*a)->comment, "v1");
+  auto events = db->kickEvents(s.log);
+  ASSERT_TRUE(events);
+  EXPECT_EQ(events->size(), 3u);
+  EXPECT_TRUE(db->upsertReplayedDecision({0, s.events[0], "rc15", "kick_long", "{}", 1}));
+  auto audit = db->audit();
+  ASSERT_TRUE(audit);
+  int migrations = 0;
+  for (const auto& row : *audit) migrations += row.action == "migrate" ? 1 : 0;
+  EXPECT_EQ(migrations, 2);
+  EXPECT_TRUE(db->integrityCheck());
+}
+
+TEST(Migration, AuditIsAppendOnlyFromVersion2) {
+  test::TempDir dir;
+  const auto file = dir.file("a.db");
+  {
+    auto db = Database::open(file.string());
+    ASSERT_TRUE(db);
+    test::seed(*db);
+  }
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(file.string().c_str(), &raw), SQLITE_OK);
+  EXPECT_NE(sqlite3_exec(raw, "UPDATE audit SET actor = 'x'", nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  EXPECT_NE(sqlite3_exec(raw, "DELETE FROM audit", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(raw);
+}
+
+TEST(BadFile, NewerSchemaIsRefusedUnchanged) {
+  test::TempDir dir;
+  const auto file = dir.file("new.db");
+  {
+    auto db = Database::open(file.string());
+    ASSERT_TRUE(db);
+    test::seed(*db);
+  }
+  rawExec(file, "PRAGMA user_version = 7");
+  const std::string before = readBytes(file);
+  auto db = Database::open(file.string());
+  ASSERT_FALSE(db);
+  EXPECT_NE(db.error().find("schema version 7 is newer"), std::string::npos) << db.error();
+  EXPECT_EQ(db.error().find('\n'), std::string::npos);
+  EXPECT_EQ(readBytes(file), before);
+}
+
+TEST(BadFile, ForeignSqliteDatabaseIsRefusedUnchanged) {
+  test::TempDir dir;
+  const auto file = dir.file("foreign.db");
+  rawExec(file,
+          "CREATE TABLE photos(id INTEGER PRIMARY KEY, name TEXT); INSERT INTO photos "
+          "VALUES(1, 'a')");
+  const std::string before = readBytes(file);
+  auto db = Database::open(file.string());
+  ASSERT_FALSE(db);
+  EXPECT_NE(db.error().find("not a KickLab database"), std::string::npos) << db.error();
+  EXPECT_EQ(readBytes(file), before);
+  EXPECT_FALSE(std::filesystem::exists(file.string() + "-wal"));
+}
+
+TEST(BadFile, NonSqliteFileIsRefusedUnchanged) {
+  test::TempDir dir;
+  const auto file = dir.file("notes.db");
+  {
+    std::ofstream out(file, std::ios::binary);
+    out << "these are my notes, not a database\n";
+  }
+  const std::string before = readBytes(file);
+  auto db = Database::open(file.string());
+  ASSERT_FALSE(db);
+  EXPECT_NE(db.error().find("not a SQLite database"), std::string::npos) << db.error();
+  EXPECT_EQ(readBytes(file), before);
+}
+
+TEST(BadFile, CorruptPagesAreRefusedUnchanged) {
+  test::TempDir dir;
+  const auto file = dir.file("corrupt.db");
+  {
+    auto db = Database::open(file.string());
+    ASSERT_TRUE(db);
+    test::seed(*db, 50);
+  }
+  std::string bytes = readBytes(file);
+  ASSERT_GT(bytes.size(), 8192u);
+  // Keep the 100-byte header, trash the rest of page 1 (the schema) and page 2.
+  for (std::size_t i = 100; i < 8192; ++i) bytes[i] = static_cast<char>(0xA5 ^ (i * 31));
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out << bytes;
+  }
+  auto db = Database::open(file.string());
+  ASSERT_FALSE(db);
+  EXPECT_NE(db.error().find("corrupt"), std::string::npos) << db.error();
+  EXPECT_EQ(db.error().find('\n'), std::string::npos);
+  EXPECT_EQ(readBytes(file), bytes);
+}
+
+TEST(BadFile, TruncatedHeaderIsRefused) {
+  test::TempDir dir;
+  const auto file = dir.file("cut.db");
+  {
+    std::ofstream out(file, std::ios::binary);
+    out << "SQLite fo";
+  }
+  auto db = Database::open(file.string());
+  ASSERT_FALSE(db);
+  EXPECT_NE(db.error().find("cut.db"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace kicklab::db
