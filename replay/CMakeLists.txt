@@ -5,6 +5,7 @@ find_package(yaml-cpp REQUIRED)
 
 add_library(kicklab_replay
   src/decision_report.cpp
+  src/import.cpp
   src/presets.cpp
   src/sync_model.cpp
   src/demo/audio_track.cpp
@@ -15,7 +16,7 @@ add_library(kicklab_replay
   src/demo/field_renderer.cpp
 )
 target_include_directories(kicklab_replay PUBLIC include)
-target_link_libraries(kicklab_replay PUBLIC kicklab_core nlohmann_json::nlohmann_json PRIVATE Qt5::Gui kicklab_logparsing kicklab_video yaml-cpp)
+target_link_libraries(kicklab_replay PUBLIC kicklab_core kicklab_db nlohmann_json::nlohmann_json PRIVATE Qt5::Gui kicklab_logparsing kicklab_video yaml-cpp)
 target_compile_definitions(kicklab_replay PRIVATE KICKLAB_DEFAULT_DATA_DIR="${KICKLAB_DATA_DIR}")
 kicklab_configure_target(kicklab_replay)
 
@@ -23,6 +24,7 @@ add_executable(replay
   cli/main.cpp
   cli/decide_command.cpp
   cli/demo_command.cpp
+  cli/import_command.cpp
 )
 target_link_libraries(replay PRIVATE kicklab_replay CLI11::CLI11 Qt5::Gui)
 kicklab_configure_target(replay)

@@ -454,3 +454,27 @@ KickEvent readKickEventAt(const Query& q, int c) {
 }  // namespace detail
 
 }  // namespace kicklab::db
+
+namespace kicklab::db {
+
+Result<std::int64_t> Database::upsertGameFile(const GameFile& f) {
+  const std::string sql =
+      "INSERT INTO game_files(game_id, kind, path) VALUES(?1, ?2, ?3) "
+      "ON CONFLICT(game_id, path) DO UPDATE SET kind = excluded.kind "
+      "WHERE kind IS NOT excluded.kind RETURNING id";
+  return upsertRow(
+      *this, *impl_, sql, [&](Query& q) { q.bind(1, f.gameId).bind(2, f.kind).bind(3, f.path); },
+      "SELECT id FROM game_files WHERE game_id = ?1 AND path = ?2",
+      [&](Query& q) { q.bind(1, f.gameId).bind(2, f.path); }, "game_files", f.path);
+}
+
+Result<std::vector<GameFile>> Database::gameFiles(std::int64_t gameId) {
+  return readAll<GameFile>(
+      *impl_, "SELECT id, game_id, kind, path FROM game_files WHERE game_id = ?1 ORDER BY path",
+      [&](Query& q) { q.bind(1, gameId); }, "list game files",
+      [](const Query& q) {
+        return GameFile{q.i64(0), q.i64(1), q.text(2), q.text(3)};
+      });
+}
+
+}  // namespace kicklab::db

@@ -113,10 +113,20 @@ const std::vector<std::string_view> kVersion2 = {
        BEGIN SELECT RAISE(ABORT, 'audit is append-only'); END)",
 };
 
+// Version 3: other files of a game (GameController logs), found by import and read by sync.
+const std::vector<std::string_view> kVersion3 = {
+    R"(CREATE TABLE game_files(
+         id INTEGER PRIMARY KEY,
+         game_id INTEGER NOT NULL REFERENCES games(id),
+         kind TEXT NOT NULL,
+         path TEXT NOT NULL,
+         UNIQUE(game_id, path)))",
+};
+
 }  // namespace
 
 const std::vector<std::vector<std::string_view>>& migrationSteps() {
-  static const std::vector<std::vector<std::string_view>> steps = {kVersion1, kVersion2};
+  static const std::vector<std::vector<std::string_view>> steps = {kVersion1, kVersion2, kVersion3};
   return steps;
 }
 

@@ -61,8 +61,8 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
         exitCode = 1;
         return;
       }
-      games.push_back({home->name + "-demo-half1", home->name, *home, *away, opt->seed,
-                       opt->minutes});
+      games.push_back(
+          {home->name + "-demo-half1", home->name, *home, *away, opt->seed, opt->minutes});
     }
     // Rendering needs Qt's font machinery, not a display.
     if (std::getenv("QT_QPA_PLATFORM") == nullptr) setenv("QT_QPA_PLATFORM", "offscreen", 1);

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   int exitCode = 0;
   kicklab::replay::cli::addDecideCommand(app, exitCode);
   kicklab::replay::cli::addDemoCommand(app, exitCode);
+  kicklab::replay::cli::addImportCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -29,13 +29,13 @@ constexpr int kAudioRate = 48000;
 // Which scheme group a default label key belongs to, in the labeling tool's JSON.
 const char* labelGroup(std::string_view key) {
   static const std::map<std::string_view, const char*> groups{
-      {"badView", "basisLabels"},      {"nokick", "basisLabels"},
-      {"delocalized", "basisLabels"},  {"noBall", "basisLabels"},
-      {"moved", "situationLabels"},    {"touch", "situationLabels"},
-      {"pushed", "situationLabels"},   {"fall", "situationLabels"},
+      {"badView", "basisLabels"},           {"nokick", "basisLabels"},
+      {"delocalized", "basisLabels"},       {"noBall", "basisLabels"},
+      {"moved", "situationLabels"},         {"touch", "situationLabels"},
+      {"pushed", "situationLabels"},        {"fall", "situationLabels"},
       {"balldirection", "situationLabels"}, {"oppgoal", "resultLabels"},
-      {"sideOut", "resultLabels"},     {"ownOut", "resultLabels"},
-      {"oppOut", "resultLabels"},      {"ballToOwnGoal", "resultLabels"},
+      {"sideOut", "resultLabels"},          {"ownOut", "resultLabels"},
+      {"oppOut", "resultLabels"},           {"ballToOwnGoal", "resultLabels"},
       {"ballToOppGoal", "resultLabels"}};
   return groups.at(key);
 }
@@ -165,7 +165,8 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
   truth["whistles_video_s"] = whistleVideoTimes;
   json goals = json::array();
   for (const auto& g : truthRun.goals())
-    goals.push_back({{"video_s", g.time - videoStart}, {"scorer", g.scorer == Team::Home ? "home" : "away"}});
+    goals.push_back(
+        {{"video_s", g.time - videoStart}, {"scorer", g.scorer == Team::Home ? "home" : "away"}});
   truth["goals"] = goals;
   truth["outs"] = truthRun.outs();
   std::vector<json> intervals(5, json::array());
@@ -216,8 +217,8 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
                           {"drift", c.videoDrift()},
                           {"drift_ppm", c.videoDrift() * 1e6},
                           {"first_frame", c.frameBase}});
-    if (auto s = writeJson(dir / robots[n].folder / "labels-truth.json",
-                           {{"intervals", intervals[n]}});
+    if (auto s =
+            writeJson(dir / robots[n].folder / "labels-truth.json", {{"intervals", intervals[n]}});
         !s)
       return s;
   }

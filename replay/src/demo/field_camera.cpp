@@ -17,7 +17,7 @@ FieldCamera::FieldCamera(Eigen::Vector3d position, Eigen::Vector3d target, int w
 }
 
 FieldCamera FieldCamera::standard(int width, int height) {
-  return FieldCamera({0.0, -8.6, 5.2}, {0.0, 0.4, 0.0}, width, height, 1.30);
+  return FieldCamera({0.0, -7.0, 4.6}, {0.0, 0.9, 0.0}, width, height, 1.42);
 }
 
 bool FieldCamera::project(const Eigen::Vector3d& p, double& u, double& v) const {

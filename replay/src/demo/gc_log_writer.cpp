@@ -33,12 +33,12 @@ void gameState(YAML::Emitter& out, double t, GameState s, int homeScore, int awa
   out << YAML::BeginDoc << YAML::BeginMap;
   timestamp(out, t);
   out << YAML::Key << "entry" << YAML::Value << YAML::LocalTag("gameState") << YAML::BeginMap
-      << YAML::Key << "phase" << YAML::Value << "firstHalf" << YAML::Key << "state"
-      << YAML::Value << std::string(core::sim::gameStateName(s)) << YAML::Key << "teams"
-      << YAML::Value << YAML::BeginMap << YAML::Key << "home" << YAML::Value << YAML::BeginMap
-      << YAML::Key << "score" << YAML::Value << homeScore << YAML::EndMap << YAML::Key << "away"
-      << YAML::Value << YAML::BeginMap << YAML::Key << "score" << YAML::Value << awayScore
-      << YAML::EndMap << YAML::EndMap << YAML::EndMap << YAML::EndMap;
+      << YAML::Key << "phase" << YAML::Value << "firstHalf" << YAML::Key << "state" << YAML::Value
+      << std::string(core::sim::gameStateName(s)) << YAML::Key << "teams" << YAML::Value
+      << YAML::BeginMap << YAML::Key << "home" << YAML::Value << YAML::BeginMap << YAML::Key
+      << "score" << YAML::Value << homeScore << YAML::EndMap << YAML::Key << "away" << YAML::Value
+      << YAML::BeginMap << YAML::Key << "score" << YAML::Value << awayScore << YAML::EndMap
+      << YAML::EndMap << YAML::EndMap << YAML::EndMap;
 }
 
 std::string actionFor(GameState s) {

@@ -10,7 +10,7 @@
 namespace kicklab::replay::demo {
 
 struct GcLogClock {
-  double startTime = 0.0;  ///< true time at which the GameController started (s)
+  double startTime = 0.0;      ///< true time at which the GameController started (s)
   std::string wallClockStart;  ///< RFC 3339 wall clock at GameController start
 };
 

@@ -122,7 +122,9 @@ core::Status RobotLog::write(int cycle, double time, const core::sim::RobotSnaps
       }
       case Activity::Turning:
         root.children.push_back(
-            {"new_selection_attack", "turn", {{"turn_to_attack_direction", "turn", {}, inActivity, inActivity}}});
+            {"new_selection_attack",
+             "turn",
+             {{"turn_to_attack_direction", "turn", {}, inActivity, inActivity}}});
         break;
       case Activity::Approaching:
         root.children.push_back({"new_selection_attack", "approach", {{"go_to_ball", "walk", {}}}});
@@ -171,6 +173,8 @@ core::Status RobotLog::write(int cycle, double time, const core::sim::RobotSnaps
   return behavior_->writeFrame(f);
 }
 
-core::Status RobotLog::close() { return out_->close(); }
+core::Status RobotLog::close() {
+  return out_->close();
+}
 
 }  // namespace kicklab::replay::demo

@@ -14,9 +14,9 @@ namespace kicklab::replay::demo {
 
 /// The robot's clock against the simulation's true time (s).
 struct RobotClock {
-  double bootTime = 0.0;  ///< true time at which the robot clock read 0 (negative: before)
-  double drift = 0.0;     ///< robot seconds per true second − 1
-  double phase = 0.0;     ///< s: the robot's cycle runs this much after the simulation cycle
+  double bootTime = 0.0;        ///< true time at which the robot clock read 0 (negative: before)
+  double drift = 0.0;           ///< robot seconds per true second − 1
+  double phase = 0.0;           ///< s: the robot's cycle runs this much after the simulation cycle
   std::uint32_t frameBase = 0;  ///< frame number at simulation cycle 0
 
   double logSeconds(double trueTime) const { return (trueTime + phase - bootTime) * (1 + drift); }

@@ -31,7 +31,7 @@ namespace kicklab::db {
 class Transaction;
 
 /// The schema version this build writes.
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 
 struct OpenOptions {
   /// Milliseconds to wait for another process's lock before failing with "database is locked".
@@ -70,6 +70,8 @@ class Database {
   /// Inserts or updates the scheme and its labels (by key); labels no longer listed are kept
   /// (annotations may use them).
   Result<std::int64_t> upsertLabelScheme(const LabelScheme& scheme);
+  /// Registers another file of a game (e.g. a GameController log) by (gameId, path).
+  Result<std::int64_t> upsertGameFile(const GameFile& file);
   /// Appends a sync result (history is kept).
   Result<std::int64_t> addSyncResult(const SyncResult& sync);
 
@@ -78,6 +80,7 @@ class Database {
   Result<std::optional<Game>> findGame(const std::string& name, int half);
   Result<std::vector<Video>> videos(std::int64_t gameId);
   Result<std::vector<RobotLog>> robotLogs(std::int64_t gameId);
+  Result<std::vector<GameFile>> gameFiles(std::int64_t gameId);
   Result<std::optional<RobotLog>> findRobotLog(std::int64_t gameId, const std::string& path);
   Result<std::vector<KickEvent>> kickEvents(std::int64_t robotLogId);
   Result<std::optional<KickEvent>> findKickEvent(std::int64_t robotLogId, std::int64_t beginFrame);

@@ -31,6 +31,15 @@ struct Video {
   std::string hash;          ///< content hash (hex), may be empty
 };
 
+/// Another file of a game, e.g. kind "gc_log" for a GameController log. Natural key:
+/// (gameId, path).
+struct GameFile {
+  std::int64_t id = 0;
+  std::int64_t gameId = 0;
+  std::string kind;
+  std::string path;
+};
+
 /// One robot's behavior log of a game. Natural key: (gameId, path).
 struct RobotLog {
   std::int64_t id = 0;

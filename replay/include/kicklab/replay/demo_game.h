@@ -2,10 +2,11 @@
 // The bundled synthetic match: plays game halves in core/sim and writes what a competition
 // leaves behind, in the log-archive layout of DESIGN.md §3:
 //   <out>/<game>/game_logs/<player>_<number>_<NaoXXXX>_<yymmdd-hhmm>/game.log   (home robots)
-//   <out>/<game>/game_logs/<...>/labels-truth.json   (synthetic ground-truth labels, annotator "truth")
-//   <out>/<game>/gc_logs/gc_<yymmdd-hhmm>.yaml        (GameController 3 log)
+//   <out>/<game>/game_logs/<...>/labels-truth.json   (synthetic ground-truth labels, annotator
+//   "truth") <out>/<game>/gc_logs/gc_<yymmdd-hhmm>.yaml        (GameController 3 log)
 //   <out>/<game>/videos/<game>.mp4                    (H.264 + AAC, starts at READY)
-//   <out>/<game>/truth.json                           (clock offsets/drifts, kicks, outcomes, labels)
+//   <out>/<game>/truth.json                           (clock offsets/drifts, kicks, outcomes,
+//   labels)
 // Deterministic for a seed. Needs a QGuiApplication (offscreen is fine) for rendering.
 
 #include <cstdint>
@@ -32,7 +33,7 @@ struct DemoGameSpec {
   std::string group;                ///< group tag the demo imports it with ("old", "new")
   core::DecisionParams home, away;  ///< decision presets of the logged team and the opponent
   std::uint64_t seed = 1;
-  double minutes = 3.0;             ///< PLAYING time of the half
+  double minutes = 3.0;  ///< PLAYING time of the half
 };
 
 /// Called with (game name, fraction done in [0, 1]).

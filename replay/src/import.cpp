@@ -1,0 +1,281 @@
+#include "kicklab/replay/import.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <regex>
+
+#include "kicklab/db/database.h"
+#include "kicklab/db/transaction.h"
+#include "kicklab/log/log_analysis.h"
+#include "kicklab/replay/presets.h"
+
+namespace kicklab::replay {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+  return std::any_of(exts.begin(), exts.end(), [&](const char* x) { return e == x; });
+}
+
+bool isVideo(const fs::path& p) {
+  return hasExtension(p, {".mp4", ".mov", ".mkv", ".avi"});
+}
+
+std::vector<fs::path> sortedFiles(const fs::path& dir, bool recursive) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  if (recursive) {
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+         it.increment(ec))
+      if (it->is_regular_file(ec)) out.push_back(it->path());
+  } else {
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.is_regular_file(ec)) out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+int halfFromName(const std::string& name) {
+  static const std::regex half(R"((?:half|h|_)([12])$)", std::regex::icase);
+  std::smatch m;
+  return std::regex_search(name, m, half) ? std::stoi(m[1]) : 0;
+}
+
+std::string eventFromName(const std::string& name) {
+  static const std::regex event(R"(\b((?:RC|GO|IO|EO|RO)\d{2}))");
+  std::smatch m;
+  return std::regex_search(name, m, event) ? m[1].str() : "";
+}
+
+// The archive layout: <game>/game_logs/<robot>/game.log, <game>/videos, <game>/gc_logs.
+std::optional<DiscoveredGame> archiveGame(const fs::path& game) {
+  std::error_code ec;
+  if (!fs::is_directory(game / "game_logs", ec)) return std::nullopt;
+  DiscoveredGame g;
+  g.name = game.filename().string();
+  g.half = halfFromName(g.name);
+  for (const auto& f : sortedFiles(game / "game_logs", true))
+    if (f.filename() == "game.log") g.robotLogs.push_back(f);
+  for (const auto& f : sortedFiles(game / "videos", false))
+    if (isVideo(f)) g.videos.push_back(f);
+  for (const auto& f : sortedFiles(game / "gc_logs", false))
+    if (hasExtension(f, {".yaml", ".yml", ".txt", ".log"})) g.gcLogs.push_back(f);
+  return g;
+}
+
+// The labeling-tool layout: log/<game>/<half>.mp4 and log/<game>/<half>/<robotlog>/game.log.
+std::vector<DiscoveredGame> labelingToolGames(const fs::path& game) {
+  std::vector<DiscoveredGame> out;
+  std::error_code ec;
+  std::vector<fs::path> halves;
+  for (const auto& e : fs::directory_iterator(game, ec))
+    if (e.is_directory(ec)) halves.push_back(e.path());
+  std::sort(halves.begin(), halves.end());
+  for (const auto& h : halves) {
+    DiscoveredGame g;
+    g.name = game.filename().string() + "_" + h.filename().string();
+    g.half = halfFromName(h.filename().string());
+    for (const auto& f : sortedFiles(h, true))
+      if (f.filename() == "game.log") g.robotLogs.push_back(f);
+    if (g.robotLogs.empty()) continue;
+    for (const char* ext : {".mp4", ".MP4", ".mov", ".mkv"})
+      if (fs::exists(game / (h.filename().string() + ext), ec))
+        g.videos.push_back(game / (h.filename().string() + ext));
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+std::string hex64(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+}  // namespace
+
+core::Result<std::vector<DiscoveredGame>> discoverGames(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return core::Error{dir.string() + ": not a folder"};
+  std::vector<DiscoveredGame> games;
+  if (auto g = archiveGame(dir)) {
+    games.push_back(std::move(*g));
+  } else {
+    std::vector<fs::path> children;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.is_directory(ec)) children.push_back(e.path());
+    std::sort(children.begin(), children.end());
+    for (const auto& c : children) {
+      if (auto child = archiveGame(c)) {
+        games.push_back(std::move(*child));
+        continue;
+      }
+      for (auto& g2 : labelingToolGames(c)) games.push_back(std::move(g2));
+    }
+    if (games.empty())
+      for (auto& g2 : labelingToolGames(dir)) games.push_back(std::move(g2));
+  }
+  if (games.empty())
+    return core::Error{dir.string() +
+                       ": no game found (expected <game>/game_logs/<robot>/game.log or "
+                       "log/<game>/<half>/<robot>/game.log)"};
+  return games;
+}
+
+void parseRobotFolder(const std::string& folder, int& number, std::string& robotName) {
+  static const std::regex numberRe(R"(_(\d{1,2})_)");
+  static const std::regex naoRe(R"((Nao\d+))", std::regex::icase);
+  std::smatch m;
+  number = std::regex_search(folder, m, numberRe) ? std::stoi(m[1]) : 0;
+  robotName = std::regex_search(folder, m, naoRe) ? m[1].str() : "";
+}
+
+core::Result<std::string> fileFingerprint(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return core::Error{path.string() + ": cannot open file"};
+  std::error_code ec;
+  const std::uint64_t size = fs::file_size(path, ec);
+  if (ec) return core::Error{path.string() + ": " + ec.message()};
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto mix = [&h](const char* p, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+      h = (h ^ static_cast<unsigned char>(p[i])) * 1099511628211ULL;
+  };
+  mix(reinterpret_cast<const char*>(&size), sizeof size);
+  constexpr std::uint64_t kChunk = 1 << 20;
+  std::string buf(kChunk, '\0');
+  in.read(buf.data(), static_cast<std::streamsize>(std::min(size, kChunk)));
+  mix(buf.data(), static_cast<std::size_t>(in.gcount()));
+  if (size > kChunk) {
+    in.clear();
+    in.seekg(static_cast<std::streamoff>(size - std::min(size - kChunk, kChunk)));
+    in.read(buf.data(), static_cast<std::streamsize>(std::min(size - kChunk, kChunk)));
+    mix(buf.data(), static_cast<std::size_t>(in.gcount()));
+  }
+  if (in.bad()) return core::Error{path.string() + ": read error"};
+  return hex64(h);
+}
+
+namespace {
+
+// Imports one robot log in one transaction; problems go to `summary`, nothing half-done stays.
+core::Status importRobotLog(const fs::path& path, std::int64_t gameId, db::Database& db,
+                            const log::KickRules& rules, const ImportOptions& options,
+                            ImportSummary& summary) {
+  std::vector<std::string> problems;
+  auto reader =
+      log::LogReader::open(path, [&](const log::LogProblem& p) { problems.push_back(p.message); });
+  if (!reader) return core::Error{reader.error()};
+  const log::LogAnalysis analysis = log::analyzeLog(
+      *reader, rules, [&](const log::LogProblem& p) { problems.push_back(p.message); });
+  for (auto& p : problems) {
+    if (options.report) options.report(p);
+    summary.problems.push_back(p);
+  }
+  if (analysis.states.empty()) return core::Error{path.string() + ": no readable behavior frame"};
+
+  auto hash = fileFingerprint(path);
+  if (!hash) return core::Error{hash.error()};
+  db::RobotLog record;
+  record.gameId = gameId;
+  record.path = fs::absolute(path).lexically_normal().string();
+  record.contentHash = *hash;
+  parseRobotFolder(path.parent_path().filename().string(), record.playerNumber, record.robotName);
+  record.firstFrame = analysis.states.front().frame;
+  record.lastFrame = analysis.states.back().frame;
+  record.beginMs = analysis.states.front().timeMs;
+  record.endMs = analysis.states.back().timeMs;
+
+  auto tx = db.begin();
+  if (!tx) return core::Error{tx.error()};
+  auto logId = db.upsertRobotLog(record);
+  if (!logId) return core::Error{logId.error()};
+  for (const log::KickEvent& e : analysis.events) {
+    db::KickEvent k;
+    k.robotLogId = *logId;
+    k.beginFrame = e.beginFrame;
+    k.endFrame = e.endFrame;
+    k.beginMs = e.beginTimeMs;
+    k.endMs = e.endTimeMs;
+    k.action = std::string(core::actionName(e.action));
+    k.loggedBestAction =
+        e.loggedBestAction ? std::string(core::actionName(*e.loggedBestAction)) : "";
+    k.poseX = e.robotPose.translation.x();
+    k.poseY = e.robotPose.translation.y();
+    k.poseRot = e.robotPose.rotation;
+    k.ballX = e.ballField.x();
+    k.ballY = e.ballField.y();
+    if (auto id = db.upsertKickEvent(k); !id) return core::Error{id.error()};
+    ++summary.events;
+    if (e.action != core::ActionType::Turn) ++summary.kicks;
+  }
+  if (auto s = tx->commit(); !s) return core::Error{s.error()};
+  ++summary.robotLogs;
+  if (options.report)
+    options.report(path.string() + ": " + std::to_string(analysis.states.size()) + " frames, " +
+                   std::to_string(analysis.events.size()) + " events");
+  return core::Ok{};
+}
+
+}  // namespace
+
+core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
+                                        const ImportOptions& options) {
+  auto games = discoverGames(dir);
+  if (!games) return core::Error{games.error()};
+  auto rules = log::KickRules::load(dataDir() / "kick_rules.json");
+  if (!rules) return core::Error{rules.error()};
+
+  ImportSummary summary;
+  const auto skip = [&](const std::string& problem) {
+    ++summary.skipped;
+    summary.problems.push_back(problem);
+    if (options.report) options.report(problem + " (skipped)");
+  };
+  for (const DiscoveredGame& g : *games) {
+    db::Game game;
+    game.name = g.name;
+    game.half = g.half;
+    game.event = options.event.empty() ? eventFromName(g.name) : options.event;
+    game.groupTag = options.group;
+    auto gameId = db.upsertGame(game);
+    if (!gameId) return core::Error{gameId.error()};
+    ++summary.games;
+    if (options.report)
+      options.report("game " + g.name + ": " + std::to_string(g.robotLogs.size()) +
+                     " robot logs, " + std::to_string(g.videos.size()) + " videos");
+    for (const fs::path& v : g.videos) {
+      std::error_code ec;
+      db::Video video;
+      video.gameId = *gameId;
+      video.path = fs::absolute(v).lexically_normal().string();
+      video.sizeBytes = static_cast<std::int64_t>(fs::file_size(v, ec));
+      const auto mtime = fs::last_write_time(v, ec);
+      if (ec) {
+        skip(v.string() + ": " + ec.message());
+        continue;
+      }
+      video.mtimeNs =
+          std::chrono::duration_cast<std::chrono::nanoseconds>(mtime.time_since_epoch()).count();
+      if (auto id = db.upsertVideo(video); !id) return core::Error{id.error()};
+      ++summary.videos;
+    }
+    for (const fs::path& gc : g.gcLogs) {
+      if (auto id = db.upsertGameFile(
+              {0, *gameId, "gc_log", fs::absolute(gc).lexically_normal().string()});
+          !id)
+        return core::Error{id.error()};
+      ++summary.gcLogs;
+    }
+    for (const fs::path& l : g.robotLogs)
+      if (auto s = importRobotLog(l, *gameId, db, *rules, options, summary); !s) skip(s.error());
+  }
+  return summary;
+}
+
+}  // namespace kicklab::replay
