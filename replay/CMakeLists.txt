@@ -6,7 +6,9 @@ find_package(yaml-cpp REQUIRED)
 add_library(kicklab_replay
   src/decision_report.cpp
   src/import.cpp
+  src/gc_events.cpp
   src/presets.cpp
+  src/replay_run.cpp
   src/sync_model.cpp
   src/demo/audio_track.cpp
   src/demo/demo_game.cpp
@@ -25,6 +27,7 @@ add_executable(replay
   cli/decide_command.cpp
   cli/demo_command.cpp
   cli/import_command.cpp
+  cli/run_command.cpp
 )
 target_link_libraries(replay PRIVATE kicklab_replay CLI11::CLI11 Qt5::Gui)
 kicklab_configure_target(replay)

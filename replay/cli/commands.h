@@ -9,5 +9,6 @@ namespace kicklab::replay::cli {
 void addDecideCommand(CLI::App& app, int& exitCode);
 void addDemoCommand(CLI::App& app, int& exitCode);
 void addImportCommand(CLI::App& app, int& exitCode);
+void addRunCommand(CLI::App& app, int& exitCode);
 
 }  // namespace kicklab::replay::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   kicklab::replay::cli::addDecideCommand(app, exitCode);
   kicklab::replay::cli::addDemoCommand(app, exitCode);
   kicklab::replay::cli::addImportCommand(app, exitCode);
+  kicklab::replay::cli::addRunCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

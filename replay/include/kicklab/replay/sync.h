@@ -1,0 +1,55 @@
+#pragma once
+// `replay sync`: finds each robot log's clock mapping onto its game's video from automatic
+// anchors (whistles in the video's audio, GameController events, the log's whistle percepts and
+// game-state changes; "video starts at READY" last) or from manual sync points, and stores it.
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kicklab/core/result.h"
+#include "kicklab/replay/sync_model.h"
+
+namespace kicklab::db {
+class Database;
+}
+
+namespace kicklab::replay {
+
+/// The moments of a robot log that anchors are made of: frames whose WhistlePercept reports a
+/// whistle (first frame of each run) and game.state changes ("state:<element>").
+core::Result<std::vector<LogMoment>> readLogMoments(const std::filesystem::path& log);
+
+/// Whistles in a video's audio track, as video moments (kind "whistle").
+core::Result<std::vector<VideoMoment>> detectVideoWhistles(const std::filesystem::path& video);
+
+struct SyncOptions {
+  std::string game;               ///< only this game (name); "" = all games
+  double whistleLatency = 0.083;  ///< s from a whistle's start to the robot's detection frame
+  std::function<void(const std::string&)> report;  ///< progress and problems, one line each
+};
+
+struct RobotSync {
+  std::int64_t robotLogId = 0;
+  std::string gameName;
+  std::string logPath;
+  int playerNumber = 0;
+  std::optional<SyncResult> result;  ///< empty when it failed
+  std::string error;                 ///< why it failed, one line
+};
+
+/// Synchronises every robot log of the selected games and stores each result in the database.
+/// A log that cannot be synchronised is reported in its RobotSync and does not stop the others.
+core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptions& options);
+
+/// Manual sync points (log seconds, video seconds) for one robot log: one fixes the offset, two
+/// or more also the drift. Stored with method "manual".
+core::Result<SyncResult> syncManually(db::Database& db, std::int64_t robotLogId,
+                                      const std::vector<std::pair<double, double>>& points);
+
+/// The JSON of a sync result's anchors (kind, log_s, video_s, residual_ms, used, weight).
+std::string anchorsToJson(const SyncResult& r);
+
+}  // namespace kicklab::replay

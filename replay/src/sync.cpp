@@ -1,0 +1,175 @@
+#include "kicklab/replay/sync.h"
+
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "kicklab/db/database.h"
+#include "kicklab/log/log_analysis.h"
+#include "kicklab/replay/gc_events.h"
+#include "kicklab/replay/presets.h"
+#include "kicklab/video/audio.h"
+#include "kicklab/video/whistle_detector.h"
+
+namespace kicklab::replay {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kAudioRate = 16000;  // enough for the 2–4 kHz whistle band
+
+core::Status store(db::Database& db, std::int64_t robotLogId, const SyncResult& r) {
+  db::SyncResult s;
+  s.robotLogId = robotLogId;
+  s.offsetMs = r.offset * 1000.0;
+  s.drift = r.drift;
+  s.method = r.method;
+  s.residualMs = r.rms * 1000.0;
+  s.anchorsJson = anchorsToJson(r);
+  if (auto id = db.addSyncResult(s); !id) return core::Error{id.error()};
+  return core::Ok{};
+}
+
+}  // namespace
+
+std::string anchorsToJson(const SyncResult& r) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& x : r.anchors)
+    a.push_back({{"kind", x.kind},
+                 {"log_s", x.logTime},
+                 {"video_s", x.videoTime},
+                 {"residual_ms", x.residual * 1000.0},
+                 {"weight", x.weight},
+                 {"used", x.used}});
+  return a.dump();
+}
+
+core::Result<std::vector<LogMoment>> readLogMoments(const fs::path& path) {
+  auto reader = log::LogReader::open(path);
+  if (!reader) return core::Error{reader.error()};
+  auto rules = log::KickRules::load(dataDir() / "kick_rules.json");
+  if (!rules) return core::Error{rules.error()};
+  std::vector<LogMoment> moments;
+  const auto& index = reader->index();
+  const auto whistleName = index.nameId(log::WhistlePercept::kName);
+  bool inWhistle = false;
+  if (whistleName) {
+    for (const auto& frame : index.frames()) {
+      const auto* entry = index.findEntry(frame, *whistleName);
+      bool heard = false;
+      if (entry != nullptr) {
+        auto w = log::decodeWhistlePercept(reader->payload(*entry));
+        heard = w && w->whistleDetected;
+      }
+      if (heard && !inWhistle) {
+        auto info = reader->decode<log::FrameInfo>(frame);
+        if (info) moments.push_back({info->timeMs / 1000.0, "whistle"});
+      }
+      inWhistle = heard;
+    }
+  }
+  const log::LogAnalysis analysis = log::analyzeLog(*reader, *rules);
+  std::string state;
+  for (const auto& s : analysis.states) {
+    if (!s.gameState.empty() && s.gameState != state) {
+      if (!state.empty()) moments.push_back({s.timeMs / 1000.0, "state:" + s.gameState});
+      state = s.gameState;
+    }
+  }
+  std::sort(moments.begin(), moments.end(),
+            [](const LogMoment& a, const LogMoment& b) { return a.time < b.time; });
+  return moments;
+}
+
+core::Result<std::vector<VideoMoment>> detectVideoWhistles(const fs::path& path) {
+  auto audio = video::decodeAudioMono(path.string(), kAudioRate);
+  if (!audio) return core::Error{audio.error()};
+  auto onsets = video::detectWhistles(*audio);
+  if (!onsets) return core::Error{path.string() + ": " + onsets.error()};
+  std::vector<VideoMoment> out;
+  double strongest = 1e-9;
+  for (const auto& o : *onsets) strongest = std::max(strongest, o.strength);
+  for (const auto& o : *onsets) out.push_back({o.time, "whistle", o.strength / strongest});
+  return out;
+}
+
+core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptions& options) {
+  auto games = db.games();
+  if (!games) return core::Error{games.error()};
+  std::vector<RobotSync> out;
+  bool found = false;
+  for (const auto& game : *games) {
+    if (!options.game.empty() && game.name != options.game) continue;
+    found = true;
+    auto videos = db.videos(game.id);
+    if (!videos) return core::Error{videos.error()};
+    auto logs = db.robotLogs(game.id);
+    if (!logs) return core::Error{logs.error()};
+
+    std::vector<VideoMoment> videoMoments;
+    if (videos->empty()) {
+      if (options.report)
+        options.report("game " + game.name + ": no video; only video-start anchors");
+    } else {
+      auto whistles = detectVideoWhistles(videos->front().path);
+      if (!whistles) {
+        if (options.report) options.report(whistles.error());
+      } else {
+        videoMoments = *whistles;
+        if (options.report)
+          options.report("game " + game.name + ": " + std::to_string(whistles->size()) +
+                         " whistles in " + videos->front().path);
+      }
+    }
+    auto files = db.gameFiles(game.id);
+    if (!files) return core::Error{files.error()};
+    for (const auto& f : *files) {
+      if (f.kind != "gc_log") continue;
+      auto gc = gameControllerMoments(f.path, videoMoments);
+      if (!gc) {
+        if (options.report) options.report(gc.error());
+        continue;
+      }
+      if (options.report)
+        options.report("game " + game.name + ": " + std::to_string(gc->size()) +
+                       " GameController events on the video clock from " + f.path);
+      videoMoments.insert(videoMoments.end(), gc->begin(), gc->end());
+    }
+
+    for (const auto& l : *logs) {
+      RobotSync rs{l.id, game.name, l.path, l.playerNumber, std::nullopt, ""};
+      auto moments = readLogMoments(l.path);
+      if (!moments) {
+        rs.error = moments.error();
+      } else {
+        auto fit = autoSync(*moments, videoMoments, options.whistleLatency);
+        if (!fit) {
+          rs.error = l.path + ": " + fit.error();
+        } else if (auto s = store(db, l.id, *fit); !s) {
+          rs.error = s.error();
+        } else {
+          rs.result = std::move(*fit);
+        }
+      }
+      if (!rs.error.empty() && options.report) options.report(rs.error);
+      out.push_back(std::move(rs));
+    }
+  }
+  if (!found && !options.game.empty())
+    return core::Error{db.path() + ": no game named '" + options.game + "'"};
+  return out;
+}
+
+core::Result<SyncResult> syncManually(db::Database& db, std::int64_t robotLogId,
+                                      const std::vector<std::pair<double, double>>& points) {
+  std::vector<SyncAnchor> anchors;
+  for (const auto& [logTime, videoTime] : points)
+    anchors.push_back({logTime, videoTime, "manual", 1.0});
+  // Manual points are trusted: no outlier rejection.
+  auto fit = fitSync(std::move(anchors), 1e9);
+  if (!fit) return fit;
+  fit->method = "manual";
+  if (auto s = store(db, robotLogId, *fit); !s) return core::Error{s.error()};
+  return fit;
+}
+
+}  // namespace kicklab::replay
