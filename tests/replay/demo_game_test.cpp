@@ -1,0 +1,162 @@
+// Issue 4: the generated game imports, its events match truth.json, its video decodes with the
+// ffmpeg CLI and its whistles are where truth.json says.
+
+#include <gtest/gtest.h>
+
+#include <QGuiApplication>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "kicklab/db/database.h"
+#include "kicklab/replay/demo_game.h"
+#include "kicklab/replay/import.h"
+#include "kicklab/replay/presets.h"
+#include "kicklab/replay/replay_run.h"
+#include "kicklab/video/audio.h"
+#include "kicklab/video/whistle_detector.h"
+
+namespace kicklab::replay {
+namespace fs = std::filesystem;
+
+namespace {
+
+// One short game for the whole suite (generation takes a few seconds).
+class DemoGame : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    setenv("QT_QPA_PLATFORM", "offscreen", 0);
+    static int argc = 1;
+    static char name[] = "test";
+    static char* argv[] = {name, nullptr};
+    app_ = new QGuiApplication(argc, argv);
+    dir_ = fs::temp_directory_path() / ("kicklab_demo_test_" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    auto rc15 = loadPreset("rc15");
+    auto legacy = loadPreset("legacy");
+    ASSERT_TRUE(rc15 && legacy);
+    DemoGameSpec spec{"RC15-test-half1", "new", *rc15, *legacy, 5, 1.5};
+    DemoVideoSettings video;
+    video.width = 320;
+    video.height = 180;
+    status_ = generateDemoGame(spec, video, dir_, {}).ok() ? "" : "generation failed";
+    std::ifstream in(dir_ / "RC15-test-half1" / "truth.json");
+    truth_ = nlohmann::json::parse(in);
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(dir_);
+    delete app_;
+  }
+  static fs::path game() { return dir_ / "RC15-test-half1"; }
+
+  static inline QGuiApplication* app_ = nullptr;
+  static inline fs::path dir_;
+  static inline std::string status_;
+  static inline nlohmann::json truth_;
+};
+
+}  // namespace
+
+TEST_F(DemoGame, WritesTheArchiveLayout) {
+  ASSERT_EQ(status_, "");
+  EXPECT_TRUE(fs::exists(game() / "videos" / "RC15-test-half1.mp4"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(game() / "gc_logs"), fs::directory_iterator{}), 1);
+  EXPECT_EQ(truth_["robots"].size(), 5u);
+  for (const auto& r : truth_["robots"]) {
+    EXPECT_TRUE(fs::exists(game() / r["log"].get<std::string>()));
+    EXPECT_LT(std::abs(r["drift_ppm"].get<double>()), 45.0);
+  }
+  EXPECT_FALSE(truth_["kicks"].empty());
+}
+
+TEST_F(DemoGame, ImportedEventsMatchTheTruthKicks) {
+  ASSERT_EQ(status_, "");
+  auto db = db::Database::open(":memory:");
+  ASSERT_TRUE(db) << db.error();
+  auto summary = importGames(game(), *db, {"new", "", {}});
+  ASSERT_TRUE(summary) << summary.error();
+  EXPECT_EQ(summary->robotLogs, 5);
+  EXPECT_EQ(summary->skipped, 0);
+  std::map<std::pair<int, std::int64_t>, std::string> extracted;  // (robot, begin frame) → action
+  auto games = db->games();
+  ASSERT_TRUE(games);
+  for (const auto& l : *db->robotLogs(games->front().id))
+    for (const auto& e : *db->kickEvents(l.id))
+      if (e.action != "turn") extracted[{l.playerNumber, e.beginFrame}] = e.action;
+  EXPECT_EQ(extracted.size(), truth_["kicks"].size());
+  for (const auto& k : truth_["kicks"]) {
+    const auto it = extracted.find({k["robot"].get<int>(), k["begin_frame"].get<std::int64_t>()});
+    ASSERT_NE(it, extracted.end()) << "kick at frame " << k["begin_frame"];
+    EXPECT_EQ(it->second, k["action"].get<std::string>());
+  }
+}
+
+TEST_F(DemoGame, ReplayWithTheTeamsPresetAgreesWithTheLoggedDecisions) {
+  ASSERT_EQ(status_, "");
+  auto db = db::Database::open(":memory:");
+  ASSERT_TRUE(db);
+  ASSERT_TRUE(importGames(game(), *db, {"new", "", {}}));
+  RunOptions o;
+  o.params = *loadPreset("rc15");
+  RunSummary same, other;
+  ASSERT_TRUE(replayRun(*db, o, same));
+  EXPECT_GT(same.withLogged, 0u);
+  EXPECT_GE(same.agreements, same.withLogged * 8 / 10);  // the logs record the same decision
+  o.params = *loadPreset("legacy");
+  ASSERT_TRUE(replayRun(*db, o, other));
+  EXPECT_LT(other.agreements, same.agreements);
+}
+
+TEST_F(DemoGame, ResultsDoNotDependOnTheThreadCount) {
+  ASSERT_EQ(status_, "");
+  auto db = db::Database::open(":memory:");
+  ASSERT_TRUE(db);
+  ASSERT_TRUE(importGames(game(), *db, {"new", "", {}}));
+  RunOptions o;
+  o.params = *loadPreset("rc15");
+  o.events = EventSelection::Decisions;
+  RunSummary s1, s2;
+  o.threads = 1;
+  auto a = replayRun(*db, o, s1);
+  o.threads = 2;
+  auto b = replayRun(*db, o, s2);
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(a->size(), b->size());
+  for (size_t i = 0; i < a->size(); ++i) {
+    EXPECT_EQ((*a)[i].decision.action, (*b)[i].decision.action);
+    EXPECT_EQ((*a)[i].decision.evaluations[1].ends, (*b)[i].decision.evaluations[1].ends);
+  }
+}
+
+TEST_F(DemoGame, VideoDecodesWithFfmpegAndHasTheHalfsDuration) {
+  ASSERT_EQ(status_, "");
+  if (std::system("ffmpeg -version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no ffmpeg CLI";
+  const fs::path video = game() / "videos" / "RC15-test-half1.mp4";
+  const fs::path out = dir_ / "frames.txt";
+  const std::string cmd = "ffmpeg -v error -i '" + video.string() + "' -f framecrc - > '" +
+                          out.string() + "' 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream in(out);
+  int frames = 0;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("0,", 0) == 0) ++frames;
+  // Video from READY to the end: half + the READY/SET time of every kick-off.
+  const double expected = 1.5 * 60.0 + 14.0;
+  EXPECT_GE(frames / 30.0, expected - 1.0);
+}
+
+TEST_F(DemoGame, WhistlesAreAudibleWhereTruthSaysAndNowhereElse) {
+  ASSERT_EQ(status_, "");
+  auto audio = video::decodeAudioMono((game() / "videos" / "RC15-test-half1.mp4").string(), 16000);
+  ASSERT_TRUE(audio) << audio.error();
+  auto onsets = video::detectWhistles(*audio);
+  ASSERT_TRUE(onsets) << onsets.error();
+  const auto truth = truth_["whistles_video_s"];
+  ASSERT_EQ(onsets->size(), truth.size());
+  for (size_t i = 0; i < truth.size(); ++i)
+    EXPECT_NEAR((*onsets)[i].time, truth[i].get<double>(), 0.05);
+}
+
+}  // namespace kicklab::replay
