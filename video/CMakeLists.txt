@@ -13,6 +13,8 @@ add_library(kicklab_video
   src/libav_log.cpp
   src/frame_decoder.cpp
   src/frame_reader.cpp
+  src/audio.cpp
+  src/whistle_detector.cpp
 )
 target_include_directories(kicklab_video PUBLIC include)
 target_link_libraries(kicklab_video PRIVATE PkgConfig::FFMPEG Threads::Threads)
