@@ -13,6 +13,7 @@ kicklab_configure_target(kicklab_replay)
 add_executable(replay
   cli/main.cpp
   cli/decide_command.cpp
+  cli/frame_command.cpp
 )
-target_link_libraries(replay PRIVATE kicklab_replay CLI11::CLI11)
+target_link_libraries(replay PRIVATE kicklab_replay kicklab_video CLI11::CLI11)
 kicklab_configure_target(replay)
