@@ -36,8 +36,9 @@ TEST(ImageFile, PpmHoldsTheExactPixels) {
   const std::string header = "P6\n37 21\n255\n";
   ASSERT_EQ(bytes.size(), header.size() + f.rgb->size());
   EXPECT_EQ(bytes.substr(0, header.size()), header);
-  EXPECT_TRUE(
-      std::equal(f.rgb->begin(), f.rgb->end(), bytes.begin() + static_cast<long>(header.size())));
+  const std::vector<std::uint8_t> pixels(bytes.begin() + static_cast<long>(header.size()),
+                                         bytes.end());
+  EXPECT_EQ(pixels, *f.rgb);
 }
 
 TEST(ImageFile, PngDecodesToTheExactPixels) {
