@@ -138,7 +138,8 @@ std::string FrameDecoder::decode(std::int64_t first, std::int64_t last, int outW
       }
       const std::int64_t n = numberOf(packet_->pts);
       // Nothing refers to a non-reference frame, so those before `first` need no decoding.
-      codec_->skip_frame = n >= 0 && n < first ? AVDISCARD_NONREF : AVDISCARD_DEFAULT;
+      codec_->skip_frame =
+          skipNonReference_ && n >= 0 && n < first ? AVDISCARD_NONREF : AVDISCARD_DEFAULT;
       rc = avcodec_send_packet(codec_.get(), packet_.get());
       av_packet_unref(packet_.get());
       ++stats_.packetsSent;

@@ -32,6 +32,7 @@ class FrameDecoder {
                      const std::function<void(VideoFrame)>& sink);
 
   const DecodeStats& stats() const { return stats_; }
+  void setSkipNonReference(bool skip) { skipNonReference_ = skip; }
 
  private:
   FrameDecoder(const std::string& path, const FrameIndex& index) : path_(path), index_(index) {}
@@ -48,7 +49,7 @@ class FrameDecoder {
   SwsPtr sws_;
   int swsColorspace_ = -1, swsRange_ = -1;
   std::int64_t lastOut_ = -1;  // number of the last frame the decoder returned since the seek
-  bool demuxEof_ = false, drained_ = true;
+  bool demuxEof_ = false, drained_ = true, skipNonReference_ = true;
   DecodeStats stats_;
 };
 

@@ -134,6 +134,7 @@ struct FrameReader::Impl {
       }
       if (!own && openError.empty()) {
         openError = FrameDecoder::open(path, index, options.threads, own);
+        if (own) own->setSkipNonReference(options.skipNonReference);
       }
       if (own) {
         // Errors here only mean the frames are not prefetched; frame() reports them itself.
@@ -187,6 +188,7 @@ Result<FrameReader> FrameReader::open(const std::string& path, const ReaderOptio
       !err.empty()) {
     return Error{err};
   }
+  impl->decoder->setSkipNonReference(options.skipNonReference);
   impl->info.variableFrameRate = impl->index.isVariableFrameRate();
   Impl* raw = impl.get();
   impl->worker = std::thread([raw] { raw->workerLoop(); });

@@ -42,6 +42,9 @@ struct ReaderOptions {
   int prefetchFrames = 4;      ///< per prefetch time: the frame at that time and the ones after it
   int prefetchCapacity = 64;   ///< prefetched frames kept (oldest request dropped first)
   std::string indexCachePath;  ///< frame index cache file; empty = build the index in memory
+  /// Skip decoding non-reference frames before a target (identical output, faster seeks).
+  /// false decodes every frame from the keyframe: only for measuring the gain.
+  bool skipNonReference = true;
 };
 
 struct ReaderStats {

@@ -1,0 +1,3 @@
+add_executable(kicklab_video_bench video_bench.cpp)
+target_link_libraries(kicklab_video_bench PRIVATE kicklab_video benchmark::benchmark)
+kicklab_configure_target(kicklab_video_bench)
