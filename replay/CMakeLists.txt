@@ -28,6 +28,7 @@ add_executable(replay
   cli/demo_command.cpp
   cli/import_command.cpp
   cli/run_command.cpp
+  cli/frame_command.cpp
 )
-target_link_libraries(replay PRIVATE kicklab_replay CLI11::CLI11 Qt5::Gui)
+target_link_libraries(replay PRIVATE kicklab_replay kicklab_video kicklab_db CLI11::CLI11 Qt5::Gui)
 kicklab_configure_target(replay)

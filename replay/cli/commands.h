@@ -10,5 +10,6 @@ void addDecideCommand(CLI::App& app, int& exitCode);
 void addDemoCommand(CLI::App& app, int& exitCode);
 void addImportCommand(CLI::App& app, int& exitCode);
 void addRunCommand(CLI::App& app, int& exitCode);
+void addFrameCommand(CLI::App& app, int& exitCode);
 
 }  // namespace kicklab::replay::cli
