@@ -1,0 +1,128 @@
+// Cut a small log at every byte offset and flip bytes at random (fixed seeds); assert what is
+// kept and what is reported (in the manner of leveldb's log_test).
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "kicklab/log/behavior_writer.h"
+#include "kicklab/log/log_analysis.h"
+#include "test_behavior.h"
+
+namespace kicklab::log {
+namespace {
+
+std::string smallLog() {
+  std::string bytes;
+  LogWriter out(bytes);
+  auto writer = BehaviorLogWriter::create(out, testing::kickBehavior());
+  for (std::uint32_t n = 1; n <= 6; ++n) {
+    FrameRecord r;
+    r.frameNumber = n;
+    r.timeMs = 33 * n;
+    r.activeOptions = {
+        {"play_soccer", "playing", {{"sidekick", "sidekick_left_foot", {}, 0, 0}}, 0, 0}};
+    r.symbols["robot_pose.x"] = 100.0 * n;
+    if (n % 2 == 0) r.ball = BallModel{true, true, {10, 20}, {}, {}};
+    if (!writer->writeFrame(r).ok()) return {};
+  }
+  return bytes;
+}
+
+TEST(Corruption, CutAtEveryByteOffset) {
+  const std::string full = smallLog();
+  ASSERT_FALSE(full.empty());
+  const auto whole = LogReader::fromBuffer("full.log", full);
+  const auto& frames = whole.index().frames();
+  ASSERT_EQ(frames.size(), 6u);
+  for (std::size_t cut = 0; cut <= full.size(); ++cut) {
+    const auto r = LogReader::fromBuffer("cut.log", full.substr(0, cut));
+    std::size_t complete = 0;
+    while (complete < frames.size() && frames[complete].end <= cut) ++complete;
+    const bool atBoundary = cut == 0 || (complete > 0 && frames[complete - 1].end == cut);
+    // A cut between entries of the very first frame is undetectable (no earlier frame shows
+    // that frames end with FrameInfo): that partial frame is kept, without a problem.
+    bool partialFirst = false;
+    for (const EntryRef& e : whole.index().entries(frames[0])) {
+      partialFirst = partialFirst || (complete == 0 && e.payloadOffset + e.size == cut);
+    }
+    if (partialFirst) {
+      ASSERT_EQ(r.index().frames().size(), 1u) << "cut " << cut;
+      EXPECT_TRUE(r.index().problems().empty());
+      EXPECT_EQ(r.index().findEntry(r.index().frames()[0], "FrameInfo"), nullptr);
+      continue;
+    }
+    ASSERT_EQ(r.index().frames().size(), complete) << "cut " << cut;
+    for (std::size_t i = 0; i < complete; ++i) {
+      EXPECT_EQ(r.index().frames()[i].number, frames[i].number);
+      EXPECT_EQ(r.index().frames()[i].end, frames[i].end);
+    }
+    if (atBoundary) {
+      EXPECT_TRUE(r.index().problems().empty()) << "cut " << cut;
+    } else {
+      ASSERT_EQ(r.index().problems().size(), 1u) << "cut " << cut;
+      EXPECT_NE(r.index().problems()[0].message.find("truncated at byte"), std::string::npos)
+          << r.index().problems()[0].message;
+    }
+    const auto a = analyzeLog(r, KickRules::naoth2015());
+    EXPECT_EQ(a.states.size(), complete);
+    EXPECT_EQ(a.events.size(), complete > 0 ? 1u : 0u);
+    if (complete > 0) {
+      EXPECT_EQ(a.events[0].endFrame, complete);
+    }
+  }
+}
+
+TEST(Corruption, RandomByteFlipsNeverCrashAndKeepWhatCameBefore) {
+  const std::string full = smallLog();
+  const auto whole = LogReader::fromBuffer("full.log", full);
+  const auto& frames = whole.index().frames();
+  for (std::uint32_t seed = 1; seed <= 300; ++seed) {
+    std::mt19937 rng(seed);
+    std::string bytes = full;
+    const int flips = 1 + static_cast<int>(rng() % 3);
+    std::size_t first = bytes.size();
+    for (int i = 0; i < flips; ++i) {
+      const std::size_t at = rng() % bytes.size();
+      bytes[at] = static_cast<char>(bytes[at] ^ static_cast<char>(1 + rng() % 255));
+      first = std::min(first, at);
+    }
+    std::vector<LogProblem> sunk;
+    const auto r =
+        LogReader::fromBuffer("flip.log", bytes, [&](const LogProblem& p) { sunk.push_back(p); });
+    const auto& got = r.index().frames();
+    // Every frame followed by an untouched frame header is read exactly as before.
+    for (std::size_t i = 0; i + 1 < frames.size() && frames[i + 1].begin + 4 <= first; ++i) {
+      ASSERT_GT(got.size(), i) << "seed " << seed;
+      EXPECT_EQ(got[i].number, frames[i].number) << "seed " << seed;
+      EXPECT_EQ(got[i].begin, frames[i].begin) << "seed " << seed;
+      EXPECT_EQ(got[i].end, frames[i].end) << "seed " << seed;
+    }
+    EXPECT_LE(r.index().problems().size(), 1u);
+    EXPECT_EQ(sunk.size(), r.index().problems().size());
+    for (const auto& p : r.index().problems()) {
+      EXPECT_EQ(p.message.rfind("flip.log: byte " + std::to_string(p.offset), 0), 0u) << p.message;
+      EXPECT_GE(p.offset + 4 + kMaxNameLength + 5, first)
+          << p.message;  // found at or after the flip
+    }
+    for (std::size_t i = 1; i < got.size(); ++i) EXPECT_GT(got[i].number, got[i - 1].number);
+    const auto a = analyzeLog(r, KickRules::naoth2015());
+    EXPECT_LE(a.states.size(), got.size());
+    for (const auto& p : a.problems) EXPECT_EQ(p.message.rfind("flip.log: byte ", 0), 0u);
+  }
+}
+
+TEST(Corruption, GarbageInputsNeverCrash) {
+  std::mt19937 rng(7);
+  for (int round = 0; round < 200; ++round) {
+    std::string bytes(rng() % 300, '\0');
+    for (auto& c : bytes) c = static_cast<char>(rng() % 4 == 0 ? 0 : rng());
+    const auto r = LogReader::fromBuffer("garbage.log", bytes);
+    EXPECT_LE(r.index().validBytes(), bytes.size());
+    const auto a = analyzeLog(r, KickRules::naoth2015());
+    EXPECT_LE(a.states.size(), r.index().frames().size());
+  }
+}
+
+}  // namespace
+}  // namespace kicklab::log
