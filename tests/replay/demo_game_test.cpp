@@ -82,9 +82,14 @@ TEST_F(DemoGame, ImportedEventsMatchTheTruthKicks) {
   std::map<std::pair<int, std::int64_t>, std::string> extracted;  // (robot, begin frame) → action
   auto games = db->games();
   ASSERT_TRUE(games);
-  for (const auto& l : *db->robotLogs(games->front().id))
-    for (const auto& e : *db->kickEvents(l.id))
+  auto logs = db->robotLogs(games->front().id);
+  ASSERT_TRUE(logs);
+  for (const auto& l : *logs) {
+    auto events = db->kickEvents(l.id);
+    ASSERT_TRUE(events);
+    for (const auto& e : *events)
       if (e.action != "turn") extracted[{l.playerNumber, e.beginFrame}] = e.action;
+  }
   EXPECT_EQ(extracted.size(), truth_["kicks"].size());
   for (const auto& k : truth_["kicks"]) {
     const auto it = extracted.find({k["robot"].get<int>(), k["begin_frame"].get<std::int64_t>()});
@@ -135,8 +140,8 @@ TEST_F(DemoGame, VideoDecodesWithFfmpegAndHasTheHalfsDuration) {
   if (std::system("ffmpeg -version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no ffmpeg CLI";
   const fs::path video = game() / "videos" / "RC15-test-half1.mp4";
   const fs::path out = dir_ / "frames.txt";
-  const std::string cmd = "ffmpeg -v error -i '" + video.string() + "' -f framecrc - > '" +
-                          out.string() + "' 2>&1";
+  const std::string cmd =
+      "ffmpeg -v error -i '" + video.string() + "' -f framecrc - > '" + out.string() + "' 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream in(out);
   int frames = 0;
