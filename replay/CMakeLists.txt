@@ -4,15 +4,21 @@ find_package(CLI11 REQUIRED)
 add_library(kicklab_replay
   src/decision_report.cpp
   src/presets.cpp
+  src/labels_csv.cpp src/labels_export.cpp src/labels_import.cpp src/labels_json.cpp src/labels_scheme.cpp
+  src/report_format.cpp src/report_html.cpp src/report_stats.cpp src/report_table.cpp
 )
 target_include_directories(kicklab_replay PUBLIC include)
 target_link_libraries(kicklab_replay PUBLIC kicklab_core nlohmann_json::nlohmann_json)
+target_link_libraries(kicklab_replay PUBLIC kicklab_db)
+find_package(Qt5 REQUIRED COMPONENTS Gui)
+target_link_libraries(kicklab_replay PRIVATE Qt5::Gui)
 target_compile_definitions(kicklab_replay PRIVATE KICKLAB_DEFAULT_DATA_DIR="${KICKLAB_DATA_DIR}")
 kicklab_configure_target(kicklab_replay)
 
 add_executable(replay
   cli/main.cpp
   cli/decide_command.cpp
+  cli/labels_command.cpp cli/report_command.cpp
 )
 target_link_libraries(replay PRIVATE kicklab_replay CLI11::CLI11)
 kicklab_configure_target(replay)

@@ -7,5 +7,7 @@
 namespace kicklab::replay::cli {
 
 void addDecideCommand(CLI::App& app, int& exitCode);
+void addLabelsCommand(CLI::App& app, int& exitCode);
+void addReportCommand(CLI::App& app, int& exitCode);
 
 }  // namespace kicklab::replay::cli

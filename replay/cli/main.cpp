@@ -9,6 +9,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exitCode = 0;
   kicklab::replay::cli::addDecideCommand(app, exitCode);
+  kicklab::replay::cli::addLabelsCommand(app, exitCode);
+  kicklab::replay::cli::addReportCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,101 @@
+// `replay labels import|export`: the label archive and CSV in and out of the database.
+
+#include <fstream>
+#include <iostream>
+
+#include "commands.h"
+#include "kicklab/replay/labels_io.h"
+
+namespace kicklab::replay::cli {
+
+void addLabelsCommand(CLI::App& app, int& exitCode) {
+  auto* labels = app.add_subcommand("labels", "Import and export labels (labeling-tool JSON, CSV)");
+  labels->require_subcommand(1);
+
+  struct ImportOptions {
+    std::string file, db, annotator, scheme = "default15";
+    std::vector<std::string> groups;
+    bool replace = false;
+  };
+  auto in = std::make_shared<ImportOptions>();
+  auto* imp = labels->add_subcommand(
+      "import", "Import labels-<annotator>.json, the merged label archive, or CSV");
+  imp->add_option("FILE", in->file, "Label file")->required();
+  imp->add_option("--db", in->db, "Database file")->required();
+  imp->add_option("--group", in->groups, "GAME_PATTERN=TAG (glob on <game>-<half>), repeatable");
+  imp->add_option("--annotator", in->annotator, "Annotator name (overrides the file's)");
+  imp->add_option("--scheme", in->scheme, "Label scheme of JSON imports")->capture_default_str();
+  imp->add_flag("--replace", in->replace, "The file replaces the annotations it names");
+  imp->callback([in, &exitCode] {
+    LabelImportOptions options;
+    options.annotator = in->annotator;
+    options.scheme = in->scheme;
+    options.replace = in->replace;
+    for (const auto& g : in->groups) {
+      auto m = parseGroupMapping(g);
+      if (!m) {
+        std::cerr << "replay labels import: " << m.error() << "\n";
+        exitCode = 2;
+        return;
+      }
+      options.groups.push_back(*m);
+    }
+    auto db = db::Database::open(in->db);
+    if (!db) {
+      std::cerr << "replay labels import: " << db.error() << "\n";
+      exitCode = 1;
+      return;
+    }
+    auto summary = importLabels(*db, in->file, options);
+    if (!summary) {
+      std::cerr << "replay labels import: " << summary.error() << " (nothing imported)\n";
+      exitCode = 1;
+      return;
+    }
+    std::cerr << "replay labels import: " << in->file << ": " << summary->annotations
+              << " annotations (" << summary->annotationsChanged << " changed); created "
+              << summary->gamesCreated << " games, " << summary->robotLogsCreated << " robot logs, "
+              << summary->eventsCreated << " events\n";
+  });
+
+  struct ExportOptions {
+    std::string db, format = "videologlabeling", out;
+  };
+  auto ex = std::make_shared<ExportOptions>();
+  auto* exp = labels->add_subcommand("export", "Export every annotation");
+  exp->add_option("--db", ex->db, "Database file")->required();
+  exp->add_option("--format", ex->format, "videologlabeling or csv")->capture_default_str();
+  exp->add_option("--out", ex->out, "Output file (default: stdout)");
+  exp->callback([ex, &exitCode] {
+    auto format = parseLabelExportFormat(ex->format);
+    if (!format) {
+      std::cerr << "replay labels export: " << format.error() << "\n";
+      exitCode = 2;
+      return;
+    }
+    auto db = db::Database::open(ex->db);
+    if (!db) {
+      std::cerr << "replay labels export: " << db.error() << "\n";
+      exitCode = 1;
+      return;
+    }
+    auto text = exportLabels(*db, *format);
+    if (!text) {
+      std::cerr << "replay labels export: " << text.error() << "\n";
+      exitCode = 1;
+      return;
+    }
+    if (ex->out.empty()) {
+      std::cout << *text;
+      return;
+    }
+    std::ofstream out(ex->out, std::ios::binary | std::ios::trunc);
+    out << *text;
+    if (!out.flush()) {
+      std::cerr << "replay labels export: " << ex->out << ": cannot write\n";
+      exitCode = 1;
+    }
+  });
+}
+
+}  // namespace kicklab::replay::cli
