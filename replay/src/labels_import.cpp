@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
@@ -302,8 +303,13 @@ core::Result<LabelImportSummary> importLabelsText(db::Database& db, const std::s
   if (firstBrace == std::string::npos || text[firstBrace] != '{') {
     return Error{file + ": not a label file (expected a JSON object or a .csv file)"};
   }
-  const bool perLog =
-      text.find("\"intervals\"") != std::string::npos && parseIntervals(text, file).ok();
+  bool perLog = false;
+  try {
+    const auto j = nlohmann::json::parse(text);
+    perLog = j.is_object() && j.contains("intervals");
+  } catch (const nlohmann::json::exception& e) {
+    return Error{file + ": " + e.what()};
+  }
   LabelImportSummary summary;
   auto tx = db.begin();
   if (!tx) return Error{tx.error()};
