@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   kicklab::replay::cli::addImportCommand(app, exitCode);
   kicklab::replay::cli::addRunCommand(app, exitCode);
   kicklab::replay::cli::addFrameCommand(app, exitCode);
+  kicklab::replay::cli::addLabelsCommand(app, exitCode);
+  kicklab::replay::cli::addReportCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
