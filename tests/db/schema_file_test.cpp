@@ -64,7 +64,7 @@ TEST(Migration, V1DatabaseUpgradesKeepingData) {
   ASSERT_TRUE(audit);
   int migrations = 0;
   for (const auto& row : *audit) migrations += row.action == "migrate" ? 1 : 0;
-  EXPECT_EQ(migrations, 2);
+  EXPECT_EQ(migrations, kSchemaVersion);  // one audit row per schema step
   EXPECT_TRUE(db->integrityCheck());
 }
 
