@@ -1,5 +1,7 @@
 #include "kicklab/core/collision.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -49,23 +51,36 @@ ClippedTrajectory clipTrajectory(const Vec2& start, const Vec2& end, const Field
   Contact contact = Contact::None;
   bool pastBallRadius = false;  // segments: the ball's centre stops one radius before the line
 
-  // Goal frames and posts are near |x| = xOpponentGoal; skip them for paths that stay clear.
+  // Goal frames and posts are near |x| = xOpponentGoal; test only the goal(s) a path can reach.
+  // Skipped parts could only report t = +inf, so the first contact found is unchanged.
   const double reach = field.postRadius + field.ballRadius;
-  if (std::max(std::abs(start.x()), std::abs(end.x())) >= field.xOpponentGoal - reach) {
-    for (const Segment& s : field.goalSegments()) {
-      const double t = hitSegment(start, d, s);
-      if (t < best) {
-        best = t;
-        contact = Contact::GoalFrame;
-        pastBallRadius = true;
+  const double clearX = field.xOpponentGoal - reach;
+  const bool nearOpponent = std::max(start.x(), end.x()) >= clearX;
+  const bool nearOwn = std::min(start.x(), end.x()) <= -clearX;
+  if (nearOpponent || nearOwn) {
+    const std::array<Segment, 6> segments = field.goalSegments();  // opponent 0..2, own 3..5
+    const std::array<Circle, 4> posts = field.posts();             // opponent 0..1, own 2..3
+    for (int side = 0; side < 2; ++side) {
+      if (!(side == 0 ? nearOpponent : nearOwn)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const double t = hitSegment(start, d, segments[3 * side + k]);
+        if (t < best) {
+          best = t;
+          contact = Contact::GoalFrame;
+          pastBallRadius = true;
+        }
       }
     }
-    for (const Circle& p : field.posts()) {
-      const double t = hitCircle(start, d, p.centre, p.radius + field.ballRadius);
-      if (t < best) {
-        best = t;
-        contact = Contact::Post;
-        pastBallRadius = false;
+    for (int side = 0; side < 2; ++side) {
+      if (!(side == 0 ? nearOpponent : nearOwn)) continue;
+      for (int k = 0; k < 2; ++k) {
+        const Circle& p = posts[2 * side + k];
+        const double t = hitCircle(start, d, p.centre, p.radius + field.ballRadius);
+        if (t < best) {
+          best = t;
+          contact = Contact::Post;
+          pastBallRadius = false;
+        }
       }
     }
   }

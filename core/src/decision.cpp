@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "decision_internal.h"
+#include "fast_math.h"
 #include "kicklab/core/ball.h"
 
 namespace kicklab::core {
@@ -17,51 +18,118 @@ double ActionEvaluation::inPlayShare() const {
   return share(SampleLabel::Infield) + share(SampleLabel::GoalOpp) + share(SampleLabel::Collision);
 }
 
+namespace {
+
+// Per-thread scratch for the potentials of one action's samples: PotentialField::values() takes
+// Eigen arrays, and allocating three of them per action cost more than the simulation itself.
+struct SampleScratch {
+  Eigen::ArrayXd xs, ys, pot;
+};
+
+SampleScratch& sampleScratch(Eigen::Index n) {
+  thread_local SampleScratch scratch;
+  if (scratch.xs.size() != n) {
+    scratch.xs.resize(n);
+    scratch.ys.resize(n);
+  }
+  return scratch;
+}
+
+}  // namespace
+
 ActionEvaluation simulateAction(const WorldState& state, const KickAction& a, int samples,
                                 const FieldGeometry& field, const PotentialField& potential,
                                 const DecisionParams& params, Rng& rng) {
   ActionEvaluation ev;
   ev.type = a.type;
-  const int n = a.type == ActionType::None ? std::max(samples, 1) : samples;
-  Eigen::ArrayXd xs(n), ys(n);
+  const bool inPlayOnly = params.averaging == Averaging::InPlay;
   if (a.type == ActionType::None) {
-    xs.setConstant(state.ball.x());
-    ys.setConstant(state.ball.y());
+    // The ball stays: every sample is the same point, so evaluate it once.
+    const int n = std::max(samples, 1);
+    const ClippedTrajectory t = clipTrajectory(state.ball, state.ball, field, state.obstacles);
+    const SampleLabel label = classifyPosition(t.end, field);
+    ev.ends.assign(n, t.end);
+    ev.labels.assign(n, label);
+    ev.counts[static_cast<int>(label)] = n;
+    ev.meanPotential = !inPlayOnly || isInPlayOrGoal(label)
+                           ? potential.value(t.end)
+                           : std::numeric_limits<double>::infinity();
   } else {
-    Eigen::ArrayXd nv(n), na(n);
-    rng.fillNormal(nv);
-    rng.fillNormal(na);
-    const Eigen::ArrayXd speed = (a.speed + a.speedStd * nv).max(0.0);
-    const Eigen::ArrayXd dist = speed.square() / (2.0 * params.rollingResistance * kGravity);
-    const Eigen::ArrayXd dir = state.robot.rotation + a.angle + a.angleStd * na;
-    xs = state.ball.x() + dist * dir.cos();
-    ys = state.ball.y() + dist * dir.sin();
-  }
-
-  ev.ends.resize(n);
-  ev.labels.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const ClippedTrajectory t =
-        clipTrajectory(state.ball, Vec2(xs[i], ys[i]), field, state.obstacles);
-    xs[i] = t.end.x();
-    ys[i] = t.end.y();
-    ev.ends[i] = t.end;
-    ev.labels[i] =
-        a.type == ActionType::None ? classifyPosition(t.end, field) : classifySample(t, field);
-    ++ev.counts[static_cast<int>(ev.labels[i])];
-  }
-
-  Eigen::ArrayXd pot;
-  potential.values(xs, ys, pot);
-  double sum = 0.0;
-  int used = 0;
-  for (int i = 0; i < n; ++i) {
-    if (params.averaging == Averaging::All || isInPlayOrGoal(ev.labels[i])) {
-      sum += pot[i];
-      ++used;
+    const int n = samples;
+    ev.ends.resize(n);
+    ev.labels.resize(n);
+    SampleScratch& scratch = sampleScratch(n);
+    const double bx = state.ball.x(), by = state.ball.y();
+    const double toDistance = 1.0 / (2.0 * params.rollingResistance * kGravity);
+    const detail::SinCos base = detail::sinCos(state.robot.rotation + a.angle);
+    // No goal frame, post or obstacle within reach of a path whose ends both stay this far from
+    // the ground lines: such samples need no collision test (clipTrajectory's own shortcut).
+    const double clearX = field.xOpponentGoal - field.postRadius - field.ballRadius;
+    const bool noObstacles = state.obstacles.empty();
+    // Samples go in chunks through passes over small arrays: the polynomial and log/sqrt passes
+    // then run as SIMD and the long per-sample dependency chain no longer bounds the loop.
+    constexpr Eigen::Index K = detail::kChunk;
+    alignas(32) double u1[K], th1[K], s1[K], c1[K], th2[K], s2[K], c2[K], speed[K];
+    std::uint64_t q1[K], q2[K];
+    for (int i0 = 0; i0 < n; i0 += int(K)) {
+      const int m = std::min<int>(int(K), n - i0);
+      // One Box–Muller pair per sample (as Rng::normal() builds it): u1 sets the radius; the
+      // second draw's top two bits the quadrant and 52 more bits the angle within it.
+      for (int j = 0; j < m; ++j) {
+        const std::uint64_t r1 = rng.next();
+        const std::uint64_t r2 = rng.next();
+        u1[j] = 1.0 - static_cast<double>(r1 >> 11) * 0x1.0p-53;
+        const double f =
+            static_cast<double>((r2 >> 10) & ((std::uint64_t{1} << 52) - 1)) * 0x1.0p-52;
+        th1[j] = (f - 0.5) * 1.57079632679489661923;
+        q1[j] = r2 >> 62;
+      }
+      Eigen::Map<Eigen::ArrayXd> radius(u1, m);
+      radius = (-2.0 * radius.log()).sqrt();
+      detail::sinCosReduced(th1, s1, c1, m);
+      // The cosine part perturbs the speed, the sine part the direction.
+      for (int j = 0; j < m; ++j) {
+        const detail::SinCos z = detail::toQuadrant(q1[j], s1[j], c1[j]);
+        speed[j] = std::max(a.speed + a.speedStd * (u1[j] * z.cos), 0.0);
+        std::int64_t q = 0;
+        th2[j] = detail::reduceQuadrant(a.angleStd * (u1[j] * z.sin), q);
+        q2[j] = static_cast<std::uint64_t>(q);
+      }
+      detail::sinCosReduced(th2, s2, c2, m);
+      for (int j = 0; j < m; ++j) {
+        const int i = i0 + j;
+        const detail::SinCos d = detail::toQuadrant(q2[j], s2[j], c2[j]);
+        const double dist = speed[j] * speed[j] * toDistance;
+        const double cosDir = base.cos * d.cos - base.sin * d.sin;
+        const double sinDir = base.sin * d.cos + base.cos * d.sin;
+        Vec2 end(bx + dist * cosDir, by + dist * sinDir);
+        SampleLabel label;
+        if (noObstacles && std::abs(bx) < clearX && std::abs(end.x()) < clearX) {
+          label = classifyPosition(end, field);
+        } else {
+          const ClippedTrajectory t = clipTrajectory(state.ball, end, field, state.obstacles);
+          end = t.end;
+          label = classifySample(t, field);
+        }
+        scratch.xs[i] = end.x();
+        scratch.ys[i] = end.y();
+        ev.ends[i] = end;
+        ev.labels[i] = label;
+        ++ev.counts[static_cast<int>(label)];
+      }
     }
+
+    potential.values(scratch.xs, scratch.ys, scratch.pot);
+    double sum = 0.0;
+    int used = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!inPlayOnly || isInPlayOrGoal(ev.labels[i])) {
+        sum += scratch.pot[i];
+        ++used;
+      }
+    }
+    ev.meanPotential = used > 0 ? sum / used : std::numeric_limits<double>::infinity();
   }
-  ev.meanPotential = used > 0 ? sum / used : std::numeric_limits<double>::infinity();
   ev.acceptable =
       ev.inPlayShare() >= params.t0 - 1e-12 && ev.share(SampleLabel::GoalOwn) <= params.t1 + 1e-12;
   return ev;

@@ -18,19 +18,36 @@ StrategicPotential::StrategicPotential(const FieldGeometry& field)
 StrategicPotential::StrategicPotential(double xOpp, double sigmaX, double sigmaY)
     : xOpp_(xOpp), sigmaX_(sigmaX), sigmaY_(sigmaY) {}
 
+namespace {
+
+// Eq. 3.20 with precomputed reciprocals; inlined into both entry points.
+inline double strategicValue(double x, double y, double xOpp, double sigmaX, double sigmaY) {
+  const double negHalfInvSy2 = -0.5 / (sigmaY * sigmaY);
+  const double invSx = 1.0 / sigmaX, invSxw = 1.0 / (1.5 * sigmaX), negInvXOpp = -1.0 / xOpp;
+  const double dy2 = y * y * negHalfInvSy2;
+  const double dxo = (x - xOpp) * invSx;
+  const double dxw = (x + xOpp) * invSxw;
+  return x * negInvXOpp - std::exp(-0.5 * dxo * dxo + dy2) + std::exp(-0.5 * dxw * dxw + dy2);
+}
+
+}  // namespace
+
+// Reciprocals are multiplied rather than divided by: four divisions per point cost as much as
+// the two exps.
 double StrategicPotential::value(const Vec2& p) const {
-  const double dy2 = p.y() * p.y() / (sigmaY_ * sigmaY_);
-  const double dxo = (p.x() - xOpp_) / sigmaX_;
-  const double dxw = (p.x() + xOpp_) / (1.5 * sigmaX_);
-  return -p.x() / xOpp_ - std::exp(-0.5 * (dxo * dxo + dy2)) + std::exp(-0.5 * (dxw * dxw + dy2));
+  return strategicValue(p.x(), p.y(), xOpp_, sigmaX_, sigmaY_);
 }
 
 void StrategicPotential::values(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
                                 Eigen::ArrayXd& out) const {
-  const Eigen::ArrayXd dy2 = y.square() / (sigmaY_ * sigmaY_);
-  const Eigen::ArrayXd dxo = (x - xOpp_) / sigmaX_;
-  const Eigen::ArrayXd dxw = (x + xOpp_) / (1.5 * sigmaX_);
-  out = -x / xOpp_ - (-0.5 * (dxo.square() + dy2)).exp() + (-0.5 * (dxw.square() + dy2)).exp();
+  // One fused Eigen expression (no temporaries: each was a heap allocation at 30 points) so that
+  // the exps run two or four points at a time; agrees with value() to a few ulp.
+  const double negHalfInvSy2 = -0.5 / (sigmaY_ * sigmaY_);
+  const double invSx = 1.0 / sigmaX_, invSxw = 1.0 / (1.5 * sigmaX_), negInvXOpp = -1.0 / xOpp_;
+  out.resize(x.size());
+  out = x * negInvXOpp -
+        (-0.5 * ((x - xOpp_) * invSx).square() + y.square() * negHalfInvSy2).exp() +
+        (-0.5 * ((x + xOpp_) * invSxw).square() + y.square() * negHalfInvSy2).exp();
 }
 
 GridPotential::GridPotential(double x0, double y0, double step, int nx, int ny,

@@ -1,7 +1,8 @@
 #include "kicklab/core/rng.h"
 
 #include <cmath>
-#include <numbers>
+
+#include "fast_math.h"
 
 namespace kicklab::core {
 namespace {
@@ -15,6 +16,17 @@ std::uint64_t splitmix64(std::uint64_t& x) {
 
 std::uint64_t rotl(std::uint64_t x, int k) {
   return (x << k) | (x >> (64 - k));
+}
+
+// One Box–Muller pair from two raw draws: the radius from `a` (u1 in (0, 1], so log stays
+// finite), the angle from `b`: its top two bits pick the quadrant, 52 more bits the offset in
+// [-π/4, π/4). That is a uniform angle on the circle without a general sin/cos.
+detail::SinCos normalPair(std::uint64_t a, std::uint64_t b) {
+  const double u1 = 1.0 - static_cast<double>(a >> 11) * 0x1.0p-53;
+  const double r = std::sqrt(-2.0 * std::log(u1));
+  const double f = static_cast<double>((b >> 10) & ((std::uint64_t{1} << 52) - 1)) * 0x1.0p-52;
+  const detail::SinCos sc = detail::sinCosQuadrant(b >> 62, (f - 0.5) * 1.57079632679489661923);
+  return {r * sc.sin, r * sc.cos};
 }
 
 }  // namespace
@@ -41,30 +53,20 @@ double Rng::normal() {
     hasSpare_ = false;
     return spare_;
   }
-  const double u1 = 1.0 - uniform();  // (0, 1]: log stays finite
-  const double u2 = uniform();
-  const double r = std::sqrt(-2.0 * std::log(u1));
-  const double phi = 2.0 * std::numbers::pi * u2;
-  spare_ = r * std::sin(phi);
+  const std::uint64_t a = next();
+  const detail::SinCos z = normalPair(a, next());
+  spare_ = z.sin;
   hasSpare_ = true;
-  return r * std::cos(phi);
+  return z.cos;
 }
 
 void Rng::fillNormal(Eigen::ArrayXd& out) {
   const Eigen::Index n = out.size();
-  const Eigen::Index pairs = (n + 1) / 2;
-  Eigen::ArrayXd u1(pairs), u2(pairs);
-  for (Eigen::Index i = 0; i < pairs; ++i) {
-    u1[i] = 1.0 - uniform();
-    u2[i] = uniform();
-  }
-  const Eigen::ArrayXd r = (-2.0 * u1.log()).sqrt();
-  const Eigen::ArrayXd phi = (2.0 * std::numbers::pi) * u2;
-  const Eigen::ArrayXd c = r * phi.cos();
-  const Eigen::ArrayXd s = r * phi.sin();
-  for (Eigen::Index i = 0; i < pairs; ++i) {
-    out[2 * i] = c[i];
-    if (2 * i + 1 < n) out[2 * i + 1] = s[i];
+  for (Eigen::Index i = 0; i < n; i += 2) {
+    const std::uint64_t a = next();
+    const detail::SinCos z = normalPair(a, next());
+    out[i] = z.cos;
+    if (i + 1 < n) out[i + 1] = z.sin;
   }
 }
 

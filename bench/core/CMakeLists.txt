@@ -1,0 +1,3 @@
+add_executable(kicklab_core_bench decision_bench.cpp)
+target_link_libraries(kicklab_core_bench PRIVATE kicklab_core benchmark::benchmark)
+kicklab_configure_target(kicklab_core_bench)
