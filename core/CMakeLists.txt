@@ -11,5 +11,8 @@ add_library(kicklab_core
   src/turn_strategy.cpp
 )
 target_include_directories(kicklab_core PUBLIC include)
+# sim/: the thesis' abstract 2D simulator pieces (pure), included as "sim/<file>.h".
+target_sources(kicklab_core PRIVATE sim/score_time.cpp)
+target_include_directories(kicklab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kicklab_core PUBLIC Eigen3::Eigen)
 kicklab_configure_target(kicklab_core)

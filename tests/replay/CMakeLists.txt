@@ -1,0 +1,10 @@
+# kicklab_replay's tests: add new test files to the list below.
+set(KICKLAB_REPLAY_TEST_SOURCES
+  experiment_test.cpp
+  grid_potential_file_test.cpp
+  presets_test.cpp
+  score_time_test.cpp
+)
+kicklab_add_test(kicklab_replay_tests
+  SOURCES ${KICKLAB_REPLAY_TEST_SOURCES}
+  LIBS kicklab_replay)
