@@ -9,6 +9,14 @@
 #include <cmath>
 #include <cstdlib>
 
+#if defined(__SANITIZE_ADDRESS__)
+// fontconfig (loaded by Qt's text rendering) keeps a process-lifetime cache that LeakSanitizer
+// reports at exit; it is not ours to free.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libfontconfig\n";
+}
+#endif
+
 namespace kicklab::replay::detail {
 namespace {
 
@@ -169,7 +177,7 @@ core::Status saveLineChart(const std::filesystem::path& png, const std::string& 
                            bool logX) {
   ensureGuiApplication();
   if (xs.empty() || xs.size() != ys.size()) return core::Error{png.string() + ": no data to plot"};
-  const int w = 800, h = 500, left = 90, right = 30, top = 50, bottom = 70;
+  const int w = 800, h = 500, left = 100, right = 30, top = 50, bottom = 70;
   QImage image(w, h, QImage::Format_RGB32);
   image.fill(Qt::white);
   QPainter p(&image);
@@ -194,7 +202,7 @@ core::Status saveLineChart(const std::filesystem::path& png, const std::string& 
     p.setPen(QPen(QColor(220, 220, 220), 1));
     p.drawLine(QPointF(left, py(y)), QPointF(w - right, py(y)));
     p.setPen(Qt::black);
-    p.drawText(QPointF(10, py(y) + 4), QString::number(std::lround(y)));
+    p.drawText(QPointF(left - 40, py(y) + 4), QString::number(std::lround(y)));
   }
   p.setPen(QPen(QColor(33, 102, 172), 2));
   for (size_t i = 1; i < xs.size(); ++i)
@@ -210,7 +218,7 @@ core::Status saveLineChart(const std::filesystem::path& png, const std::string& 
   p.setFont(QFont("DejaVu Sans", 11));
   p.drawText(QPointF(w / 2 - 60, h - 20), QString::fromStdString(xLabel));
   p.save();
-  p.translate(25, h / 2 + 80);
+  p.translate(22, h / 2 + 60);
   p.rotate(-90);
   p.drawText(QPointF(0, 0), QString::fromStdString(yLabel));
   p.restore();
