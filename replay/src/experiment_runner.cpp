@@ -184,6 +184,7 @@ void strategies(const ExperimentOptions& o, const core::FieldGeometry& field,
     << " m/s, turn 60 deg/s; a run without a goal counts " << cfg.sim.maxTime << " s\n";
   double allNormal = 0, allTurn = 0;
   int allCells = 0;
+  std::vector<double> turnFasterShare, normalFasterShare;  // per rotation
   for (double rot : cfg.rotationsDeg) {
     detail::PatchPanel tp, kp;
     tp.caption = kp.caption = "start rotation " + format("%.0f", rot) + " deg";
@@ -211,6 +212,8 @@ void strategies(const ExperimentOptions& o, const core::FieldGeometry& field,
       kt += c.meanKicksTurn;
       ++n;
     }
+    turnFasterShare.push_back(double(green) / std::max(n, 1));
+    normalFasterShare.push_back(double(red) / std::max(n, 1));
     timePanels.push_back(tp);
     kickPanels.push_back(kp);
     allNormal += tn;
@@ -227,9 +230,23 @@ void strategies(const ExperimentOptions& o, const core::FieldGeometry& field,
   }
   s << "overall mean time: normal " << format("%.1f", allNormal / std::max(allCells, 1))
     << " s, turn strategy " << format("%.1f", allTurn / std::max(allCells, 1)) << " s\n";
-  s << "thesis: the turn strategy is better when the robot does not already face the goal, and "
-       "loses time by always turning a little when it does (Figure 4.4); compare the 0 deg row "
-       "with the 90/180 deg rows above.\n";
+  s << "thesis: \"overall the turn strategy seems to be an improvement\" -> here "
+    << (allTurn < allNormal ? "reproduced" : "NOT reproduced") << " (mean time "
+    << format("%.1f", allTurn / std::max(allCells, 1)) << " s vs "
+    << format("%.1f", allNormal / std::max(allCells, 1)) << " s)\n";
+  if (!cfg.rotationsDeg.empty() && cfg.rotationsDeg.front() == 0.0 && turnFasterShare.size() > 1) {
+    double others = 0;
+    for (size_t k = 1; k < turnFasterShare.size(); ++k) others += turnFasterShare[k];
+    others /= double(turnFasterShare.size() - 1);
+    s << "thesis: the turn strategy loses time when the robot already faces the goal (0 deg) -> "
+         "here the simulation is >= 5 s faster at "
+      << format("%.0f", 100 * normalFasterShare[0]) << " % of the 0 deg starts and the turn "
+      << "strategy faster at " << format("%.0f", 100 * turnFasterShare[0])
+      << " % (other rotations: " << format("%.0f", 100 * others) << " %): "
+      << (turnFasterShare[0] < others ? "the turn strategy's advantage is smallest at 0 deg"
+                                      : "not reproduced, its advantage is as large at 0 deg")
+      << "\n";
+  }
   s << "wall time " << format("%.1f", wall) << " s on " << detail::resolveThreads(o.threads)
     << " threads\n";
   w.text("strategies.csv", csv.str());

@@ -15,11 +15,17 @@ StrategiesResult runStrategiesExperiment(const StrategiesConfig& config,
   StrategiesResult result;
   const int reps = std::max(config.repetitions, 1);
   result.repetitions = reps;
-  const double inset = 0.25;
+  // Start positions on a grid centred on the field, at least 0.25 m inside the lines.
+  const auto axis = [&](double extent) {
+    const int n = static_cast<int>(std::floor(2.0 * (extent - 0.25) / config.step + 1e-9)) + 1;
+    std::vector<double> v;
+    for (int i = 0; i < n; ++i) v.push_back((i - 0.5 * (n - 1)) * config.step);
+    return v;
+  };
+  const std::vector<double> xs = axis(field.xOpponentGoal), ys = axis(field.ySideline);
   for (double rot : config.rotationsDeg)
-    for (double y = -field.ySideline + inset; y <= field.ySideline - inset + 1e-9; y += config.step)
-      for (double x = -field.xOpponentGoal + inset; x <= field.xOpponentGoal - inset + 1e-9;
-           x += config.step) {
+    for (double y : ys)
+      for (double x : xs) {
         StrategyCell c;
         c.x = x;
         c.y = y;

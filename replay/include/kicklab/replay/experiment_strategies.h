@@ -12,7 +12,7 @@
 namespace kicklab::replay {
 
 struct StrategiesConfig {
-  double step = 1.0;  ///< spacing of start positions (m); positions stay 0.25 m inside the lines
+  double step = 1.0;  ///< spacing of start positions (m), grid centred, >= 0.25 m inside the lines
   std::vector<double> rotationsDeg{0.0, 90.0, 180.0};
   int repetitions = 100;
   core::sim::ScoreTimeParams sim;
