@@ -7,6 +7,7 @@
 #include "decision_internal.h"
 #include "fast_math.h"
 #include "kicklab/core/ball.h"
+#include "rng_internal.h"
 
 namespace kicklab::core {
 
@@ -75,9 +76,11 @@ ActionEvaluation simulateAction(const WorldState& state, const KickAction& a, in
       const int m = std::min<int>(int(K), n - i0);
       // One Box–Muller pair per sample (as Rng::normal() builds it): u1 sets the radius; the
       // second draw's top two bits the quadrant and 52 more bits the angle within it.
+      std::uint64_t raw[2 * K];
+      detail::fillRaw(rng, raw, 2 * m);
       for (int j = 0; j < m; ++j) {
-        const std::uint64_t r1 = rng.next();
-        const std::uint64_t r2 = rng.next();
+        const std::uint64_t r1 = raw[2 * j];
+        const std::uint64_t r2 = raw[2 * j + 1];
         u1[j] = 1.0 - static_cast<double>(r1 >> 11) * 0x1.0p-53;
         const double f =
             static_cast<double>((r2 >> 10) & ((std::uint64_t{1} << 52) - 1)) * 0x1.0p-52;
@@ -105,7 +108,9 @@ ActionEvaluation simulateAction(const WorldState& state, const KickAction& a, in
         Vec2 end(bx + dist * cosDir, by + dist * sinDir);
         SampleLabel label;
         if (noObstacles && std::abs(bx) < clearX && std::abs(end.x()) < clearX) {
-          label = classifyPosition(end, field);
+          // classifyPosition()'s answer for a point between the lines, without the call.
+          label = std::abs(end.y()) <= field.ySideline ? SampleLabel::Infield
+                                                       : classifyPosition(end, field);
         } else {
           const ClippedTrajectory t = clipTrajectory(state.ball, end, field, state.obstacles);
           end = t.end;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "fast_math.h"
+#include "rng_internal.h"
 
 namespace kicklab::core {
 namespace {
@@ -85,4 +86,11 @@ std::uint64_t Rng::deriveSeed(std::uint64_t seed, std::uint64_t stream) {
   return splitmix64(x);
 }
 
+namespace detail {
+
+void fillRaw(Rng& rng, std::uint64_t* out, int n) {
+  for (int i = 0; i < n; ++i) out[i] = rng.next();
+}
+
+}  // namespace detail
 }  // namespace kicklab::core
