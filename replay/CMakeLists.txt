@@ -16,6 +16,12 @@ add_library(kicklab_replay
   src/demo/field_renderer.cpp
   src/demo/gc_log_writer.cpp
   src/demo/robot_log.cpp
+  src/experiment_field.cpp
+  src/experiment_plot.cpp
+  src/experiment_runner.cpp
+  src/experiment_samples.cpp
+  src/experiment_strategies.cpp
+  src/grid_potential_file.cpp
   src/labels_csv.cpp
   src/labels_export.cpp
   src/labels_import.cpp
@@ -37,6 +43,7 @@ add_executable(replay
   cli/main.cpp
   cli/decide_command.cpp
   cli/demo_command.cpp
+  cli/experiment_command.cpp
   cli/frame_command.cpp
   cli/import_command.cpp
   cli/labels_command.cpp

@@ -13,5 +13,6 @@ void addRunCommand(CLI::App& app, int& exitCode);
 void addFrameCommand(CLI::App& app, int& exitCode);
 void addLabelsCommand(CLI::App& app, int& exitCode);
 void addReportCommand(CLI::App& app, int& exitCode);
+void addExperimentCommand(CLI::App& app, int& exitCode);
 
 }  // namespace kicklab::replay::cli

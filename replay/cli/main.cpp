@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   kicklab::replay::cli::addFrameCommand(app, exitCode);
   kicklab::replay::cli::addLabelsCommand(app, exitCode);
   kicklab::replay::cli::addReportCommand(app, exitCode);
+  kicklab::replay::cli::addExperimentCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,4 +1,14 @@
 find_package(Qt5 5.15 REQUIRED COMPONENTS Gui)
+
+# kicklab_replay's tests: add new test files to the list below.
+set(KICKLAB_REPLAY_TEST_SOURCES
+  demo_game_test.cpp
+  experiment_test.cpp
+  grid_potential_file_test.cpp
+  presets_test.cpp
+  score_time_test.cpp
+  sync_model_test.cpp
+)
 kicklab_add_test(kicklab_replay_tests
-  SOURCES sync_model_test.cpp demo_game_test.cpp
+  SOURCES ${KICKLAB_REPLAY_TEST_SOURCES}
   LIBS kicklab_replay kicklab_db kicklab_video Qt5::Gui)
