@@ -9,6 +9,7 @@ add_library(kicklab_replay
   src/import.cpp
   src/presets.cpp
   src/replay_run.cpp
+  src/sync.cpp
   src/sync_model.cpp
   src/demo/audio_track.cpp
   src/demo/demo_game.cpp
@@ -49,6 +50,7 @@ add_executable(replay
   cli/labels_command.cpp
   cli/report_command.cpp
   cli/run_command.cpp
+  cli/sync_command.cpp
 )
 target_link_libraries(replay PRIVATE kicklab_replay kicklab_video kicklab_db CLI11::CLI11 Qt5::Gui)
 kicklab_configure_target(replay)

@@ -139,6 +139,12 @@ struct GameSimulator::Impl {
     changes.push_back({now(), s});
     const bool whistle = s == GameState::Playing;
     if (whistle) whistles.push_back({now(), WhistleKind::Playing});
+    if (s == GameState::Finished) {
+      whistles.push_back({now(), WhistleKind::EndOfHalf});  // the referee ends the half
+      for (Robot& r : robots)
+        if (rng.uniform() < cfg.perception.whistleHearing)
+          r.whistleDetections.push_back(now() + whistleLatency());
+    }
     for (Robot& r : robots) {
       if (whistle) {
         if (rng.uniform() < cfg.perception.whistleHearing)
@@ -169,7 +175,9 @@ struct GameSimulator::Impl {
   }
 
   // The detector needs a few audio windows: the configured latency plus up to one cycle.
-  double whistleLatency() { return cfg.perception.whistleLatency + rng.uniform(0.0, dt); }
+  double whistleLatency() {
+    return cfg.perception.whistleLatency + rng.uniform(0.0, cfg.perception.whistleJitter);
+  }
 
   void advanceGameFlow() {
     const double inState = now() - stateSince;
@@ -604,7 +612,7 @@ struct GameSimulator::Impl {
     }
     if (state == GameState::Finished) {
       closeAllKicks();
-      finishedReported = true;
+      finishedReported = now() - stateSince >= cfg.finishedSeconds;
     }
     ++cycle;
     return true;

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   kicklab::replay::cli::addDemoCommand(app, exitCode);
   kicklab::replay::cli::addImportCommand(app, exitCode);
   kicklab::replay::cli::addRunCommand(app, exitCode);
+  kicklab::replay::cli::addSyncCommand(app, exitCode);
   kicklab::replay::cli::addFrameCommand(app, exitCode);
   kicklab::replay::cli::addLabelsCommand(app, exitCode);
   kicklab::replay::cli::addReportCommand(app, exitCode);

@@ -66,3 +66,30 @@ core::Result<std::vector<VideoMoment>> mapGcEvents(const std::vector<GcEvent>& e
 }
 
 }  // namespace kicklab::replay
+
+#include <cctype>
+
+#include "kicklab/log/gc_log.h"
+
+namespace kicklab::replay {
+
+core::Result<std::vector<VideoMoment>> gameControllerMoments(
+    const std::filesystem::path& gcLog, const std::vector<VideoMoment>& whistles) {
+  auto parsed = log::readGcLog(gcLog);
+  if (!parsed) return core::Error{parsed.error()};
+  std::vector<GcEvent> events;
+  for (const auto& e : parsed->events) {
+    if (e.kind == log::GcEventKind::StateChange) {
+      std::string kind = e.state;
+      for (char& c : kind) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      events.push_back({e.time, kind});
+    } else if (e.kind == log::GcEventKind::Goal) {
+      events.push_back({e.time, "goal"});
+    }
+  }
+  auto mapped = mapGcEvents(events, whistles);
+  if (!mapped) return core::Error{gcLog.string() + ": " + mapped.error()};
+  return mapped;
+}
+
+}  // namespace kicklab::replay

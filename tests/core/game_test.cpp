@@ -61,10 +61,11 @@ TEST(GameSimulator, TenMinuteHalfIsPlausible) {
   EXPECT_GT(byType[ActionType::KickShort] + byType[ActionType::KickLong], 0);
   EXPECT_GT(byType[ActionType::SidekickLeft] + byType[ActionType::SidekickRight], 0);
   EXPECT_EQ(s.changes.back().state, GameState::Finished);
-  // Every PLAYING start is whistled, and so is every goal.
+  // Every PLAYING start is whistled, and so is every goal and the end of the half.
   int playing = 0;
   for (const auto& c : s.changes) playing += c.state == GameState::Playing;
-  EXPECT_EQ(s.whistles.size(), playing + s.goals.size());
+  EXPECT_EQ(s.whistles.size(), playing + s.goals.size() + 1);
+  EXPECT_EQ(s.whistles.back().kind, WhistleKind::EndOfHalf);
 }
 
 TEST(GameSimulator, DeterministicForASeed) {

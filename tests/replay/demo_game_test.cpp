@@ -15,6 +15,7 @@
 #include "kicklab/replay/import.h"
 #include "kicklab/replay/presets.h"
 #include "kicklab/replay/replay_run.h"
+#include "kicklab/replay/sync.h"
 #include "kicklab/video/audio.h"
 #include "kicklab/video/whistle_detector.h"
 
@@ -162,6 +163,43 @@ TEST_F(DemoGame, WhistlesAreAudibleWhereTruthSaysAndNowhereElse) {
   ASSERT_EQ(onsets->size(), truth.size());
   for (size_t i = 0; i < truth.size(); ++i)
     EXPECT_NEAR((*onsets)[i].time, truth[i].get<double>(), 0.05);
+}
+
+}  // namespace kicklab::replay
+
+namespace kicklab::replay {
+
+// Issue 5: automatic anchors alone recover every robot's clock within one video frame and 20 ppm.
+TEST_F(DemoGame, SyncRecoversTheTrueClocksFromAutomaticAnchors) {
+  ASSERT_EQ(status_, "");
+  auto db = db::Database::open(":memory:");
+  ASSERT_TRUE(db);
+  ASSERT_TRUE(importGames(game(), *db, {"new", "", {}}));
+  auto synced = syncGames(*db, {});
+  ASSERT_TRUE(synced) << synced.error();
+  ASSERT_EQ(synced->size(), 5u);
+  for (const auto& r : *synced) {
+    ASSERT_TRUE(r.result) << r.error;
+    const nlohmann::json* truth = nullptr;
+    for (const auto& t : truth_["robots"])
+      if (t["number"] == r.playerNumber) truth = &t;
+    ASSERT_NE(truth, nullptr);
+    const double offset = (*truth)["offset_s"], drift = (*truth)["drift"];
+    EXPECT_NEAR(r.result->drift, drift, 20e-6) << "robot " << r.playerNumber;
+    // Offsets are judged over the logged span (an offset at log time 0 extrapolates the drift).
+    auto logs = db->robotLogs(db->games()->front().id);
+    ASSERT_TRUE(logs);
+    for (const auto& l : *logs) {
+      if (l.id != r.robotLogId) continue;
+      for (double t : {l.beginMs / 1000.0, l.endMs / 1000.0})
+        EXPECT_NEAR(r.result->toVideo(t), (1 + drift) * t + offset, 0.033)
+            << "robot " << r.playerNumber << " at log time " << t;
+    }
+    EXPECT_EQ(r.result->method, "auto");
+    auto stored = db->latestSync(r.robotLogId);
+    ASSERT_TRUE(stored && stored->has_value());
+    EXPECT_NEAR((*stored)->offsetMs, r.result->offset * 1000.0, 1e-6);
+  }
 }
 
 }  // namespace kicklab::replay

@@ -65,7 +65,8 @@ core::Status writeGcLog(const std::filesystem::path& path, const core::sim::Game
   out << YAML::BeginDoc << YAML::BeginMap;
   timestamp(out, 0.0);
   out << YAML::Key << "entry" << YAML::Value << YAML::LocalTag("metadata") << YAML::BeginMap
-      << YAML::Key << "creationTime" << YAML::Value << clock.wallClockStart << YAML::Key
+      << YAML::Key << "creator" << YAML::Value << "KickLab demo" << YAML::Key << "timestamp"
+      << YAML::Value << clock.wallClockStart << YAML::Key
       << "version" << YAML::Value << "kicklab-demo" << YAML::Key << "teams" << YAML::Value
       << YAML::BeginMap << YAML::Key << "home" << YAML::Value << homeTeam << YAML::Key << "away"
       << YAML::Value << awayTeam << YAML::EndMap << YAML::EndMap << YAML::EndMap;

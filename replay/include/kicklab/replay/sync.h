@@ -27,7 +27,7 @@ core::Result<std::vector<VideoMoment>> detectVideoWhistles(const std::filesystem
 
 struct SyncOptions {
   std::string game;               ///< only this game (name); "" = all games
-  double whistleLatency = 0.083;  ///< s from a whistle's start to the robot's detection frame
+  double whistleLatency = 0.067;  ///< s from a whistle's start to the robot's detection frame (2 cycles)
   std::function<void(const std::string&)> report;  ///< progress and problems, one line each
 };
 

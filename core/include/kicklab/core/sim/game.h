@@ -58,6 +58,7 @@ struct GameConfig {
   double walkSpeed = 0.2;            ///< m/s
   double turnSpeed = 1.0471975512;   ///< rad/s
   double initialSeconds = 3.0, readySeconds = 10.0, setSeconds = 4.0;
+  double finishedSeconds = 3.0;     ///< the logs and the video go on this long after FINISHED
   double gameControllerDelay = 15.0;  ///< s: robots that miss the whistle learn PLAYING this late
   PerceptionParams perception;
   KickFailureParams failures;
@@ -108,7 +109,7 @@ struct KickRecord {
   bool inDesiredDirection() const;
 };
 
-enum class WhistleKind { Playing, Goal };
+enum class WhistleKind { Playing, Goal, EndOfHalf };
 struct Whistle {
   double time = 0.0;
   WhistleKind kind = WhistleKind::Playing;
@@ -129,8 +130,8 @@ class GameSimulator {
   GameSimulator(const GameSimulator&) = delete;
   GameSimulator& operator=(const GameSimulator&) = delete;
 
-  /// Advances one cycle and describes it in `out`. Returns false once the half is FINISHED (the
-  /// FINISHED cycle itself is still reported once).
+  /// Advances one cycle and describes it in `out`. Returns false once the half has been
+  /// FINISHED for `finishedSeconds` (those cycles are still reported).
   bool step(CycleSnapshot& out);
 
   const GameConfig& config() const;

@@ -1,0 +1,116 @@
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "kicklab/db/database.h"
+#include "kicklab/replay/sync.h"
+
+namespace kicklab::replay::cli {
+namespace {
+
+nlohmann::json toJson(const RobotSync& r) {
+  nlohmann::json j{{"robot_log_id", r.robotLogId},
+                   {"game", r.gameName},
+                   {"log", r.logPath},
+                   {"robot", r.playerNumber}};
+  if (!r.result) {
+    j["error"] = r.error;
+    return j;
+  }
+  const SyncResult& s = *r.result;
+  int used = 0;
+  for (const auto& a : s.anchors) used += a.used;
+  j["offset_s"] = s.offset;
+  j["drift_ppm"] = s.drift * 1e6;
+  j["method"] = s.method;
+  j["residual_ms"] = s.rms * 1000.0;
+  j["anchors_used"] = used;
+  j["anchors"] = nlohmann::json::parse(anchorsToJson(s));
+  return j;
+}
+
+void printTable(const std::vector<RobotSync>& rows) {
+  std::printf("%-22s %5s %14s %10s %8s %12s %s\n", "game", "robot", "offset s", "drift ppm",
+              "anchors", "residual ms", "method");
+  for (const auto& r : rows) {
+    if (!r.result) {
+      std::printf("%-22s %5d  failed: %s\n", r.gameName.c_str(), r.playerNumber, r.error.c_str());
+      continue;
+    }
+    const SyncResult& s = *r.result;
+    int used = 0;
+    for (const auto& a : s.anchors) used += a.used;
+    char anchors[32];
+    std::snprintf(anchors, sizeof anchors, "%d/%zu", used, s.anchors.size());
+    std::printf("%-22s %5d %14.3f %10.1f %8s %12.1f %s\n", r.gameName.c_str(), r.playerNumber,
+                s.offset, s.drift * 1e6, anchors, s.rms * 1000.0, s.method.c_str());
+  }
+}
+
+}  // namespace
+
+void addSyncCommand(CLI::App& app, int& exitCode) {
+  struct Options {
+    std::string db, game;
+    bool json = false;
+    double latency = 0.067;
+    std::int64_t log = 0;
+    std::vector<std::string> points;
+  };
+  auto opt = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("sync", "Synchronise every robot log with its game's video");
+  cmd->add_option("--db", opt->db, "KickLab database")->required();
+  cmd->add_option("--game", opt->game, "Only this game");
+  cmd->add_flag("--json", opt->json, "Print JSON (with every anchor and its residual)");
+  cmd->add_option("--whistle-latency", opt->latency,
+                  "s from a whistle's start to the robot's detection frame")
+      ->capture_default_str();
+  auto* log = cmd->add_option("--log", opt->log, "Manual sync: the robot log id (see --json)");
+  cmd->add_option("--point", opt->points,
+                  "Manual sync point LOG_SECONDS=VIDEO_SECONDS (repeat: 1 fixes the offset, 2+ "
+                  "also the drift)")
+      ->needs(log);
+  cmd->callback([opt, &exitCode] {
+    const auto fail = [&exitCode](const std::string& m) {
+      std::cerr << "replay sync: " << m << "\n";
+      exitCode = 1;
+    };
+    auto db = db::Database::open(opt->db);
+    if (!db) return fail(db.error());
+    std::vector<RobotSync> rows;
+    if (opt->log != 0) {
+      std::vector<std::pair<double, double>> points;
+      for (const auto& p : opt->points) {
+        double l = 0, v = 0;
+        char rest = 0;
+        if (std::sscanf(p.c_str(), "%lf=%lf%c", &l, &v, &rest) != 2)
+          return fail("--point " + p + ": expected LOG_SECONDS=VIDEO_SECONDS");
+        points.emplace_back(l, v);
+      }
+      if (points.empty()) return fail("--log needs at least one --point");
+      auto r = syncManually(*db, opt->log, points);
+      if (!r) return fail(r.error());
+      rows.push_back({opt->log, "", "", 0, *r, ""});
+    } else {
+      SyncOptions o;
+      o.game = opt->game;
+      o.whistleLatency = opt->latency;
+      if (!opt->json) o.report = [](const std::string& line) { std::cerr << line << "\n"; };
+      auto r = syncGames(*db, o);
+      if (!r) return fail(r.error());
+      rows = std::move(*r);
+    }
+    if (opt->json) {
+      nlohmann::json all = nlohmann::json::array();
+      for (const auto& r : rows) all.push_back(toJson(r));
+      std::cout << all.dump(2) << "\n";
+    } else {
+      printTable(rows);
+    }
+    for (const auto& r : rows)
+      if (!r.result) exitCode = 3;
+  });
+}
+
+}  // namespace kicklab::replay::cli
