@@ -16,6 +16,7 @@ add_library(kicklab_logparsing
   src/log_index.cpp
   src/log_problem.cpp
   src/log_reader.cpp
+  src/log_summary.cpp
   src/log_writer.cpp
   src/representations.cpp
 )

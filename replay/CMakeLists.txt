@@ -15,4 +15,6 @@ add_executable(replay
   cli/decide_command.cpp
 )
 target_link_libraries(replay PRIVATE kicklab_replay CLI11::CLI11)
+target_sources(replay PRIVATE cli/inspect_command.cpp)
+target_link_libraries(replay PRIVATE kicklab_logparsing)
 kicklab_configure_target(replay)

@@ -275,6 +275,9 @@ core::Status BehaviorLogWriter::writeFrame(const FrameRecord& frame) {
   if (frame.whistle) {
     if (auto s = out_->appendRepresentation(n, *frame.whistle); !s) return s;
   }
+  for (const auto& [name, payload] : frame.extra) {
+    if (auto s = out_->append(n, name, payload); !s) return s;
+  }
   return out_->appendRepresentation(n, FrameInfo{n, frame.timeMs});
 }
 

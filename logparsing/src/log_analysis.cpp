@@ -10,7 +10,7 @@ std::size_t forEachBehaviorFrame(const LogReader& reader, const BehaviorVisitor&
   const auto frameInfoId = index.nameId(FrameInfo::kName);
   if (!sparseId) return 0;
   const auto report = [&](const EntryRef& e, const FrameRef& f, const std::string& cause) {
-    if (onProblem) onProblem(LogProblem{e.offset, f.number, reader.describe(e, f, cause)});
+    if (onProblem) onProblem(LogProblem{e.offset(), f.number, reader.describe(e, f, cause)});
   };
   BehaviorReconstructor reconstructor;
   BehaviorFrame behavior;
@@ -86,7 +86,7 @@ LogAnalysis analyzeLog(const LogReader& reader, const KickRules& rules,
           if (b) {
             ball = *b;
           } else {
-            collect(LogProblem{e->offset, frame.number, reader.describe(*e, frame, b.error())});
+            collect(LogProblem{e->offset(), frame.number, reader.describe(*e, frame, b.error())});
           }
         }
         if (const EntryRef* e = poseId ? index.findEntry(frame, *poseId) : nullptr) {
@@ -94,7 +94,7 @@ LogAnalysis analyzeLog(const LogReader& reader, const KickRules& rules,
           if (p) {
             pose = *p;
           } else {
-            collect(LogProblem{e->offset, frame.number, reader.describe(*e, frame, p.error())});
+            collect(LogProblem{e->offset(), frame.number, reader.describe(*e, frame, p.error())});
           }
         }
         LoggedState state =

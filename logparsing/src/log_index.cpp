@@ -1,4 +1,8 @@
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <unordered_map>
 
@@ -32,20 +36,82 @@ const EntryRef* LogIndex::findEntry(const FrameRef& frame, std::string_view name
   return id ? findEntry(frame, *id) : nullptr;
 }
 
+namespace {
+
+// Bytes of an in-memory log.
+class MemorySource {
+ public:
+  explicit MemorySource(std::string_view data) : data_(data) {}
+  std::uint64_t size() const { return data_.size(); }
+  std::string_view window(std::uint64_t offset, std::size_t) { return data_.substr(offset); }
+  const std::string& error() const { return error_; }
+
+ private:
+  std::string_view data_;
+  std::string error_;
+};
+
+// Bytes of a file read with pread into one bounded buffer; the buffer is refilled from the
+// requested offset, so payloads larger than it are skipped without being read.
+class FileSource {
+ public:
+  FileSource(int fd, std::uint64_t size) : fd_(fd), size_(size), buffer_(kBufferSize) {}
+  std::uint64_t size() const { return size_; }
+  std::string_view window(std::uint64_t offset, std::size_t min) {
+    if (offset < begin_ ||
+        offset + std::min<std::uint64_t>(min, size_ - offset) > begin_ + filled_) {
+      begin_ = offset;
+      filled_ = 0;
+      const std::size_t want =
+          static_cast<std::size_t>(std::min<std::uint64_t>(kBufferSize, size_ - offset));
+      while (filled_ < want) {
+        const ssize_t got = ::pread(fd_, buffer_.data() + filled_, want - filled_,
+                                    static_cast<off_t>(offset + filled_));
+        if (got < 0 && errno == EINTR) continue;
+        if (got <= 0) {
+          error_ = got < 0 ? std::strerror(errno) : "file shrank while reading";
+          break;
+        }
+        filled_ += static_cast<std::size_t>(got);
+      }
+    }
+    return std::string_view(buffer_.data() + (offset - begin_), begin_ + filled_ - offset);
+  }
+  const std::string& error() const { return error_; }
+
+ private:
+  static constexpr std::size_t kBufferSize = 1u << 20;
+  int fd_;
+  std::uint64_t size_;
+  std::vector<char> buffer_;
+  std::uint64_t begin_ = 0;
+  std::size_t filled_ = 0;
+  std::string error_;
+};
+
+}  // namespace
+
 class LogIndexBuilder {
  public:
-  LogIndexBuilder(std::string_view data, const std::string& file, const ProblemSink& onProblem)
-      : data_(data), file_(file), onProblem_(onProblem) {}
+  LogIndexBuilder(const std::string& file, const ProblemSink& onProblem)
+      : file_(file), onProblem_(onProblem) {}
 
-  LogIndex build() {
-    const char* base = data_.data();
-    const std::uint64_t n = data_.size();
+  template <typename Source>
+  LogIndex build(Source& source) {
+    const std::uint64_t n = source.size();
+    size_ = n;
     std::uint64_t pos = 0;
     std::uint16_t previousName = kNoName;
+    constexpr std::size_t kMaxHeader = 4 + kMaxNameLength + 1 + 4;
     while (pos < n) {
       const std::uint64_t start = pos;
-      if (n - pos < 4) return truncated(start, std::nullopt);
-      const std::uint32_t frame = load32(base + pos);
+      const std::string_view w = source.window(pos, kMaxHeader);
+      if (w.size() < std::min<std::uint64_t>(kMaxHeader, n - pos)) {
+        return stop(start, std::nullopt, "read error: " + source.error());
+      }
+      const char* base = w.data();
+      if (w.size() < 4) return truncated(start, std::nullopt);
+      const std::uint32_t frame = load32(base);
       if (haveFrame_ && frame < current_.number) {
         const std::uint32_t previous = current_.number;
         closeFrame();  // the previous frame ended cleanly; the bad entry is not part of it
@@ -53,17 +119,15 @@ class LogIndexBuilder {
                     "frame number " + std::to_string(frame) + " is smaller than the previous " +
                         std::to_string(previous));
       }
-      const std::uint64_t nameBegin = pos + 4;
-      const std::uint64_t window = std::min<std::uint64_t>(n - nameBegin, kMaxNameLength + 1);
-      const void* zero = std::memchr(base + nameBegin, '\0', window);
+      const std::size_t window = std::min<std::size_t>(w.size() - 4, kMaxNameLength + 1);
+      const void* zero = std::memchr(base + 4, '\0', window);
       if (zero == nullptr) {
         if (window < kMaxNameLength + 1) return truncated(start, frame);
         return stop(
             start, frame,
             "representation name has no '\\0' within " + std::to_string(kMaxNameLength) + " bytes");
       }
-      const std::string_view name(base + nameBegin,
-                                  static_cast<const char*>(zero) - (base + nameBegin));
+      const std::string_view name(base + 4, static_cast<const char*>(zero) - (base + 4));
       if (name.empty()) return stop(start, frame, "empty representation name");
       for (const char c : name) {
         if (c < 0x20 || c > 0x7e) {
@@ -72,10 +136,10 @@ class LogIndexBuilder {
                           std::to_string(static_cast<unsigned char>(c)) + ")");
         }
       }
-      pos = nameBegin + name.size() + 1;
-      if (n - pos < 4) return truncated(start, frame);
-      const std::uint32_t size = load32(base + pos);
-      pos += 4;
+      const std::size_t sizeAt = 4 + name.size() + 1;
+      if (w.size() - sizeAt < 4) return truncated(start, frame);
+      const std::uint32_t size = load32(base + sizeAt);
+      pos += sizeAt + 4;
       if (size > kMaxPayloadSize) {
         return stop(start, frame,
                     "corrupt size " + std::to_string(size) + " of '" + std::string(name) +
@@ -91,7 +155,8 @@ class LogIndexBuilder {
         haveFrame_ = true;
         currentHasFrameInfo_ = false;
       }
-      index_.entries_.push_back(EntryRef{start, pos, size, *id});
+      if (index_.entries_.size() == index_.entries_.capacity()) reserveFor(pos, n);
+      index_.entries_.push_back(EntryRef{pos, size, *id, static_cast<std::uint16_t>(pos - start)});
       ++current_.entryCount;
       current_.end = pos + size;
       currentHasFrameInfo_ = currentHasFrameInfo_ || *id == frameInfoName_;
@@ -138,6 +203,29 @@ class LogIndexBuilder {
     return id;
   }
 
+  // Page faults dominate indexing on virtual machines; transparent huge pages (where the
+  // system offers them on request) cut their number by 512. Purely advisory.
+  static void adviseHugePages(const void* data, std::size_t bytes) {
+    constexpr std::uintptr_t kHuge = 2u << 20;
+    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+    const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  }
+
+  // Growing by doubling touches (and page-faults) twice the final memory and copies it; once
+  // some entries are known, reserve for the whole file at the density seen so far (+10 %).
+  void reserveFor(std::uint64_t pos, std::uint64_t n) {
+    auto& entries = index_.entries_;
+    if (entries.size() < 1024 || pos == 0) return;
+    const double perByte = static_cast<double>(entries.size()) / static_cast<double>(pos);
+    const auto estimate = static_cast<std::size_t>(perByte * static_cast<double>(n) * 1.1) + 1024;
+    entries.reserve(std::max(estimate, entries.size() * 2));
+    adviseHugePages(entries.data(), entries.capacity() * sizeof(EntryRef));
+    index_.frames_.reserve(static_cast<std::size_t>(static_cast<double>(index_.frames_.size()) /
+                                                    static_cast<double>(pos) * n * 1.1) +
+                           64);
+  }
+
   void closeFrame() {
     if (!haveFrame_) return;
     index_.frames_.push_back(current_);
@@ -169,12 +257,12 @@ class LogIndexBuilder {
     settleCurrentFrame(frame);
     report(start, frame,
            "truncated at byte " + std::to_string(start) + ": cut-off entry (file ends at byte " +
-               std::to_string(data_.size()) + ")" +
+               std::to_string(size_) + ")" +
                (haveFrame_ ? "; frame " + std::to_string(current_.number) + " dropped" : ""));
     return finish();
   }
 
-  LogIndex stop(std::uint64_t start, std::uint32_t frame, const std::string& cause) {
+  LogIndex stop(std::uint64_t start, std::optional<std::uint32_t> frame, const std::string& cause) {
     settleCurrentFrame(frame);
     report(start, frame,
            cause + "; reading stopped" +
@@ -187,7 +275,7 @@ class LogIndexBuilder {
     return std::move(index_);
   }
 
-  std::string_view data_;
+  std::uint64_t size_ = 0;
   const std::string& file_;
   const ProblemSink& onProblem_;
   LogIndex index_;
@@ -201,7 +289,14 @@ class LogIndexBuilder {
 };
 
 LogIndex buildIndex(std::string_view data, const std::string& file, const ProblemSink& onProblem) {
-  return LogIndexBuilder(data, file, onProblem).build();
+  MemorySource source(data);
+  return LogIndexBuilder(file, onProblem).build(source);
+}
+
+LogIndex buildIndexFromFile(int fd, std::uint64_t size, const std::string& file,
+                            const ProblemSink& onProblem) {
+  FileSource source(fd, size);
+  return LogIndexBuilder(file, onProblem).build(source);
 }
 
 }  // namespace kicklab::log

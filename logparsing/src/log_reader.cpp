@@ -26,15 +26,13 @@ struct LogReader::Mapping {
   }
 };
 
-LogReader::LogReader(std::string file, std::unique_ptr<Mapping> mapping, std::string owned,
-                     const ProblemSink& onProblem)
+LogReader::LogReader(std::string file, std::unique_ptr<Mapping> mapping, std::string owned)
     : file_(std::move(file)), mapping_(std::move(mapping)), owned_(std::move(owned)) {
   if (mapping_) {
     data_ = std::string_view(static_cast<const char*>(mapping_->address), mapping_->length);
   } else {
     data_ = owned_;
   }
-  index_ = buildIndex(data_, file_, onProblem);
 }
 
 LogReader::LogReader(LogReader&& other) noexcept
@@ -74,19 +72,23 @@ core::Result<LogReader> LogReader::open(const std::filesystem::path& path,
     if (mapping->address == MAP_FAILED) {
       return Error{file + ": cannot map: " + std::strerror(errno)};
     }
-    // Indexing reads front to back; let the kernel read ahead.
-    ::madvise(mapping->address, mapping->length, MADV_SEQUENTIAL);
   }
-  return LogReader(file, std::move(mapping), {}, onProblem);
+  // The mapping serves on-demand payload reads; indexing reads the file, which is much faster
+  // than faulting in every page of the mapping.
+  LogReader reader(file, std::move(mapping), {});
+  reader.index_ = buildIndexFromFile(fd, static_cast<std::uint64_t>(st.st_size), file, onProblem);
+  return reader;
 }
 
 LogReader LogReader::fromBuffer(std::string name, std::string data, const ProblemSink& onProblem) {
-  return LogReader(std::move(name), nullptr, std::move(data), onProblem);
+  LogReader reader(std::move(name), nullptr, std::move(data));
+  reader.index_ = buildIndex(reader.data_, reader.file_, onProblem);
+  return reader;
 }
 
 std::string LogReader::describe(const EntryRef& entry, const FrameRef& frame,
                                 const std::string& cause) const {
-  return formatProblem(file_, entry.offset, frame.number, cause);
+  return formatProblem(file_, entry.offset(), frame.number, cause);
 }
 
 template <typename T>

@@ -7,5 +7,6 @@
 namespace kicklab::replay::cli {
 
 void addDecideCommand(CLI::App& app, int& exitCode);
+void addInspectCommand(CLI::App& app, int& exitCode);
 
 }  // namespace kicklab::replay::cli

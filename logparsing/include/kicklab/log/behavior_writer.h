@@ -20,6 +20,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "kicklab/core/result.h"
@@ -48,6 +49,8 @@ struct FrameRecord {
   std::optional<BallModel> ball;
   std::optional<RobotPose> pose;
   std::optional<WhistlePercept> whistle;
+  /// Further representations (name, serialized payload), written before FrameInfo.
+  std::vector<std::pair<std::string, std::string>> extra;
 };
 
 class BehaviorLogWriter {

@@ -14,12 +14,14 @@
 
 namespace kicklab::log {
 
-/// One entry `u32 frame | name '\0' | u32 size | payload` of the log.
+/// One entry `u32 frame | name '\0' | u32 size | payload` of the log (16 bytes).
 struct EntryRef {
-  std::uint64_t offset = 0;         ///< byte offset of the entry's first byte
   std::uint64_t payloadOffset = 0;  ///< byte offset of the payload
   std::uint32_t size = 0;           ///< payload size in bytes
   std::uint16_t name = 0;           ///< index into LogIndex::names()
+  std::uint16_t headerSize = 0;     ///< bytes before the payload: 4 + name + 1 + 4
+  /// Byte offset of the entry's first byte.
+  std::uint64_t offset() const { return payloadOffset - headerSize; }
 };
 
 /// A run of consecutive entries with the same frame number.
@@ -76,5 +78,10 @@ inline constexpr std::size_t kMaxRepresentationNames = 65535;
 /// when the frame before it had one, counts as cut off too (N = end of file). Never allocates more
 /// than the index.
 LogIndex buildIndex(std::string_view data, const std::string& file, const ProblemSink& onProblem);
+/// The same, reading an open file descriptor with pread through one 4 MiB buffer (page-cache
+/// reads are several times faster than faulting in a mapping). A read error is reported like a
+/// structural problem.
+LogIndex buildIndexFromFile(int fd, std::uint64_t size, const std::string& file,
+                            const ProblemSink& onProblem);
 
 }  // namespace kicklab::log

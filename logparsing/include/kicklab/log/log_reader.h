@@ -1,6 +1,7 @@
 #pragma once
-// Reads a NaoTH game.log: maps the file read-only (no copy; bounded memory for multi-GB logs),
-// indexes it on open and decodes any representation of any frame on demand.
+// Reads a NaoTH game.log: indexes it on open (streaming pread through a 4 MiB buffer), maps the
+// file read-only for on-demand payload access (no copy; bounded memory for multi-GB logs) and
+// decodes any representation of any frame on demand.
 //
 // Thread-safety: a LogReader is immutable after open; concurrent const calls are safe.
 // Lifetime: payload views are valid as long as the LogReader lives.
@@ -50,8 +51,7 @@ class LogReader {
 
  private:
   struct Mapping;
-  LogReader(std::string file, std::unique_ptr<Mapping> mapping, std::string owned,
-            const ProblemSink& onProblem);
+  LogReader(std::string file, std::unique_ptr<Mapping> mapping, std::string owned);
 
   std::string file_;
   std::unique_ptr<Mapping> mapping_;
