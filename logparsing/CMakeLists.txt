@@ -9,6 +9,7 @@ add_subdirectory(proto)
 add_library(kicklab_logparsing
   src/behavior.cpp
   src/behavior_writer.cpp
+  src/gc_log.cpp
   src/kick_events.cpp
   src/kick_rules.cpp
   src/log_analysis.cpp

@@ -1,0 +1,291 @@
+#include "kicklab/log/gc_log.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace kicklab::log {
+using core::Error;
+
+namespace {
+
+// Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's days_from_civil).
+std::int64_t daysFromCivil(std::int64_t y, unsigned m, unsigned d) {
+  y -= m <= 2;
+  const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
+  const auto yoe = static_cast<unsigned>(y - era * 400);
+  const unsigned doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
+  const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+  return era * 146097 + static_cast<std::int64_t>(doe) - 719468;
+}
+
+bool validDate(int y, int mo, int d, int h, int mi, int s) {
+  return y >= 1970 && y < 3000 && mo >= 1 && mo <= 12 && d >= 1 && d <= 31 && h >= 0 && h <= 24 &&
+         mi >= 0 && mi < 60 && s >= 0 && s <= 60;
+}
+
+double epochSeconds(int y, int mo, int d, int h, int mi, int s) {
+  return static_cast<double>(daysFromCivil(y, static_cast<unsigned>(mo), static_cast<unsigned>(d)) *
+                                 86400 +
+                             h * 3600 + mi * 60 + s);
+}
+
+std::string upper(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+const std::vector<std::string>& stateNames() {
+  static const std::vector<std::string> names = {"INITIAL",  "READY",   "SET",    "PLAYING",
+                                                 "FINISHED", "STANDBY", "TIMEOUT"};
+  return names;
+}
+
+bool isState(const std::string& upperName) {
+  const auto& n = stateNames();
+  return std::find(n.begin(), n.end(), upperName) != n.end();
+}
+
+// One GC3 entry: a chunk of lines that starts with "- " (sequence item) or "---" (document).
+struct Chunk {
+  std::size_t line = 0;  // 1-based line of its first line
+  std::string text;
+};
+
+std::vector<Chunk> splitEntries(const std::string& text) {
+  std::vector<Chunk> chunks;
+  std::istringstream in(text);
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const bool starts = line.rfind("- ", 0) == 0 || line == "-" || line.rfind("---", 0) == 0;
+    // A document starts after its "---" line; report lines of the content.
+    if (starts || chunks.empty())
+      chunks.push_back({line.rfind("---", 0) == 0 ? number + 1 : number, {}});
+    if (line.rfind("---", 0) == 0) continue;
+    chunks.back().text += line;
+    chunks.back().text += '\n';
+  }
+  return chunks;
+}
+
+std::optional<double> timestampOf(const YAML::Node& node) {
+  const YAML::Node ts = node["timestamp"];
+  if (!ts || !ts.IsMap() || !ts["secs"]) return std::nullopt;
+  const double secs = ts["secs"].as<double>();
+  const double nanos = ts["nanos"] ? ts["nanos"].as<double>() : 0.0;
+  return secs + nanos * 1e-9;
+}
+
+}  // namespace
+
+std::string_view gcEventKindName(GcEventKind kind) {
+  switch (kind) {
+    case GcEventKind::StateChange:
+      return "state";
+    case GcEventKind::Goal:
+      return "goal";
+    case GcEventKind::Whistle:
+      return "whistle";
+    case GcEventKind::Action:
+      return "action";
+  }
+  return "?";
+}
+
+std::optional<double> parseRfc3339(const std::string& text) {
+  int y, mo, d, h, mi, s, n = 0;
+  if (std::sscanf(text.c_str(), "%4d-%2d-%2d%*1[Tt ]%2d:%2d:%2d%n", &y, &mo, &d, &h, &mi, &s, &n) !=
+          6 ||
+      n == 0 || !validDate(y, mo, d, h, mi, s) || h == 24) {
+    return std::nullopt;
+  }
+  double t = epochSeconds(y, mo, d, h, mi, s);
+  std::size_t i = static_cast<std::size_t>(n);
+  if (i < text.size() && text[i] == '.') {
+    double scale = 0.1;
+    for (++i; i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])); ++i) {
+      t += (text[i] - '0') * scale;
+      scale /= 10;
+    }
+  }
+  if (i < text.size() && (text[i] == 'Z' || text[i] == 'z'))
+    return i + 1 == text.size() ? std::optional(t) : std::nullopt;
+  int oh = 0, om = 0;
+  if (i < text.size() && (text[i] == '+' || text[i] == '-') &&
+      std::sscanf(text.c_str() + i + 1, "%2d:%2d", &oh, &om) == 2 && oh < 24 && om < 60) {
+    const double offset = oh * 3600.0 + om * 60.0;
+    return text[i] == '+' ? t - offset : t + offset;
+  }
+  return std::nullopt;
+}
+
+core::Result<GcLog> parseGc3Log(const std::string& text, const std::string& source) {
+  GcLog log;
+  log.format = GcLogFormat::GameController3Yaml;
+  std::optional<std::string> lastState;
+  std::size_t entries = 0;
+  const auto problem = [&](std::size_t line, const std::string& cause) {
+    log.problems.push_back(source + ": line " + std::to_string(line) + ": " + cause);
+  };
+  for (const Chunk& chunk : splitEntries(text)) {
+    if (trim(chunk.text).empty()) continue;
+    YAML::Node node;
+    try {
+      node = YAML::Load(chunk.text);
+    } catch (const YAML::Exception& e) {
+      problem(chunk.line + static_cast<std::size_t>(std::max(0, e.mark.line)),
+              "cannot parse entry: " + e.msg);
+      continue;
+    }
+    if (node.IsSequence() && node.size() == 1) node = node[0];
+    if (!node.IsMap() || !node["entry"]) {
+      problem(chunk.line, "not a GameController 3 entry (no 'entry')");
+      continue;
+    }
+    try {
+      const auto time = timestampOf(node);
+      if (!time) {
+        problem(chunk.line, "entry without timestamp {secs, nanos}");
+        continue;
+      }
+      ++entries;
+      const YAML::Node entry = node["entry"];
+      const std::string tag = entry.Tag();
+      GcEvent ev;
+      ev.time = *time;
+      if (log.startWallClock) ev.wallClock = *log.startWallClock + ev.time;
+      if (tag == "!metadata") {
+        if (entry["timestamp"]) {
+          const auto wall = parseRfc3339(entry["timestamp"].as<std::string>());
+          if (!wall) {
+            problem(chunk.line, "metadata timestamp is not RFC 3339");
+          } else {
+            log.startWallClock = *wall - *time;
+            // Events before the metadata get the wall clock too.
+            for (auto& e : log.events) e.wallClock = *log.startWallClock + e.time;
+          }
+        }
+        continue;
+      }
+      if (tag == "!gameState") {
+        if (!entry["state"]) continue;
+        const std::string state = upper(entry["state"].as<std::string>());
+        if (lastState && *lastState == state) continue;
+        lastState = state;
+        ev.kind = GcEventKind::StateChange;
+        ev.state = state;
+        log.events.push_back(ev);
+        continue;
+      }
+      if (tag == "!action") {
+        const YAML::Node action = entry["action"];
+        if (!action || !action["type"]) {
+          problem(chunk.line, "action without type");
+          continue;
+        }
+        const std::string type = action["type"].as<std::string>();
+        const YAML::Node args = action["args"];
+        if (type == "goal") {
+          ev.kind = GcEventKind::Goal;
+          ev.detail = args && args.IsMap() && args["side"] ? args["side"].as<std::string>() : "";
+        } else if (type == "freeSetPlay") {
+          ev.kind = GcEventKind::Whistle;
+          ev.detail = type;
+        } else {
+          ev.kind = GcEventKind::Action;
+          ev.detail = type;
+        }
+        log.events.push_back(ev);
+        continue;
+      }
+      // statusMessage, teamMessage, monitorRequest, end and future kinds carry no game event.
+    } catch (const YAML::Exception& e) {
+      problem(chunk.line, "unexpected entry content: " + e.msg);
+    }
+  }
+  if (entries == 0) return Error{source + ": no GameController 3 entry found"};
+  return log;
+}
+
+core::Result<GcLog> parseJavaGcLog(const std::string& text, const std::string& source) {
+  GcLog log;
+  log.format = GcLogFormat::JavaText;
+  std::istringstream in(text);
+  std::string line;
+  std::size_t number = 0;
+  std::optional<double> first;
+  while (std::getline(in, line)) {
+    ++number;
+    if (trim(line).empty()) continue;
+    int y, mo, d, h, mi, s, n = 0;
+    if (std::sscanf(line.c_str(), "%4d.%2d.%2d-%2d.%2d.%2d: %n", &y, &mo, &d, &h, &mi, &s, &n) !=
+            6 ||
+        n == 0) {
+      log.problems.push_back(source + ": line " + std::to_string(number) +
+                             ": not 'yyyy.M.dd-kk.mm.ss: message'");
+      continue;
+    }
+    if (!validDate(y, mo, d, h, mi, s)) {
+      log.problems.push_back(source + ": line " + std::to_string(number) + ": invalid date");
+      continue;
+    }
+    if (h == 24) h = 0;  // Java's "kk" counts hours 1..24; 24 is midnight
+    const double wall = epochSeconds(y, mo, d, h, mi, s);
+    if (!first) {
+      first = wall;
+      log.startWallClock = wall;
+    }
+    GcEvent ev;
+    ev.time = wall - *first;
+    ev.wallClock = wall;
+    const std::string message = trim(line.substr(static_cast<std::size_t>(n)));
+    const std::string upperMessage = upper(message);
+    ev.detail = message;
+    if (isState(upperMessage)) {
+      ev.kind = GcEventKind::StateChange;
+      ev.state = upperMessage;
+    } else if (upperMessage.rfind("GOAL FOR ", 0) == 0) {
+      ev.kind = GcEventKind::Goal;
+      ev.detail = lower(trim(message.substr(9)));
+    } else {
+      ev.kind = GcEventKind::Action;
+    }
+    log.events.push_back(std::move(ev));
+  }
+  if (!first) return Error{source + ": no line of the form 'yyyy.M.dd-kk.mm.ss: message'"};
+  return log;
+}
+
+core::Result<GcLog> readGcLog(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path.string() + ": cannot open file"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string content = text.str();
+  // Java logs start every line with a digit; GC3 logs with "- " or "---" or "timestamp:".
+  const auto firstChar = content.find_first_not_of(" \t\r\n");
+  if (firstChar != std::string::npos &&
+      std::isdigit(static_cast<unsigned char>(content[firstChar]))) {
+    return parseJavaGcLog(content, path.string());
+  }
+  return parseGc3Log(content, path.string());
+}
+
+}  // namespace kicklab::log

@@ -1,0 +1,254 @@
+// GameController log readers on hand-written fixture texts.
+
+#include "kicklab/log/gc_log.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace kicklab::log {
+namespace {
+
+// The layout GameController 3 writes: one sequence item per entry, appended.
+const char* kGc3Sequence = R"(- timestamp:
+    secs: 0
+    nanos: 0
+  entry: !metadata
+    creator: GameController
+    version: 1
+    timestamp: 2023-07-06T08:12:30.5Z
+    params:
+      game:
+        teams:
+          home:
+            number: 5
+- timestamp:
+    secs: 2
+    nanos: 250000000
+  entry: !gameState
+    sides: homeDefendsLeftGoal
+    phase: firstHalf
+    state: initial
+    setPlay: noSetPlay
+- timestamp:
+    secs: 10
+    nanos: 0
+  entry: !action
+    source: user
+    action:
+      type: waitForReady
+      args: null
+- timestamp:
+    secs: 10
+    nanos: 0
+  entry: !gameState
+    state: ready
+    teams:
+      home:
+        score: 0
+- timestamp:
+    secs: 11
+    nanos: 0
+  entry: !statusMessage
+    host: 10.0.5.13
+    data: AAEC
+- timestamp:
+    secs: 12
+    nanos: 0
+  entry: !gameState
+    state: ready
+- timestamp:
+    secs: 55
+    nanos: 0
+  entry: !gameState
+    state: set
+- timestamp:
+    secs: 60
+    nanos: 500000000
+  entry: !action
+    source: user
+    action:
+      type: freeSetPlay
+      args: null
+- timestamp:
+    secs: 60
+    nanos: 500000000
+  entry: !gameState
+    state: playing
+- timestamp:
+    secs: 61
+    nanos: 0
+  entry: !someFutureEntry
+    whatever: 1
+- timestamp:
+    secs: 200
+    nanos: 0
+  entry: !action
+    source: user
+    action:
+      type: goal
+      args:
+        side: away
+- timestamp:
+    secs: 201
+    nanos: 0
+  entry: !gameState
+    state: standby
+- timestamp: {secs: 300, nanos: 0}
+  entry: end
+- timestamp:
+    secs: 301
+  entry: !gameState
+    state: [unclosed
+)";
+
+TEST(Gc3Log, SequenceLayoutGivesTimedEvents) {
+  const auto log = parseGc3Log(kGc3Sequence, "gc.yaml");
+  ASSERT_TRUE(log.ok()) << log.error();
+  ASSERT_TRUE(log->startWallClock);
+  // 2023-07-06T08:12:30.5Z
+  EXPECT_DOUBLE_EQ(*log->startWallClock, 1688631150.5);
+  struct Expected {
+    double time;
+    GcEventKind kind;
+    std::string state, detail;
+  };
+  const std::vector<Expected> expected = {
+      {2.25, GcEventKind::StateChange, "INITIAL", ""},
+      {10.0, GcEventKind::Action, "", "waitForReady"},
+      {10.0, GcEventKind::StateChange, "READY", ""},
+      {55.0, GcEventKind::StateChange, "SET", ""},
+      {60.5, GcEventKind::Whistle, "", "freeSetPlay"},
+      {60.5, GcEventKind::StateChange, "PLAYING", ""},
+      {200.0, GcEventKind::Goal, "", "away"},
+      {201.0, GcEventKind::StateChange, "STANDBY", ""},
+  };
+  ASSERT_EQ(log->events.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const GcEvent& e = log->events[i];
+    EXPECT_DOUBLE_EQ(e.time, expected[i].time) << i;
+    EXPECT_EQ(e.kind, expected[i].kind) << i;
+    EXPECT_EQ(e.state, expected[i].state) << i;
+    EXPECT_EQ(e.detail, expected[i].detail) << i;
+    ASSERT_TRUE(e.wallClock) << i;
+    EXPECT_DOUBLE_EQ(*e.wallClock, 1688631150.5 + expected[i].time) << i;
+  }
+  // The cut-off last entry is reported with its line, everything before it is kept.
+  ASSERT_EQ(log->problems.size(), 1u);
+  EXPECT_EQ(log->problems[0].rfind("gc.yaml: line ", 0), 0u) << log->problems[0];
+  EXPECT_NE(log->problems[0].find("cannot parse entry"), std::string::npos) << log->problems[0];
+}
+
+TEST(Gc3Log, DocumentLayoutAndEventsBeforeMetadata) {
+  const char* text = R"(---
+timestamp:
+  secs: 1
+  nanos: 0
+entry: !gameState
+  state: initial
+---
+timestamp:
+  secs: 3
+  nanos: 0
+entry: !metadata
+  timestamp: 2024-07-16T10:00:00+02:00
+---
+timestamp:
+  secs: 4
+  nanos: 500000000
+entry: !action
+  source: user
+  action:
+    type: goal
+    args:
+      side: home
+---
+entry: !gameState
+  state: ready
+)";
+  const auto log = parseGc3Log(text, "doc.yaml");
+  ASSERT_TRUE(log.ok()) << log.error();
+  ASSERT_EQ(log->events.size(), 2u);
+  // 2024-07-16T08:00:00Z at t = 3 s.
+  EXPECT_DOUBLE_EQ(*log->startWallClock, 1721116800.0 - 3.0);
+  EXPECT_DOUBLE_EQ(*log->events[0].wallClock, 1721116800.0 - 2.0);
+  EXPECT_EQ(log->events[1].kind, GcEventKind::Goal);
+  EXPECT_EQ(log->events[1].detail, "home");
+  EXPECT_DOUBLE_EQ(log->events[1].time, 4.5);
+  ASSERT_EQ(log->problems.size(), 1u);
+  EXPECT_EQ(log->problems[0], "doc.yaml: line 24: entry without timestamp {secs, nanos}");
+}
+
+TEST(Gc3Log, TextWithoutEntriesIsAnError) {
+  EXPECT_EQ(parseGc3Log("just: a map\n", "x.yaml").error(),
+            "x.yaml: no GameController 3 entry found");
+  EXPECT_FALSE(parseGc3Log("", "empty.yaml").ok());
+  EXPECT_FALSE(parseGc3Log("\x01\x02: [\n", "bin.yaml").ok());
+}
+
+TEST(JavaGcLog, LinesGiveTimedEvents) {
+  const char* text =
+      "2015.7.22-14.03.51: Initial\n"
+      "2015.7.22-14.04.00: Ready\n"
+      "garbage line\n"
+      "2015.7.22-14.04.45: Set\n"
+      "2015.7.22-14.04.50: Playing\n"
+      "2015.7.22-14.06.02: Goal for Blue\n"
+      "2015.7.22-14.06.03: Ready\n"
+      "2015.7.22-14.06.30: Player Pushing Red 3\n"
+      "2015.7.22-24.00.10: Finished\n"
+      "2015.13.22-14.00.00: Set\n";
+  const auto log = parseJavaGcLog(text, "gc.txt");
+  ASSERT_TRUE(log.ok()) << log.error();
+  EXPECT_EQ(log->format, GcLogFormat::JavaText);
+  ASSERT_EQ(log->events.size(), 8u);
+  const double start = 1437573831.0;  // 2015-07-22 14:03:51 (unzoned)
+  EXPECT_DOUBLE_EQ(*log->startWallClock, start);
+  EXPECT_EQ(log->events[0].state, "INITIAL");
+  EXPECT_DOUBLE_EQ(log->events[1].time, 9.0);
+  EXPECT_EQ(log->events[1].state, "READY");
+  EXPECT_EQ(log->events[3].kind, GcEventKind::StateChange);
+  EXPECT_EQ(log->events[3].state, "PLAYING");
+  EXPECT_DOUBLE_EQ(log->events[3].time, 59.0);
+  EXPECT_EQ(log->events[4].kind, GcEventKind::Goal);
+  EXPECT_EQ(log->events[4].detail, "blue");
+  EXPECT_DOUBLE_EQ(*log->events[4].wallClock, start + 131.0);
+  EXPECT_EQ(log->events[6].kind, GcEventKind::Action);
+  EXPECT_EQ(log->events[6].detail, "Player Pushing Red 3");
+  // kk = 24 is midnight at the start of that day.
+  EXPECT_DOUBLE_EQ(log->events[7].time, 1437523210.0 - start);
+  ASSERT_EQ(log->problems.size(), 2u);
+  EXPECT_EQ(log->problems[0], "gc.txt: line 3: not 'yyyy.M.dd-kk.mm.ss: message'");
+  EXPECT_EQ(log->problems[1], "gc.txt: line 10: invalid date");
+  EXPECT_FALSE(parseJavaGcLog("no timestamps here\n", "x.txt").ok());
+}
+
+TEST(GcLog, ReadPicksTheFormat) {
+  const auto dir = std::filesystem::path(KICKLAB_BINARY_DIR);
+  {
+    std::ofstream(dir / "gc_java_fixture.txt") << "2016.7.1-10.00.00: Ready\n";
+    std::ofstream(dir / "gc3_fixture.yaml") << kGc3Sequence;
+  }
+  const auto java = readGcLog(dir / "gc_java_fixture.txt");
+  ASSERT_TRUE(java.ok()) << java.error();
+  EXPECT_EQ(java->format, GcLogFormat::JavaText);
+  const auto gc3 = readGcLog(dir / "gc3_fixture.yaml");
+  ASSERT_TRUE(gc3.ok()) << gc3.error();
+  EXPECT_EQ(gc3->format, GcLogFormat::GameController3Yaml);
+  EXPECT_EQ(gc3->events.size(), 8u);
+  EXPECT_FALSE(readGcLog(dir / "no_such_gc_log").ok());
+  std::filesystem::remove(dir / "gc_java_fixture.txt");
+  std::filesystem::remove(dir / "gc3_fixture.yaml");
+}
+
+TEST(GcLog, Rfc3339) {
+  EXPECT_DOUBLE_EQ(*parseRfc3339("1970-01-01T00:00:00Z"), 0.0);
+  EXPECT_DOUBLE_EQ(*parseRfc3339("2000-03-01T12:30:15.25Z"), 951913815.25);
+  EXPECT_DOUBLE_EQ(*parseRfc3339("2000-03-01T14:30:15-02:00"), 951913815.0 + 2 * 3600 + 7200);
+  EXPECT_FALSE(parseRfc3339("2000-03-01 12:30"));
+  EXPECT_FALSE(parseRfc3339("2000-03-01T12:30:15"));
+  EXPECT_FALSE(parseRfc3339("yesterday"));
+}
+
+}  // namespace
+}  // namespace kicklab::log
