@@ -47,10 +47,12 @@ add_executable(replay
   cli/experiment_command.cpp
   cli/frame_command.cpp
   cli/import_command.cpp
+  cli/inspect_command.cpp
   cli/labels_command.cpp
   cli/report_command.cpp
   cli/run_command.cpp
   cli/sync_command.cpp
 )
-target_link_libraries(replay PRIVATE kicklab_replay kicklab_video kicklab_db CLI11::CLI11 Qt5::Gui)
+target_link_libraries(replay PRIVATE kicklab_replay kicklab_logparsing kicklab_video kicklab_db
+                                     CLI11::CLI11 Qt5::Gui)
 kicklab_configure_target(replay)

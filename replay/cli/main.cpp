@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   kicklab::replay::cli::addLabelsCommand(app, exitCode);
   kicklab::replay::cli::addReportCommand(app, exitCode);
   kicklab::replay::cli::addExperimentCommand(app, exitCode);
+  kicklab::replay::cli::addInspectCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
