@@ -36,6 +36,7 @@ struct PerceptionParams {
   double ballLossesPerMinute = 1.0;  ///< short periods without ball percepts
   double whistleHearing = 0.8;       ///< probability that a robot hears a whistle
   double whistleLatency = 0.05;      ///< s from the whistle's start to its detection
+  double whistleJitter = 0.01;       ///< s, uniform extra detection latency
 };
 
 /// How often kicks fail, and how.
