@@ -159,7 +159,14 @@ BENCHMARK(BM_PrefetchedJump)->Unit(benchmark::kMillisecond)->Iterations(20)->Use
 void BM_Encode720(benchmark::State& state) {
   const int w = 1280, h = 720, frames = static_cast<int>(state.range(0));
   const char* preset = std::getenv("KICKLAB_BENCH_PRESET");
-  std::vector<std::uint8_t> rgb(static_cast<size_t>(w) * h * 3);
+  std::vector<std::uint8_t> rgb(static_cast<size_t>(w) * h * 3), background(rgb.size());
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      auto* p = &background[(static_cast<size_t>(y) * w + x) * 3];
+      p[0] = 40, p[2] = 40;
+      p[1] = static_cast<std::uint8_t>(120 + (x / 64 + y / 64) % 2 * 20);
+    }
+  }
   std::vector<float> audio(1600);
   const std::string path =
       (std::filesystem::temp_directory_path() / "kicklab_bench_encode.mp4").string();
@@ -172,15 +179,14 @@ void BM_Encode720(benchmark::State& state) {
     auto enc = VideoEncoder::open(path, s);
     if (!enc) return state.SkipWithError(enc.error().c_str());
     for (int k = 0; k < frames; ++k) {
-      for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
+      // A field-like background with a moving ball: cheap to draw, so the encoder is measured.
+      std::copy(background.begin(), background.end(), rgb.begin());
+      const int bx = 40 + (3 * k) % (w - 80), by = h / 2;
+      for (int y = by - 20; y < by + 20; ++y) {
+        for (int x = bx - 20; x < bx + 20; ++x) {
+          if ((x - bx) * (x - bx) + (y - by) * (y - by) >= 400) continue;
           auto* p = &rgb[(static_cast<size_t>(y) * w + x) * 3];
-          const bool ball = (x - 40 - 3 * k % (w - 80)) * (x - 40 - 3 * k % (w - 80)) +
-                                (y - h / 2) * (y - h / 2) <
-                            400;
-          p[0] = ball ? 255 : 40;
-          p[1] = ball ? 128 : static_cast<std::uint8_t>(120 + (x / 64 + y / 64) % 2 * 20);
-          p[2] = ball ? 0 : 40;
+          p[0] = 255, p[1] = 128, p[2] = 0;
         }
       }
       if (!enc->addFrame(rgb.data(), w * 3)) return state.SkipWithError("addFrame");

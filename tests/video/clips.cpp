@@ -69,6 +69,15 @@ std::string makeClip(const std::string& name, const std::string& ffmpegArgs) {
 }
 
 std::vector<std::string> ffmpegFrameHashes(const std::string& path) {
+  // Cached per path and file size: clips are made once per process and some are rewritten.
+  static std::mutex mutex;
+  static std::map<std::pair<std::string, std::uintmax_t>, std::vector<std::string>> cache;
+  std::error_code ec;
+  const auto key = std::make_pair(path, std::filesystem::file_size(path, ec));
+  {
+    std::lock_guard lock(mutex);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+  }
   int status = 0;
   const std::string out =
       run("ffmpeg -nostdin -loglevel error -i " + path +
@@ -87,6 +96,8 @@ std::vector<std::string> ffmpegFrameHashes(const std::string& path) {
     if (auto eq = h.find('='); eq != std::string::npos) h = h.substr(eq + 1);
     hashes.push_back(h);
   }
+  std::lock_guard lock(mutex);
+  cache[key] = hashes;
   return hashes;
 }
 

@@ -67,7 +67,15 @@ VideoFrame FrameDecoder::convert(const AVFrame* f, std::int64_t n, int outW, int
     swsColorspace_ = f->colorspace;
     swsRange_ = f->color_range;
   }
-  auto pixels = std::make_shared<std::vector<std::uint8_t>>(static_cast<size_t>(w) * h * 3);
+  const size_t bytes = static_cast<size_t>(w) * h * 3;
+  std::shared_ptr<std::vector<std::uint8_t>> pixels;
+  if (!pool_.empty() && pool_.back()->size() == bytes) {
+    pixels = std::move(pool_.back());
+    pool_.pop_back();
+  } else {
+    pool_.clear();
+    pixels = std::make_shared<std::vector<std::uint8_t>>(bytes);
+  }
   std::uint8_t* dst[4] = {pixels->data(), nullptr, nullptr, nullptr};
   int dstStride[4] = {w * 3, 0, 0, 0};
   sws_scale(sws_.get(), f->data, f->linesize, 0, f->height, dst, dstStride);
@@ -78,6 +86,14 @@ VideoFrame FrameDecoder::convert(const AVFrame* f, std::int64_t n, int outW, int
   out.height = h;
   out.rgb = std::move(pixels);
   return out;
+}
+
+void FrameDecoder::recycle(std::shared_ptr<const std::vector<std::uint8_t>>&& pixels) {
+  // Sole owner: no one else can see the buffer, so handing it out as writable is safe (it was
+  // created non-const by convert()).
+  if (pixels && pixels.use_count() == 1 && pool_.size() < 4) {
+    pool_.push_back(std::const_pointer_cast<std::vector<std::uint8_t>>(std::move(pixels)));
+  }
 }
 
 std::string FrameDecoder::decode(std::int64_t first, std::int64_t last, int outW, int outH,

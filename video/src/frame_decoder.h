@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "av_handles.h"
 #include "kicklab/video/frame_index.h"
@@ -33,6 +34,9 @@ class FrameDecoder {
 
   const DecodeStats& stats() const { return stats_; }
   void setSkipNonReference(bool skip) { skipNonReference_ = skip; }
+  /// Gives a frame's pixels back for reuse once nobody else holds them (saves a large
+  /// allocation and its page faults per frame).
+  void recycle(std::shared_ptr<const std::vector<std::uint8_t>>&& pixels);
 
  private:
   FrameDecoder(const std::string& path, const FrameIndex& index) : path_(path), index_(index) {}
@@ -47,6 +51,7 @@ class FrameDecoder {
   PacketPtr packet_;
   FramePtr frame_;
   SwsPtr sws_;
+  std::vector<std::shared_ptr<std::vector<std::uint8_t>>> pool_;
   int swsColorspace_ = -1, swsRange_ = -1;
   std::int64_t lastOut_ = -1;  // number of the last frame the decoder returned since the seek
   bool demuxEof_ = false, drained_ = true, skipNonReference_ = true;

@@ -61,11 +61,9 @@ struct FrameReader::Impl {
   void evict() {
     while (static_cast<int>(cache.size()) > std::max(1, options.cacheFrames)) {
       const auto front = cache.begin(), back = std::prev(cache.end());
-      if (cursor - front->first >= back->first - cursor) {
-        cache.erase(front);
-      } else {
-        cache.erase(back);
-      }
+      const auto victim = cursor - front->first >= back->first - cursor ? front : back;
+      decoder->recycle(std::move(victim->second.rgb));
+      cache.erase(victim);
     }
   }
 
