@@ -9,6 +9,8 @@
 #include <mutex>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace kicklab::video::testing {
 
 namespace {
@@ -58,14 +60,25 @@ bool runFfmpeg(const std::string& args) {
 }
 
 std::string makeClip(const std::string& name, const std::string& ffmpegArgs) {
+  // Clips are shared by every test process of this build (ctest runs each test on its own):
+  // named after a hash of their arguments, written under a temporary name and renamed.
   static std::mutex mutex;
-  static std::map<std::string, std::string> made;
   std::lock_guard lock(mutex);
-  if (auto it = made.find(name); it != made.end()) return it->second;
-  const std::string path = scratchDir() + "/" + name;
-  const bool ok = runFfmpeg(ffmpegArgs + " " + path);
-  made[name] = ok ? path : "";
-  return made[name];
+  const std::filesystem::path dir = std::filesystem::path(KICKLAB_BINARY_DIR) / "tests/video/clips";
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const auto tag = std::hash<std::string>{}(ffmpegArgs)&0xffffffffu;
+  const std::string path = (dir / (std::to_string(tag) + "_" + name)).string();
+  if (std::filesystem::exists(path, ec)) return path;
+  const auto dot = name.rfind('.');
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid()) +
+                          (dot == std::string::npos ? "" : name.substr(dot));
+  if (!runFfmpeg(ffmpegArgs + " " + tmp)) {
+    std::filesystem::remove(tmp, ec);
+    return "";
+  }
+  std::filesystem::rename(tmp, path, ec);
+  return ec ? "" : path;
 }
 
 std::vector<std::string> ffmpegFrameHashes(const std::string& path) {

@@ -16,8 +16,9 @@ bool haveFfmpeg();
 const std::string& scratchDir();
 /// Runs `ffmpeg -y -loglevel error <args>`; true on exit code 0.
 bool runFfmpeg(const std::string& args);
-/// Makes (once per process) the clip `name` in scratchDir() from ffmpeg arguments; returns its
-/// path, or "" when ffmpeg failed.
+/// Makes the clip `name` from ffmpeg arguments (once per build: kept in the build folder under
+/// tests/video/clips, named after the arguments); returns its path, or "" when ffmpeg failed.
+/// Tests must not modify clips; they copy them into scratchDir() first.
 std::string makeClip(const std::string& name, const std::string& ffmpegArgs);
 /// The CRC-32 (hex) of every frame of the best video stream as rgb24 at full size, from
 /// `ffmpeg -f framehash -hash CRC32 -fps_mode passthrough`, in presentation order.
