@@ -35,6 +35,6 @@ echo "decode 1080p (1 min), -f null: $(bench -threads "$threads" -i "$tmp/g250.m
 echo "decode 1080p (1 min), -pix_fmt rgb24 -f null: $(bench -threads "$threads" -i "$tmp/g250.mp4" -pix_fmt rgb24 -f null -)"
 echo "decode 720p (1 min), -f null: $(bench -threads "$threads" -i "$tmp/s720.mp4" -f null -)"
 echo "decode 720p (1 min), -pix_fmt rgb24 -f null: $(bench -threads "$threads" -i "$tmp/s720.mp4" -pix_fmt rgb24 -f null -)"
-preset="${KICKLAB_BENCH_PRESET:-veryfast}"
+preset="${KICKLAB_BENCH_PRESET:-superfast}"
 echo "encode 720p30 30 s testsrc2 (x264 $preset, GOP 120, 2 B-frames) + AAC: $(bench -f lavfi -i testsrc2=s=1280x720:r=30:d=30 -f lavfi -i sine=f=1000:r=48000:d=30 -c:v libx264 -preset "$preset" -g 120 -bf 2 -threads "$threads" -c:a aac -b:a 96k -y "$tmp/enc.mp4")"
 echo "testsrc2 720p30 30 s generation alone: $(bench -f lavfi -i testsrc2=s=1280x720:r=30:d=30 -f null -)"

@@ -18,16 +18,18 @@
 namespace kicklab::video {
 
 struct EncoderSettings {
-  int width = 1280;                 ///< pixels, even
-  int height = 720;                 ///< pixels, even
-  int fps = 30;                     ///< frames per second (constant frame rate)
-  int gop = 120;                    ///< keyframe interval, frames
-  int crf = 23;                     ///< x264 constant rate factor (0 lossless .. 51)
-  std::string preset = "veryfast";  ///< x264 preset (ultrafast .. placebo)
-  int maxBFrames = 2;               ///< B-frames between references (0 = none)
-  int threads = 2;                  ///< encoder threads (0 = libav chooses)
-  int audioSampleRate = 48000;      ///< Hz; 0 = no audio stream
-  int audioBitRate = 96000;         ///< bit/s
+  int width = 1280;  ///< pixels, even
+  int height = 720;  ///< pixels, even
+  int fps = 30;      ///< frames per second (constant frame rate)
+  int gop = 120;     ///< keyframe interval, frames
+  int crf = 23;      ///< x264 constant rate factor (0 lossless .. 51)
+  /// x264 preset (ultrafast .. placebo); superfast keeps B-frames and encodes 10 min of 720p30
+  /// in about 110 s on 2 loaded cores (ultrafast: about 85 s, no B-frames).
+  std::string preset = "superfast";
+  int maxBFrames = 2;           ///< B-frames between references (0 = none)
+  int threads = 2;              ///< encoder threads (0 = libav chooses)
+  int audioSampleRate = 48000;  ///< Hz; 0 = no audio stream
+  int audioBitRate = 96000;     ///< bit/s
 };
 
 class VideoEncoder {
