@@ -1,5 +1,7 @@
 # kicklab_logparsing: NaoTH game.log reader/writer, behavior reconstruction, kick events,
 # GameController log readers (DESIGN.md §3, §4).
+option(KICKLAB_FUZZ "Build libFuzzer targets (clang only)" OFF)
+
 find_package(Protobuf REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -26,5 +28,5 @@ target_link_libraries(kicklab_logparsing PUBLIC kicklab_core
                       PRIVATE kicklab_logparsing_proto nlohmann_json::nlohmann_json yaml-cpp)
 kicklab_configure_target(kicklab_logparsing)
 if(KICKLAB_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  target_compile_options(kicklab_logparsing PRIVATE -fsanitize=fuzzer-no-link)
+  target_compile_options(kicklab_logparsing PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
 endif()
