@@ -160,7 +160,10 @@ Result<Database> Database::open(const std::string& path, const OpenOptions& opti
   if (auto s = impl->run("PRAGMA foreign_keys=ON", "enable foreign keys"); !s) {
     return Error{s.error()};
   }
-  if (auto s = impl->run("PRAGMA synchronous=FULL", "set synchronous"); !s) {
+  if (auto s = impl->run(
+          options.syncEveryCommit ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL",
+          "set synchronous");
+      !s) {
     return Error{s.error()};
   }
 

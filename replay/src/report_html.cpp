@@ -192,14 +192,15 @@ QImage fieldMap(const Report& r, const std::string& group) {
 }  // namespace
 
 core::Result<std::string> formatReportHtml(const Report& r) {
-  // QPainter text needs a QGuiApplication; make an offscreen one for this call if none exists.
-  std::optional<QGuiApplication> app;
+  // QPainter text needs a QGuiApplication. When the caller has none, one offscreen instance is
+  // made on first use and kept for the process (destroying the offscreen platform leaks in Qt).
   static int argc = 1;
   static char arg0[] = "kicklab-report";
   static char* argv[] = {arg0, nullptr};
   if (QGuiApplication::instance() == nullptr) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-    app.emplace(argc, argv);
+    static QGuiApplication* const app = new QGuiApplication(argc, argv);
+    (void)app;
   }
   std::string html =
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>Kick label report</title>\n"

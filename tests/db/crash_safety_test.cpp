@@ -112,16 +112,16 @@ TEST(CrashSafety, KilledWriterLosesNoReportedChange) {
     events = test::seed(*db, kEvents).events;
   }
   std::mt19937 rng(20150722);
-  std::uniform_int_distribution<int> delayMs(2, 80);
+  std::uniform_int_distribution<int> delayMs(0, 80);
   int totalReported = 0;
   for (int run = 0; run < 8; ++run) {
     const std::string annotator = "crash" + std::to_string(run);
     Writer w = spawn(file, annotator, 0, 1, 3 * kEvents, true);
+    // Wait until the writer has committed its first change, then kill it at a random moment.
+    while (w.text.find("L ") == std::string::npos && pump(w, 50)) {
+    }
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::milliseconds(delayMs(rng));
-    // Wait until the writer is labeling, then let it run until the random deadline.
-    while (w.text.find("ready\n") == std::string::npos && pump(w, 50)) {
-    }
     while (std::chrono::steady_clock::now() < deadline && pump(w, 1)) {
     }
     ::kill(w.pid, SIGKILL);

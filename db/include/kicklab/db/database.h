@@ -7,7 +7,8 @@
 //   transaction, keeping all data. A newer schema version, a foreign SQLite database or a
 //   corrupt file is refused with a one-line error and left byte-for-byte unchanged.
 // - Every label change (setLabel, setComment, putAnnotation) is its own committed transaction
-//   with audit rows, durable before the call returns (synchronous=FULL). Called inside an open
+//   with audit rows, durable before the call returns (synchronous=FULL unless
+//   OpenOptions::syncEveryCommit is false). Called inside an open
 //   Transaction it becomes a savepoint of that transaction instead.
 // - Upserts use natural keys (see records.h): re-importing never duplicates rows and never
 //   drops annotations. Each upsert that changes a row appends an audit row.
@@ -25,10 +26,9 @@
 
 #include "kicklab/db/records.h"
 #include "kicklab/db/result.h"
+#include "kicklab/db/transaction.h"
 
 namespace kicklab::db {
-
-class Transaction;
 
 /// The schema version this build writes.
 inline constexpr int kSchemaVersion = 2;
@@ -39,6 +39,10 @@ struct OpenOptions {
   /// Schema version to create or migrate to; lower than kSchemaVersion only for migration tests
   /// and tools. A file already newer than this is refused.
   int schemaVersion = kSchemaVersion;
+  /// true: synchronous=FULL, every commit is fsynced (survives power loss). false:
+  /// synchronous=NORMAL, a commit survives a killed or crashed process but the last commits may
+  /// be lost on power loss (never corrupting the file).
+  bool syncEveryCommit = true;
   /// Wall clock (ms since the Unix epoch) for updated/created/audit times; empty = system clock.
   std::function<std::int64_t()> nowMs;
 };

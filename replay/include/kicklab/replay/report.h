@@ -96,7 +96,7 @@ std::string formatReportMarkdown(const Report& report);
 std::string formatReportCsv(const Report& report);
 std::string formatReportJson(const Report& report);
 /// One self-contained HTML file; charts are drawn with Qt (QPainter → PNG, embedded base64).
-/// Creates an offscreen QGuiApplication for the call when none exists. Call from the main thread.
+/// Creates an offscreen QGuiApplication (kept for the process) when none exists. Main thread only.
 core::Result<std::string> formatReportHtml(const Report& report);
 core::Result<std::string> formatReport(const Report& report, ReportFormat format);
 

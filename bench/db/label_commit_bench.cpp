@@ -1,0 +1,101 @@
+// One label change committed (its own transaction, audit row, synchronous=FULL in WAL mode) on
+// a database file on disk. Reports p50/p99/max latency per change as counters (aim: p99 < 5 ms).
+// The file lives in $KICKLAB_BENCH_DIR or the current directory (the disk under test).
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+#include "kicklab/db/database.h"
+
+namespace {
+
+using kicklab::db::Database;
+
+std::filesystem::path benchFile(const char* name) {
+  const char* dir = std::getenv("KICKLAB_BENCH_DIR");
+  return std::filesystem::path(dir != nullptr ? dir : ".") / name;
+}
+
+struct Fixture {
+  Database db;
+  std::vector<std::int64_t> events;
+};
+
+Fixture makeFixture(const std::filesystem::path& file, int events, bool syncEveryCommit) {
+  std::filesystem::remove(file);
+  std::filesystem::remove(file.string() + "-wal");
+  std::filesystem::remove(file.string() + "-shm");
+  kicklab::db::OpenOptions options;
+  options.syncEveryCommit = syncEveryCommit;
+  auto db = Database::open(file.string(), options);
+  if (!db) std::abort();
+  kicklab::db::LabelScheme s;
+  s.name = "bench";
+  for (int i = 0; i < 15; ++i) {
+    s.labels.push_back({"l" + std::to_string(i), kicklab::db::LabelGroup::kSituation, "", "", i});
+  }
+  if (!db->upsertLabelScheme(s)) std::abort();
+  kicklab::db::Game g;
+  g.name = "bench";
+  g.half = 1;
+  const auto gid = *db->upsertGame(g);
+  kicklab::db::RobotLog log;
+  log.gameId = gid;
+  log.path = "bench/game.log";
+  const auto lid = *db->upsertRobotLog(log);
+  Fixture f{std::move(db).value(), {}};
+  auto tx = f.db.begin();
+  for (int i = 0; i < events; ++i) {
+    kicklab::db::KickEvent e;
+    e.robotLogId = lid;
+    e.beginFrame = 10 * i;
+    e.endFrame = 10 * i + 5;
+    e.action = "kick_short";
+    f.events.push_back(*f.db.upsertKickEvent(e));
+  }
+  if (!tx || !tx->commit()) std::abort();
+  return f;
+}
+
+void BM_LabelChangeCommitted(benchmark::State& state) {
+  const auto file = benchFile("kicklab-bench-labels.db");
+  Fixture f = makeFixture(file, 400, state.range(0) != 0);
+  std::vector<double> ms;
+  ms.reserve(100000);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto event = f.events[i % f.events.size()];
+    const std::string key = "l" + std::to_string((i / f.events.size()) % 15);
+    const bool on = ((i / (15 * f.events.size())) % 2) == 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto s = f.db.setLabel({event, "bench", "bench"}, key, on);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (!s) {
+      state.SkipWithError(s.error().c_str());
+      break;
+    }
+    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    ++i;
+  }
+  if (!ms.empty()) {
+    std::sort(ms.begin(), ms.end());
+    auto pct = [&](double q) { return ms[std::min(ms.size() - 1, std::size_t(q * ms.size()))]; };
+    state.counters["p50_ms"] = pct(0.50);
+    state.counters["p99_ms"] = pct(0.99);
+    state.counters["max_ms"] = ms.back();
+  }
+  std::filesystem::remove(file);
+  std::filesystem::remove(file.string() + "-wal");
+  std::filesystem::remove(file.string() + "-shm");
+}
+// Arg 1: synchronous=FULL (default, fsync per commit); arg 0: synchronous=NORMAL.
+BENCHMARK(BM_LabelChangeCommitted)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();
