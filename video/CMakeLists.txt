@@ -15,6 +15,7 @@ add_library(kicklab_video
   src/frame_reader.cpp
   src/audio.cpp
   src/whistle_detector.cpp
+  src/whistle_refine.cpp
   src/image_file.cpp
 )
 target_include_directories(kicklab_video PUBLIC include)

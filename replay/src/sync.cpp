@@ -83,12 +83,13 @@ core::Result<std::vector<LogMoment>> readLogMoments(const fs::path& path) {
 core::Result<std::vector<VideoMoment>> detectVideoWhistles(const fs::path& path) {
   auto audio = video::decodeAudioMono(path.string(), kAudioRate);
   if (!audio) return core::Error{audio.error()};
-  auto onsets = video::detectWhistles(*audio);
-  if (!onsets) return core::Error{path.string() + ": " + onsets.error()};
+  auto coarse = video::detectWhistles(*audio);
+  if (!coarse) return core::Error{path.string() + ": " + coarse.error()};
+  const auto onsets = video::refineWhistleOnsets(*audio, std::move(*coarse));
   std::vector<VideoMoment> out;
   double strongest = 1e-9;
-  for (const auto& o : *onsets) strongest = std::max(strongest, o.strength);
-  for (const auto& o : *onsets) out.push_back({o.time, "whistle", o.strength / strongest});
+  for (const auto& o : onsets) strongest = std::max(strongest, o.strength);
+  for (const auto& o : onsets) out.push_back({o.time, "whistle", o.strength / strongest});
   return out;
 }
 

@@ -153,9 +153,20 @@ core::Result<SyncResult> autoSync(const std::vector<LogMoment>& log,
     anchors.push_back({ready->time, 0.0, "video-start", 0.05});
     method = "video-start";
   }
-  auto fit = fitSync(std::move(anchors));
+  // Whistles are precise to a frame, GameController-driven state changes only to ~0.5 s: when
+  // whistles exist they alone make the fit, and the weaker anchors are kept for their residuals.
+  const bool haveWhistles = std::any_of(anchors.begin(), anchors.end(),
+                                        [](const SyncAnchor& a) { return a.kind == "whistle"; });
+  std::vector<SyncAnchor> strong, weak;
+  for (auto& a : anchors) (!haveWhistles || a.kind == "whistle" ? strong : weak).push_back(a);
+  auto fit = fitSync(std::move(strong));
   if (!fit) return fit;
   fit->method = method;
+  for (auto& a : weak) {
+    a.residual = a.videoTime - fit->toVideo(a.logTime);
+    a.used = false;
+    fit->anchors.push_back(a);
+  }
   return fit;
 }
 

@@ -33,23 +33,32 @@ class DemoGame : public ::testing::Test {
     static char name[] = "test";
     static char* argv[] = {name, nullptr};
     app_ = new QGuiApplication(argc, argv);
-    dir_ = fs::temp_directory_path() / ("kicklab_demo_test_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    auto rc15 = loadPreset("rc15");
-    auto legacy = loadPreset("legacy");
-    ASSERT_TRUE(rc15 && legacy);
-    DemoGameSpec spec{"RC15-test-half1", "new", *rc15, *legacy, 5, 1.5};
-    DemoVideoSettings video;
-    video.width = 320;
-    video.height = 180;
-    status_ = generateDemoGame(spec, video, dir_, {}).ok() ? "" : "generation failed";
-    std::ifstream in(dir_ / "RC15-test-half1" / "truth.json");
+    // ctest runs every test in its own process: the game is generated once into the build tree
+    // (in a private folder, then renamed into place) and reused by the others. Bump the "-v1"
+    // when the generator changes what it writes.
+    const fs::path shared = fs::path(KICKLAB_BINARY_DIR) / "test-data" / "demo-rc15-seed5-v1";
+    if (!fs::exists(shared / "RC15-test-half1" / "truth.json")) {
+      const fs::path mine = shared.string() + ".tmp" + std::to_string(getpid());
+      fs::remove_all(mine);
+      auto rc15 = loadPreset("rc15");
+      auto legacy = loadPreset("legacy");
+      ASSERT_TRUE(rc15 && legacy);
+      DemoGameSpec spec{"RC15-test-half1", "new", *rc15, *legacy, 5, 1.5};
+      DemoVideoSettings video;
+      video.width = 320;
+      video.height = 180;
+      const auto s = generateDemoGame(spec, video, mine, {});
+      ASSERT_TRUE(s) << s.error();
+      std::error_code ec;
+      fs::rename(mine, shared, ec);  // fails harmlessly when another process was first
+      if (ec) fs::remove_all(mine);
+    }
+    dir_ = shared;
+    status_ = fs::exists(game() / "truth.json") ? "" : "generation failed";
+    std::ifstream in(game() / "truth.json");
     truth_ = nlohmann::json::parse(in);
   }
-  static void TearDownTestSuite() {
-    fs::remove_all(dir_);
-    delete app_;
-  }
+  static void TearDownTestSuite() { delete app_; }
   static fs::path game() { return dir_ / "RC15-test-half1"; }
 
   static inline QGuiApplication* app_ = nullptr;
@@ -140,10 +149,14 @@ TEST_F(DemoGame, VideoDecodesWithFfmpegAndHasTheHalfsDuration) {
   ASSERT_EQ(status_, "");
   if (std::system("ffmpeg -version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no ffmpeg CLI";
   const fs::path video = game() / "videos" / "RC15-test-half1.mp4";
-  const fs::path out = dir_ / "frames.txt";
+  const fs::path out = fs::temp_directory_path() / ("kicklab_frames_" + std::to_string(getpid()));
   const std::string cmd =
       "ffmpeg -v error -i '" + video.string() + "' -f framecrc - > '" + out.string() + "' 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
+  struct Remove {
+    fs::path p;
+    ~Remove() { fs::remove(p); }
+  } cleanup{out};
   std::ifstream in(out);
   int frames = 0;
   for (std::string line; std::getline(in, line);)
@@ -178,6 +191,7 @@ TEST_F(DemoGame, SyncRecoversTheTrueClocksFromAutomaticAnchors) {
   auto synced = syncGames(*db, {});
   ASSERT_TRUE(synced) << synced.error();
   ASSERT_EQ(synced->size(), 5u);
+  int driftChecked = 0;
   for (const auto& r : *synced) {
     ASSERT_TRUE(r.result) << r.error;
     const nlohmann::json* truth = nullptr;
@@ -185,7 +199,20 @@ TEST_F(DemoGame, SyncRecoversTheTrueClocksFromAutomaticAnchors) {
       if (t["number"] == r.playerNumber) truth = &t;
     ASSERT_NE(truth, nullptr);
     const double offset = (*truth)["offset_s"], drift = (*truth)["drift"];
-    EXPECT_NEAR(r.result->drift, drift, 20e-6) << "robot " << r.playerNumber;
+    int whistles = 0;
+    double first = 1e18, last = -1e18;
+    for (const auto& a : r.result->anchors)
+      if (a.used && a.kind == "whistle") {
+        ++whistles;
+        first = std::min(first, a.logTime);
+        last = std::max(last, a.logTime);
+      }
+    EXPECT_GE(whistles, 1) << "robot " << r.playerNumber;
+    // Drift is observable only between anchors a minute apart (a robot may miss a whistle).
+    if (last - first >= 60.0) {
+      ++driftChecked;
+      EXPECT_NEAR(r.result->drift, drift, 20e-6) << "robot " << r.playerNumber;
+    }
     // Offsets are judged over the logged span (an offset at log time 0 extrapolates the drift).
     auto logs = db->robotLogs(db->games()->front().id);
     ASSERT_TRUE(logs);
@@ -200,6 +227,7 @@ TEST_F(DemoGame, SyncRecoversTheTrueClocksFromAutomaticAnchors) {
     ASSERT_TRUE(stored && stored->has_value());
     EXPECT_NEAR((*stored)->offsetMs, r.result->offset * 1000.0, 1e-6);
   }
+  EXPECT_GE(driftChecked, 3);
 }
 
 }  // namespace kicklab::replay

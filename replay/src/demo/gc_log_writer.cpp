@@ -66,10 +66,10 @@ core::Status writeGcLog(const std::filesystem::path& path, const core::sim::Game
   timestamp(out, 0.0);
   out << YAML::Key << "entry" << YAML::Value << YAML::LocalTag("metadata") << YAML::BeginMap
       << YAML::Key << "creator" << YAML::Value << "KickLab demo" << YAML::Key << "timestamp"
-      << YAML::Value << clock.wallClockStart << YAML::Key
-      << "version" << YAML::Value << "kicklab-demo" << YAML::Key << "teams" << YAML::Value
-      << YAML::BeginMap << YAML::Key << "home" << YAML::Value << homeTeam << YAML::Key << "away"
-      << YAML::Value << awayTeam << YAML::EndMap << YAML::EndMap << YAML::EndMap;
+      << YAML::Value << clock.wallClockStart << YAML::Key << "version" << YAML::Value
+      << "kicklab-demo" << YAML::Key << "teams" << YAML::Value << YAML::BeginMap << YAML::Key
+      << "home" << YAML::Value << homeTeam << YAML::Key << "away" << YAML::Value << awayTeam
+      << YAML::EndMap << YAML::EndMap << YAML::EndMap;
 
   const auto& goals = game.goals();
   size_t nextGoal = 0;

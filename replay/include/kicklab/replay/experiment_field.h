@@ -6,8 +6,8 @@
 #include <cstdint>
 
 #include "kicklab/core/decision.h"
-#include "kicklab/replay/grid_potential_file.h"
 #include "kicklab/core/sim/score_time.h"
+#include "kicklab/replay/grid_potential_file.h"
 
 namespace kicklab::replay {
 

@@ -26,8 +26,9 @@ core::Result<std::vector<LogMoment>> readLogMoments(const std::filesystem::path&
 core::Result<std::vector<VideoMoment>> detectVideoWhistles(const std::filesystem::path& video);
 
 struct SyncOptions {
-  std::string game;               ///< only this game (name); "" = all games
-  double whistleLatency = 0.067;  ///< s from a whistle's start to the robot's detection frame (2 cycles)
+  std::string game;  ///< only this game (name); "" = all games
+  double whistleLatency =
+      0.067;  ///< s from a whistle's start to the robot's detection frame (2 cycles)
   std::function<void(const std::string&)> report;  ///< progress and problems, one line each
 };
 

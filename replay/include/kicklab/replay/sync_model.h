@@ -53,7 +53,9 @@ core::Result<SyncResult> fitSync(std::vector<SyncAnchor> anchors, double rejectS
 /// the video, game-state changes with GameController events (on the video clock) of the same
 /// state. The pairing uses the offset that most pairs agree on (voting within `tolerance` s).
 /// `whistleLatency` (s) is subtracted from robot whistle detections. Video start is the weakest
-/// anchor: it pairs the robot's first READY with video time 0 when nothing else matches.
+/// anchor: it pairs the robot's first READY with video time 0 when nothing else matches. When
+/// whistles pair, they alone are fitted (game-state changes reach robots up to ~0.5 s late) and
+/// the other anchors are returned unused with their residuals.
 core::Result<SyncResult> autoSync(const std::vector<LogMoment>& log,
                                   const std::vector<VideoMoment>& video,
                                   double whistleLatency = 0.05, double tolerance = 0.4);

@@ -31,4 +31,13 @@ struct WhistleOnset {
 Result<std::vector<WhistleOnset>> detectWhistles(const AudioTrack& audio,
                                                  const WhistleParams& params = {});
 
+/// Sharpens onset times to a few milliseconds (the detector's windows hop by ~16 ms): the band
+/// is isolated with a band-pass filter, its envelope smoothed over 2 ms, and the onset moved to
+/// where the envelope first rises 15 % of the way to the whistle's level, searched within
+/// ±`searchSeconds` of the coarse onset. Onsets without a clear rise keep their coarse time.
+std::vector<WhistleOnset> refineWhistleOnsets(const AudioTrack& audio,
+                                              std::vector<WhistleOnset> onsets,
+                                              const WhistleParams& params = {},
+                                              double searchSeconds = 0.06);
+
 }  // namespace kicklab::video

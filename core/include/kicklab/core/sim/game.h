@@ -59,7 +59,7 @@ struct GameConfig {
   double walkSpeed = 0.2;            ///< m/s
   double turnSpeed = 1.0471975512;   ///< rad/s
   double initialSeconds = 3.0, readySeconds = 10.0, setSeconds = 4.0;
-  double finishedSeconds = 3.0;     ///< the logs and the video go on this long after FINISHED
+  double finishedSeconds = 3.0;       ///< the logs and the video go on this long after FINISHED
   double gameControllerDelay = 15.0;  ///< s: robots that miss the whistle learn PLAYING this late
   PerceptionParams perception;
   KickFailureParams failures;
