@@ -7,6 +7,7 @@ add_library(kicklab_replay
   src/decision_report.cpp
   src/gc_events.cpp
   src/import.cpp
+  src/offscreen_gui.cpp
   src/presets.cpp
   src/replay_run.cpp
   src/sync.cpp

@@ -1,12 +1,12 @@
 #include <unistd.h>
 
-#include <QGuiApplication>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
 #include "commands.h"
 #include "kicklab/replay/demo_game.h"
+#include "kicklab/replay/offscreen_gui.h"
 #include "kicklab/replay/presets.h"
 
 namespace kicklab::replay::cli {
@@ -64,12 +64,7 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
       games.push_back(
           {home->name + "-demo-half1", home->name, *home, *away, opt->seed, opt->minutes});
     }
-    // Rendering needs Qt's font machinery, not a display.
-    if (std::getenv("QT_QPA_PLATFORM") == nullptr) setenv("QT_QPA_PLATFORM", "offscreen", 1);
-    int argc = 1;
-    char name[] = "replay";
-    char* argv[] = {name, nullptr};
-    QGuiApplication qt(argc, argv);
+    ensureOffscreenGui();  // rendering needs Qt's fonts, not a display
     for (const auto& g : games) {
       const bool tty = isatty(fileno(stderr));
       auto status = generateDemoGame(g, video, opt->out, [tty](const std::string& n, double f) {

@@ -3,11 +3,14 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "kicklab/video/libav_log.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"KickLab headless tools: import, sync, replay and report SPL kick decisions"};
   app.require_subcommand(1);
   int exitCode = 0;
+  // libav reports through our own error values; its own chatter stays off the terminal.
+  kicklab::video::setLibavLog(kicklab::video::LibavLog::kErrors);
   kicklab::replay::cli::addDecideCommand(app, exitCode);
   kicklab::replay::cli::addDemoCommand(app, exitCode);
   kicklab::replay::cli::addImportCommand(app, exitCode);

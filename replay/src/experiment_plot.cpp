@@ -2,12 +2,14 @@
 
 #include <QFont>
 #include <QGuiApplication>
+
 #include <QImage>
 #include <QPainter>
 #include <QPainterPath>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include "kicklab/replay/offscreen_gui.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 // fontconfig (loaded by Qt's text rendering) keeps a process-lifetime cache that LeakSanitizer
@@ -19,18 +21,6 @@ extern "C" const char* __lsan_default_suppressions() {
 
 namespace kicklab::replay::detail {
 namespace {
-
-// QPainter's text needs a QGuiApplication; a batch tool has none, so make an offscreen one once.
-void ensureGuiApplication() {
-  if (QGuiApplication::instance() != nullptr) return;
-  if (std::getenv("QT_QPA_PLATFORM") == nullptr) setenv("QT_QPA_PLATFORM", "offscreen", 0);
-  static int argc = 1;
-  static char name[] = "replay";
-  static char* argv[] = {name, nullptr};
-  // Never destroyed: tearing Qt down during static destruction is not safe; still reachable.
-  static const QGuiApplication* const app = new QGuiApplication(argc, argv);
-  (void)app;
-}
 
 QColor toQColor(const Rgb& c) {
   return QColor(c.r, c.g, c.b);
@@ -94,7 +84,7 @@ core::Status save(const QImage& image, const std::filesystem::path& png) {
 core::Status saveFieldHeatmap(const std::filesystem::path& png, const std::string& title,
                               const core::FieldGeometry& field, const FieldGrid& grid, double lo,
                               double hi) {
-  ensureGuiApplication();
+  ensureOffscreenGui();
   const FieldView v{20, 50, 80, 0.7, &field};
   QImage image(int(v.width()) + 140, int(v.height()) + 70, QImage::Format_RGB32);
   image.fill(Qt::white);
@@ -129,7 +119,7 @@ core::Status saveFieldHeatmap(const std::filesystem::path& png, const std::strin
 core::Status savePatchMaps(const std::filesystem::path& png, const std::string& title,
                            const core::FieldGeometry& field, const std::vector<PatchPanel>& panels,
                            double patchSize, const std::vector<LegendEntry>& legend) {
-  ensureGuiApplication();
+  ensureOffscreenGui();
   const double scale = 50, margin = 0.5;
   const FieldView proto{0, 0, scale, margin, &field};
   const int panelW = int(proto.width()) + 20;
@@ -175,7 +165,7 @@ core::Status saveLineChart(const std::filesystem::path& png, const std::string& 
                            const std::string& xLabel, const std::string& yLabel,
                            const std::vector<double>& xs, const std::vector<double>& ys,
                            bool logX) {
-  ensureGuiApplication();
+  ensureOffscreenGui();
   if (xs.empty() || xs.size() != ys.size()) return core::Error{png.string() + ": no data to plot"};
   const int w = 800, h = 500, left = 100, right = 30, top = 50, bottom = 70;
   QImage image(w, h, QImage::Format_RGB32);

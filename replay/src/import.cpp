@@ -1,9 +1,9 @@
 #include "kicklab/replay/import.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <fstream>
-#include <regex>
 
 #include "kicklab/db/database.h"
 #include "kicklab/db/transaction.h"
@@ -40,16 +40,35 @@ std::vector<fs::path> sortedFiles(const fs::path& dir, bool recursive) {
   return out;
 }
 
+// The half from a name ending in "half1", "h2", "_1", "-2" or just "1".
 int halfFromName(const std::string& name) {
-  static const std::regex half(R"((?:half|h|_)([12])$)", std::regex::icase);
-  std::smatch m;
-  return std::regex_search(name, m, half) ? std::stoi(m[1]) : 0;
+  if (name.empty()) return 0;
+  const char last = name.back();
+  if (last != '1' && last != '2') return 0;
+  if (name.size() >= 2 && std::isdigit(static_cast<unsigned char>(name[name.size() - 2]))) return 0;
+  const std::string before = name.substr(0, name.size() - 1);
+  std::string lower;
+  for (char c : before) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool marked = lower.empty() || lower.ends_with("half") || lower.ends_with("h") ||
+                      lower.ends_with("_") || lower.ends_with("-");
+  return marked ? last - '0' : 0;
 }
 
+// The competition from a token like "RC15" or "GO17" (two capitals and two digits).
 std::string eventFromName(const std::string& name) {
-  static const std::regex event(R"(\b((?:RC|GO|IO|EO|RO)\d{2}))");
-  std::smatch m;
-  return std::regex_search(name, m, event) ? m[1].str() : "";
+  static const char* const kEvents[] = {"RC", "GO", "IO", "EO", "RO"};
+  for (size_t i = 0; i + 4 <= name.size(); ++i) {
+    const bool startsToken = i == 0 || !std::isalnum(static_cast<unsigned char>(name[i - 1]));
+    const bool endsToken =
+        i + 4 == name.size() || !std::isalnum(static_cast<unsigned char>(name[i + 4]));
+    if (!startsToken || !endsToken) continue;
+    if (!std::isdigit(static_cast<unsigned char>(name[i + 2])) ||
+        !std::isdigit(static_cast<unsigned char>(name[i + 3])))
+      continue;
+    for (const char* e : kEvents)
+      if (name.compare(i, 2, e) == 0) return name.substr(i, 4);
+  }
+  return "";
 }
 
 // The archive layout: <game>/game_logs/<robot>/game.log, <game>/videos, <game>/gc_logs.
@@ -78,8 +97,10 @@ std::vector<DiscoveredGame> labelingToolGames(const fs::path& game) {
   std::sort(halves.begin(), halves.end());
   for (const auto& h : halves) {
     DiscoveredGame g;
-    g.name = game.filename().string() + "_" + h.filename().string();
+    // As the labeling tool names them: the game folder, and the half from its folder's name.
     g.half = halfFromName(h.filename().string());
+    g.name = g.half != 0 ? game.filename().string()
+                         : game.filename().string() + "_" + h.filename().string();
     for (const auto& f : sortedFiles(h, true))
       if (f.filename() == "game.log") g.robotLogs.push_back(f);
     if (g.robotLogs.empty()) continue;
@@ -128,11 +149,29 @@ core::Result<std::vector<DiscoveredGame>> discoverGames(const fs::path& dir) {
 }
 
 void parseRobotFolder(const std::string& folder, int& number, std::string& robotName) {
-  static const std::regex numberRe(R"(_(\d{1,2})_)");
-  static const std::regex naoRe(R"((Nao\d+))", std::regex::icase);
-  std::smatch m;
-  number = std::regex_search(folder, m, numberRe) ? std::stoi(m[1]) : 0;
-  robotName = std::regex_search(folder, m, naoRe) ? m[1].str() : "";
+  number = 0;
+  robotName.clear();
+  // "<player>_<number>_<NaoXXXX>_<stamp>": the first field of one or two digits between '_'.
+  std::vector<std::string> fields;
+  size_t start = 0;
+  for (size_t i = 0; i <= folder.size(); ++i)
+    if (i == folder.size() || folder[i] == '_') {
+      fields.push_back(folder.substr(start, i - start));
+      start = i + 1;
+    }
+  for (size_t i = 1; i + 1 < fields.size() && number == 0; ++i) {
+    const std::string& f = fields[i];
+    if (!f.empty() && f.size() <= 2 &&
+        std::all_of(f.begin(), f.end(), [](unsigned char c) { return std::isdigit(c); }))
+      number = std::stoi(f);
+  }
+  for (const std::string& f : fields) {
+    if (f.size() > 3 && (f.compare(0, 3, "Nao") == 0 || f.compare(0, 3, "nao") == 0) &&
+        std::all_of(f.begin() + 3, f.end(), [](unsigned char c) { return std::isdigit(c); })) {
+      robotName = f;
+      break;
+    }
+  }
 }
 
 core::Result<std::string> fileFingerprint(const fs::path& path) {

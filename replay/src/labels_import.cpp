@@ -265,6 +265,22 @@ core::Status importPerLog(db::Database& db, const db::LabelScheme& scheme,
                  "pass --annotator NAME"};
   }
   const fs::path logDir = source.parent_path();
+  // A label file next to an imported game.log belongs to that log, whatever the layout.
+  {
+    std::error_code ec;
+    const fs::path sibling = fs::weakly_canonical(fs::absolute(logDir / "game.log"), ec);
+    auto games = db.games();
+    if (!games) return Error{games.error()};
+    for (const db::Game& g : *games) {
+      auto logs = db.robotLogs(g.id);
+      if (!logs) return Error{logs.error()};
+      for (const db::RobotLog& l : *logs) {
+        if (fs::weakly_canonical(l.path, ec) != sibling) continue;
+        if (auto s = applyGroup(db, g, options.groups); !s) return s;
+        return importIntervals(db, scheme, l.id, annotator, intervals, file, options, summary);
+      }
+    }
+  }
   const std::string logName = logDir.filename().string();
   const std::string halfName = logDir.parent_path().filename().string();
   const std::string gameName = logDir.parent_path().parent_path().filename().string();

@@ -5,12 +5,14 @@
 #include <QColor>
 #include <QFont>
 #include <QGuiApplication>
+
 #include <QImage>
 #include <QPainter>
 #include <QPen>
 #include <QRectF>
 #include <cstdio>
 #include <optional>
+#include "kicklab/replay/offscreen_gui.h"
 
 #include "kicklab/core/field.h"
 #include "kicklab/replay/report.h"
@@ -192,16 +194,7 @@ QImage fieldMap(const Report& r, const std::string& group) {
 }  // namespace
 
 core::Result<std::string> formatReportHtml(const Report& r) {
-  // QPainter text needs a QGuiApplication. When the caller has none, one offscreen instance is
-  // made on first use and kept for the process (destroying the offscreen platform leaks in Qt).
-  static int argc = 1;
-  static char arg0[] = "kicklab-report";
-  static char* argv[] = {arg0, nullptr};
-  if (QGuiApplication::instance() == nullptr) {
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-    static QGuiApplication* const app = new QGuiApplication(argc, argv);
-    (void)app;
-  }
+  ensureOffscreenGui();
   std::string html =
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>Kick label report</title>\n"
       "<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse;margin:1em "

@@ -18,7 +18,7 @@ namespace kicklab::replay {
 
 /// One game half found in a folder.
 struct DiscoveredGame {
-  std::string name;  ///< folder name, e.g. "RC15-demo-half1" or "<game>_<half>"
+  std::string name;  ///< folder name, e.g. "RC15-demo-half1"; labeling-tool layout: "<game>"
   int half = 0;      ///< 1, 2 or 0 when the name does not tell
   std::vector<std::filesystem::path> robotLogs;  ///< game.log files
   std::vector<std::filesystem::path> videos;     ///< *.mp4 (also .mov, .mkv)

@@ -1,0 +1,28 @@
+#include "kicklab/replay/offscreen_gui.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <QGuiApplication>
+#include <cstdlib>
+#include <string>
+
+namespace kicklab::replay {
+
+void ensureOffscreenGui() {
+  if (QGuiApplication::instance() != nullptr) return;
+  if (std::getenv("QT_QPA_PLATFORM") == nullptr) setenv("QT_QPA_PLATFORM", "offscreen", 0);
+  if (std::getenv("XDG_RUNTIME_DIR") == nullptr) {
+    // Qt wants a private runtime folder; headless root shells often have none.
+    const std::string dir = "/tmp/runtime-" + std::to_string(getuid());
+    mkdir(dir.c_str(), 0700);
+    setenv("XDG_RUNTIME_DIR", dir.c_str(), 0);
+  }
+  static int argc = 1;
+  static char name[] = "replay";
+  static char* argv[] = {name, nullptr};
+  static const QGuiApplication* const app = new QGuiApplication(argc, argv);
+  (void)app;
+}
+
+}  // namespace kicklab::replay
