@@ -1,0 +1,52 @@
+#pragma once
+// The annotator's labels and comment of the current event, written through to the database:
+// every change is committed (with its audit row) before writeLabel/writeComment return, so a
+// crash or kill right after never loses it. Edits come from the undo commands in
+// label_commands.h, never from views directly.
+//
+// Errors (database busy, constraint): the change is not applied, failed() carries one line.
+// GUI thread only; the Session must outlive the model.
+
+#include <QObject>
+#include <QString>
+#include <cstdint>
+#include <set>
+#include <string>
+
+namespace kicklab::app {
+
+class Session;
+
+class AnnotationModel : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit AnnotationModel(Session& session, QObject* parent = nullptr);
+
+  /// Loads the annotator's annotation of `eventId` (0 = none).
+  void showEvent(std::int64_t eventId);
+  std::int64_t eventId() const { return eventId_; }
+  bool isSet(const std::string& key) const { return labels_.count(key) != 0; }
+  const std::string& comment() const { return comment_; }
+
+  /// Sets or clears a label of any event of the session; true when stored.
+  bool writeLabel(std::int64_t eventId, const std::string& key, bool on);
+  bool writeComment(std::int64_t eventId, const std::string& comment);
+
+ signals:
+  /// The current event's labels or comment changed.
+  void changed();
+  /// A change was stored; `what` says which ("balldirection on", "comment").
+  void saved(const QString& what);
+  void failed(const QString& message);
+
+ private:
+  void reload();
+
+  Session& session_;
+  std::int64_t eventId_ = 0;
+  std::set<std::string> labels_;
+  std::string comment_;
+};
+
+}  // namespace kicklab::app

@@ -1,0 +1,24 @@
+#pragma once
+// Scripted runs of the real window for tests, benchmarks and screenshots (kicklab options
+// --test-hotkey, --bench-jumps, --bench-playback, --screenshot). Each starts once the database
+// is open, the log tracks are loaded and the first frame is on screen, prints one result line
+// to stdout (flushed) and, except --test-hotkey, quits the application.
+
+#include <QString>
+
+namespace kicklab::app {
+
+class MainWindow;
+
+struct ScriptedRun {
+  QString hotkey;          ///< press this hotkey, print "hotkey KEY stored event ID", keep running
+  int jumps = 0;           ///< jump event to event this many times; print latency figures
+  double playSeconds = 0;  ///< play from the first event at 1× this long; print shown/dropped
+  QString screenshot;      ///< grab the window into this PNG after a short settle, then quit
+  int event = 0;           ///< go to this event (session index) before anything else
+};
+
+/// Arms the run on `window` (which must have a database open).
+void startScriptedRun(MainWindow& window, const ScriptedRun& run);
+
+}  // namespace kicklab::app

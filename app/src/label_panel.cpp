@@ -1,0 +1,245 @@
+#include "label_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTableView>
+#include <QTime>
+#include <QUndoStack>
+#include <QVBoxLayout>
+#include <set>
+
+#include "annotation_model.h"
+#include "event_list_model.h"
+#include "label_commands.h"
+#include "session.h"
+
+namespace kicklab::app {
+
+LabelPanel::LabelPanel(Session& session, AnnotationModel& annotations, EventListModel& events,
+                       QUndoStack& undo, QWidget* parent)
+    : QWidget(parent),
+      session_(session),
+      annotations_(annotations),
+      events_(events),
+      undo_(undo),
+      header_(new QLabel(this)),
+      boxesHost_(new QWidget(this)),
+      comment_(new QLineEdit(this)),
+      saved_(new QLabel(this)),
+      robot_(new QComboBox(this)),
+      action_(new QComboBox(this)),
+      labeled_(new QComboBox(this)),
+      table_(new QTableView(this)) {
+  header_->setTextFormat(Qt::RichText);
+  header_->setWordWrap(true);
+  comment_->setPlaceholderText(tr("comment (Enter stores it)"));
+  saved_->setTextFormat(Qt::PlainText);
+  labeled_->addItems({tr("all"), tr("labeled"), tr("unlabeled")});
+
+  auto* nav = new QHBoxLayout;
+  auto* prev = new QPushButton(tr("◀ Previous"), this);
+  auto* next = new QPushButton(tr("Next ▶"), this);
+  auto* unl = new QPushButton(tr("Next unlabeled (U)"), this);
+  for (auto* b : {prev, next, unl}) {
+    b->setFocusPolicy(Qt::NoFocus);
+    nav->addWidget(b);
+  }
+  connect(prev, &QPushButton::clicked, &events_, &EventListModel::previous);
+  connect(next, &QPushButton::clicked, &events_, &EventListModel::next);
+  connect(unl, &QPushButton::clicked, &events_, &EventListModel::nextUnlabeled);
+
+  auto* filters = new QHBoxLayout;
+  filters->addWidget(new QLabel(tr("Robot"), this));
+  filters->addWidget(robot_);
+  filters->addWidget(new QLabel(tr("Action"), this));
+  filters->addWidget(action_);
+  filters->addWidget(new QLabel(tr("Show"), this));
+  filters->addWidget(labeled_);
+  for (auto* c : {robot_, action_, labeled_}) {
+    c->setFocusPolicy(Qt::NoFocus);
+    connect(c, QOverload<int>::of(&QComboBox::activated), this, &LabelPanel::applyFilter);
+  }
+
+  table_->setModel(&events_);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->setFocusPolicy(Qt::NoFocus);
+  table_->verticalHeader()->setVisible(false);
+  table_->verticalHeader()->setDefaultSectionSize(20);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  connect(table_, &QTableView::clicked, this,
+          [this](const QModelIndex& i) { events_.setCurrent(events_.eventAt(i.row())); });
+
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(header_);
+  layout->addWidget(boxesHost_);
+  layout->addWidget(comment_);
+  layout->addWidget(saved_);
+  layout->addLayout(nav);
+  layout->addLayout(filters);
+  layout->addWidget(table_, 1);
+
+  connect(comment_, &QLineEdit::editingFinished, this, &LabelPanel::commitComment);
+  // Enter hands the keyboard back to the hotkeys.
+  connect(comment_, &QLineEdit::returnPressed, comment_, [this] { comment_->clearFocus(); });
+  connect(&annotations_, &AnnotationModel::changed, this, [this] {
+    updateBoxes();
+    updateHeader();
+  });
+  connect(&annotations_, &AnnotationModel::saved, this, [this](const QString& what) {
+    saved_->setStyleSheet(QStringLiteral("color: #2a8a2a"));
+    saved_->setText(tr("✔ saved: %1 · %2").arg(what, QTime::currentTime().toString("HH:mm:ss")));
+  });
+  connect(&annotations_, &AnnotationModel::failed, this, [this](const QString& message) {
+    saved_->setStyleSheet(QStringLiteral("color: #c02020; font-weight: bold"));
+    saved_->setText(tr("✘ NOT saved: %1").arg(message));
+  });
+  connect(&events_, &EventListModel::currentChanged, this, [this](int event) {
+    const int row = events_.rowOf(event);
+    if (row >= 0) {
+      table_->selectRow(row);
+      table_->scrollTo(events_.index(row, 0));
+    } else {
+      table_->clearSelection();
+    }
+    updateHeader();
+  });
+  connect(&session_, &Session::gameChanged, this, [this] {
+    rebuildFilters();
+    updateHeader();
+  });
+  connect(&session_, &Session::eventLabelsChanged, this, &LabelPanel::updateHeader);
+  connect(&session_, &Session::syncChanged, this, &LabelPanel::updateHeader);
+  connect(&events_, &QAbstractItemModel::modelReset, this, [this] {
+    const int row = events_.rowOf(events_.current());
+    if (row >= 0) table_->selectRow(row);
+  });
+  rebuildBoxes();
+  rebuildFilters();
+  updateHeader();
+  saved_->setText(tr("every change is stored at once"));
+}
+
+QCheckBox* LabelPanel::box(const std::string& key) const {
+  auto it = boxes_.find(key);
+  return it == boxes_.end() ? nullptr : it->second;
+}
+
+QString LabelPanel::savedText() const {
+  return saved_->text();
+}
+
+void LabelPanel::rebuildBoxes() {
+  auto* layout = new QHBoxLayout(boxesHost_);
+  layout->setContentsMargins(0, 0, 0, 0);
+  const std::pair<db::LabelGroup, QString> groups[] = {
+      {db::LabelGroup::kBasis, tr("Basis")},
+      {db::LabelGroup::kSituation, tr("Situation")},
+      {db::LabelGroup::kResult, tr("Result")}};
+  for (const auto& [group, title] : groups) {
+    auto* box = new QGroupBox(title, boxesHost_);
+    auto* v = new QVBoxLayout(box);
+    v->setSpacing(1);
+    for (const auto& label : session_.scheme().labels) {
+      if (label.group != group) continue;
+      const QString hotkey = QString::fromStdString(label.hotkey).toUpper();
+      auto* check =
+          new QCheckBox((hotkey.isEmpty() ? QString() : QStringLiteral("[%1] ").arg(hotkey)) +
+                            QString::fromStdString(label.key),
+                        box);
+      check->setToolTip(QString::fromStdString(label.text));
+      check->setFocusPolicy(Qt::NoFocus);
+      v->addWidget(check);
+      boxes_[label.key] = check;
+      const std::string key = label.key;
+      connect(check, &QCheckBox::clicked, this, [this, key, check](bool on) {
+        const std::int64_t id = annotations_.eventId();
+        if (id == 0) {
+          check->setChecked(false);
+          return;
+        }
+        undo_.push(new SetLabelCommand(annotations_, id, key, on));
+        updateBoxes();
+      });
+    }
+    v->addStretch();
+    layout->addWidget(box);
+  }
+}
+
+void LabelPanel::rebuildFilters() {
+  robot_->clear();
+  robot_->addItem(tr("all"), 0);
+  std::set<int> players;
+  for (const auto& l : session_.logs()) players.insert(l.log.playerNumber);
+  for (int p : players) robot_->addItem(tr("#%1").arg(p), p);
+  action_->clear();
+  action_->addItem(tr("all"), QString());
+  std::set<std::string> actions;
+  for (const auto& e : session_.events()) actions.insert(e.event.action);
+  for (const auto& a : actions)
+    action_->addItem(QString::fromStdString(a), QString::fromStdString(a));
+}
+
+void LabelPanel::applyFilter() {
+  EventFilter f;
+  f.player = robot_->currentData().toInt();
+  f.action = action_->currentData().toString().toStdString();
+  f.labeled = static_cast<EventFilter::Labeled>(labeled_->currentIndex());
+  events_.setFilter(f);
+}
+
+void LabelPanel::updateHeader() {
+  const int i = events_.current();
+  if (i < 0 || i >= static_cast<int>(session_.events().size())) {
+    header_->setText(tr("<b>No event</b> — %1 events in this game").arg(session_.events().size()));
+    return;
+  }
+  const auto& e = session_.events()[i];
+  const auto& log = session_.logs()[e.log].log;
+  QStringList who;
+  for (const auto& a : e.annotators) who << QString::fromStdString(a);
+  header_->setText(
+      tr("<b>Event %1/%2</b> · robot <b>#%3</b> %4 · %5 s (log %6 ms) · <b>%7</b><br>%8")
+          .arg(i + 1)
+          .arg(session_.events().size())
+          .arg(log.playerNumber)
+          .arg(QString::fromStdString(log.robotName))
+          .arg(session_.eventVideoBegin(i), 0, 'f', 2)
+          .arg(e.event.beginMs)
+          .arg(QString::fromStdString(e.event.action))
+          .arg(e.labeled
+                   ? tr("<span style='color:#2a8a2a'>labeled</span> by %1").arg(who.join(", "))
+               : who.isEmpty() ? tr("<span style='color:#c07000'>not labeled</span>")
+                               : tr("<span style='color:#c07000'>not labeled by you</span> (by %1)")
+                                     .arg(who.join(", "))));
+}
+
+void LabelPanel::updateBoxes() {
+  for (auto& [key, check] : boxes_) check->setChecked(annotations_.isSet(key));
+  const QString stored = QString::fromStdString(annotations_.comment());
+  if (!comment_->hasFocus() || comment_->text() == stored) comment_->setText(stored);
+}
+
+void LabelPanel::toggleLabel(const std::string& key) {
+  const std::int64_t id = annotations_.eventId();
+  if (id == 0 || box(key) == nullptr) return;
+  undo_.push(new SetLabelCommand(annotations_, id, key, !annotations_.isSet(key)));
+}
+
+void LabelPanel::commitComment() {
+  const std::int64_t id = annotations_.eventId();
+  const std::string text = comment_->text().toStdString();
+  if (id == 0 || text == annotations_.comment()) return;
+  undo_.push(new SetCommentCommand(annotations_, id, annotations_.comment(), text));
+}
+
+}  // namespace kicklab::app

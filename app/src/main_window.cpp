@@ -1,0 +1,345 @@
+#include "main_window.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <set>
+
+#include "background_job.h"
+#include "field_view.h"
+#include "kicklab/db/database.h"
+#include "kicklab/replay/import.h"
+#include "kicklab/replay/presets.h"
+#include "kicklab/replay/replay_run.h"
+#include "label_panel.h"
+#include "sync_panel.h"
+#include "timeline_view.h"
+#include "video_view.h"
+#include "workspace.h"
+
+namespace kicklab::app {
+
+namespace {
+constexpr int kMaxRecent = 8;
+const double kSpeeds[] = {0.1, 0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0};
+}  // namespace
+
+MainWindow::MainWindow(WindowOptions options, QWidget* parent)
+    : QMainWindow(parent), options_(std::move(options)) {
+  QSettings settings;
+  if (options_.annotator.isEmpty())
+    options_.annotator =
+        settings.value("annotator", qEnvironmentVariable("USER", "annotator")).toString();
+  setWindowTitle(tr("KickLab"));
+  status_ = new QLabel(this);
+  statusBar()->addWidget(status_, 1);
+  auto* placeholder = new QLabel(tr("Open a KickLab database (File ▸ Open, Ctrl+O)"), this);
+  placeholder->setAlignment(Qt::AlignCenter);
+  setCentralWidget(placeholder);
+  buildMenus();
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  if (!settings.contains("window/geometry")) resize(1500, 940);
+}
+
+MainWindow::~MainWindow() {
+  // Docks and central widget hold the workspace's views; the workspace deletes those first.
+  workspace_.reset();
+}
+
+void MainWindow::buildMenus() {
+  auto* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(
+      tr("&Open database…"), this,
+      [this] {
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Open KickLab database"), {},
+                                         tr("KickLab databases (*.db *.sqlite);;All files (*)"));
+        if (!path.isEmpty()) openDatabase(path);
+      },
+      QKeySequence::Open);
+  recentMenu_ = file->addMenu(tr("Open &recent"));
+  rebuildRecentMenu();
+  file->addAction(tr("&Import game folder…"), this, &MainWindow::importFolder);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+  editMenu_ = menuBar()->addMenu(tr("&Edit"));
+  auto* replay = menuBar()->addMenu(tr("&Replay"));
+  replay->addAction(tr("&Run a preset on all kick events…"), this, &MainWindow::runReplay);
+  viewMenu_ = menuBar()->addMenu(tr("&View"));
+  auto* settingsMenu = menuBar()->addMenu(tr("&Settings"));
+  settingsMenu->addAction(tr("&Annotator name…"), this, &MainWindow::chooseAnnotator);
+}
+
+QAction* MainWindow::addKey(const QString& text, const QList<QKeySequence>& keys,
+                            std::function<void()> slot) {
+  auto* a = new QAction(text, this);
+  a->setShortcuts(keys);
+  a->setShortcutContext(Qt::WindowShortcut);
+  connect(a, &QAction::triggered, this, std::move(slot));
+  addAction(a);
+  keyActions_.push_back(a);
+  return a;
+}
+
+QAction* MainWindow::actionFor(const QKeySequence& key) const {
+  for (auto* a : actions())
+    for (const auto& k : a->shortcuts())
+      if (k == key) return a;
+  for (auto* menu : menuBar()->findChildren<QMenu*>())
+    for (auto* a : menu->actions())
+      for (const auto& k : a->shortcuts())
+        if (k == key) return a;
+  return nullptr;
+}
+
+void MainWindow::installShortcuts() {
+  for (auto* a : keyActions_) delete a;
+  keyActions_.clear();
+  editMenu_->clear();
+  if (!workspace_) return;
+  Workspace* w = workspace_.get();
+  auto* undo = w->undoStack().createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence(QStringLiteral("Ctrl+Z")));
+  auto* redo = w->undoStack().createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts(
+      {QKeySequence(QStringLiteral("Ctrl+Shift+Z")), QKeySequence(QStringLiteral("Ctrl+Y"))});
+  editMenu_->addAction(undo);
+  editMenu_->addAction(redo);
+  keyActions_.push_back(undo);
+  keyActions_.push_back(redo);
+
+  std::set<QString> labelKeys;
+  for (const auto& label : w->session().scheme().labels) {
+    if (label.hotkey.empty()) continue;
+    const QString key = QString::fromStdString(label.hotkey).toUpper();
+    labelKeys.insert(key);
+    const std::string k = label.key;
+    addKey(tr("Toggle %1").arg(QString::fromStdString(label.key)), {QKeySequence(key)},
+           [w, k] { w->labelPanel()->toggleLabel(k); });
+  }
+  // Navigation letters yield to a scheme's label hotkeys; the arrows always work.
+  const auto keys = [&labelKeys](QList<QKeySequence> list, const QString& letter) {
+    if (!labelKeys.count(letter)) list << QKeySequence(letter);
+    return list;
+  };
+  VideoController* video = &w->video();
+  EventListModel* events = &w->events();
+  addKey(tr("Play/pause"), {QKeySequence(Qt::Key_Space)}, [video] { video->togglePlay(); });
+  addKey(tr("Previous frame"), {QKeySequence(Qt::Key_Left)}, [video] { video->stepFrames(-1); });
+  addKey(tr("Next frame"), {QKeySequence(Qt::Key_Right)}, [video] { video->stepFrames(1); });
+  addKey(tr("Back 1 s"), {QKeySequence(QStringLiteral("Shift+Left"))},
+         [video] { video->stepSeconds(-1.0); });
+  addKey(tr("Forward 1 s"), {QKeySequence(QStringLiteral("Shift+Right"))},
+         [video] { video->stepSeconds(1.0); });
+  addKey(tr("Next event"), keys({QKeySequence(Qt::Key_Down)}, "N"), [events] { events->next(); });
+  addKey(tr("Previous event"), keys({QKeySequence(Qt::Key_Up)}, "P"),
+         [events] { events->previous(); });
+  addKey(tr("Next unlabeled event"), keys({QKeySequence(Qt::Key_PageDown)}, "U"),
+         [events] { events->nextUnlabeled(); });
+  addKey(tr("Event start"), {QKeySequence(Qt::Key_Home)}, [w] { w->seekToCurrentEvent(); });
+  addKey(tr("Loop event on/off"), keys({}, "L"), [video] { video->setLooping(!video->looping()); });
+  addKey(tr("Slower"), {QKeySequence(Qt::Key_BracketLeft)}, [video] {
+    double s = kSpeeds[0];
+    for (double x : kSpeeds)
+      if (x < video->speed() - 1e-9) s = x;
+    video->setSpeed(s);
+  });
+  addKey(tr("Faster"), {QKeySequence(Qt::Key_BracketRight)}, [video] {
+    double s = kSpeeds[std::size(kSpeeds) - 1];
+    for (auto it = std::rbegin(kSpeeds); it != std::rend(kSpeeds); ++it)
+      if (*it > video->speed() + 1e-9) s = *it;
+    video->setSpeed(s);
+  });
+  // Not plain Return: the comment field needs Return to store itself.
+  addKey(tr("Comment"), {QKeySequence(QStringLiteral("Ctrl+Return"))},
+         [w] { w->labelPanel()->commentEdit()->setFocus(); });
+}
+
+void MainWindow::placeViews() {
+  for (auto* d : docks_) d->deleteLater();
+  docks_.clear();
+  viewMenu_->clear();
+  if (!workspace_) return;
+  Workspace* w = workspace_.get();
+  setCentralWidget(w->videoView());
+  const auto dock = [this](QWidget* view, const QString& title, const QString& name,
+                           Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(view);
+    addDockWidget(area, d);
+    viewMenu_->addAction(d->toggleViewAction());
+    docks_.push_back(d);
+    return d;
+  };
+  dock(w->labelPanel(), tr("Labels"), "labels", Qt::RightDockWidgetArea);
+  auto* field = dock(w->fieldView(), tr("Field"), "field", Qt::LeftDockWidgetArea);
+  auto* sync = dock(w->syncPanel(), tr("Sync"), "sync", Qt::LeftDockWidgetArea);
+  tabifyDockWidget(field, sync);
+  field->raise();
+  dock(w->timeline(), tr("Timeline"), "timeline", Qt::BottomDockWidgetArea);
+  resizeDocks({docks_[1]}, {520}, Qt::Horizontal);
+  resizeDocks({docks_[0]}, {470}, Qt::Horizontal);
+  QSettings settings;
+  restoreState(settings.value("window/state").toByteArray());
+}
+
+bool MainWindow::openDatabase(const QString& path) {
+  auto session = Session::open(path.toStdString(), options_.annotator.toStdString(),
+                               options_.scheme.toStdString());
+  if (!session) {
+    lastError_ = QString::fromStdString(session.error());
+    showProblem(lastError_);
+    return false;
+  }
+  workspace_.reset();
+  auto* placeholder = new QLabel(this);
+  setCentralWidget(placeholder);
+  workspace_ = std::make_unique<Workspace>(std::move(*session), options_.preset.toStdString());
+  connect(workspace_.get(), &Workspace::problem, this, &MainWindow::showProblem);
+  placeViews();
+  installShortcuts();
+  rememberRecent(path);
+  const auto& s = workspace_->session();
+  const QString game =
+      s.gameIndex() >= 0 ? QString::fromStdString(s.games()[s.gameIndex()].name) : tr("no game");
+  setWindowTitle(tr("KickLab — %1 — %2").arg(QFileInfo(path).fileName(), game));
+  status_->setText(
+      tr("%1: %2 events of %3 robot logs · annotator %4 · scheme %5")
+          .arg(game)
+          .arg(s.events().size())
+          .arg(s.logs().size())
+          .arg(options_.annotator, QString::fromStdString(s.scheme().name)) +
+      (workspace_->problems().isEmpty()
+           ? QString()
+           : QStringLiteral(" · ") + workspace_->problems().join(QStringLiteral("; "))));
+  return true;
+}
+
+void MainWindow::showProblem(const QString& message) {
+  status_->setText(message);
+  status_->setStyleSheet(QStringLiteral("color: #c02020"));
+}
+
+void MainWindow::rememberRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value("recent").toStringList();
+  const QString full = QFileInfo(path).absoluteFilePath();
+  recent.removeAll(full);
+  recent.prepend(full);
+  while (recent.size() > kMaxRecent) recent.removeLast();
+  settings.setValue("recent", recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  QSettings settings;
+  for (const QString& path : settings.value("recent").toStringList())
+    recentMenu_->addAction(path, this, [this, path] { openDatabase(path); });
+  recentMenu_->setEnabled(!recentMenu_->isEmpty());
+}
+
+void MainWindow::chooseAnnotator() {
+  bool ok = false;
+  const QString name = QInputDialog::getText(this, tr("Annotator"), tr("Your name:"),
+                                             QLineEdit::Normal, options_.annotator, &ok)
+                           .trimmed();
+  if (!ok || name.isEmpty()) return;
+  options_.annotator = name;
+  QSettings().setValue("annotator", name);
+  if (workspace_) {
+    workspace_->session().setAnnotator(name.toStdString());
+    workspace_->undoStack().clear();
+  }
+}
+
+void MainWindow::importFolder() {
+  if (!workspace_) {
+    showProblem(tr("open or create a database first (File ▸ Open)"));
+    return;
+  }
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Import game folder"));
+  if (dir.isEmpty()) return;
+  const std::string dbPath = workspace_->session().dbPath();
+  runInBackground(
+      this, tr("Importing %1").arg(dir),
+      [dbPath, dir = dir.toStdString()](const JobProgress& progress) -> core::Result<std::string> {
+        auto db = db::Database::open(dbPath);
+        if (!db) return core::Error{db.error()};
+        replay::ImportOptions options;
+        int lines = 0;
+        options.report = [&](const std::string& line) { progress(++lines, 0, line); };
+        auto summary = replay::importGames(dir, *db, options);
+        if (!summary) return core::Error{summary.error()};
+        return "imported " + std::to_string(summary->games) + " games, " +
+               std::to_string(summary->events) + " events, " +
+               std::to_string(summary->problems.size()) + " problems";
+      },
+      [this](bool ok, const QString& text) {
+        if (!ok) return showProblem(text);
+        status_->setText(text);
+        if (workspace_) {
+          if (auto s = workspace_->session().reload(); !s)
+            showProblem(QString::fromStdString(s.error()));
+        }
+      });
+}
+
+void MainWindow::runReplay() {
+  if (!workspace_) return;
+  QStringList presets;
+  for (const auto& p : replay::presetNames()) presets << QString::fromStdString(p);
+  bool chosen = false;
+  const QString preset = QInputDialog::getItem(this, tr("Replay"), tr("Preset:"), presets,
+                                               presets.indexOf(options_.preset), false, &chosen);
+  if (!chosen) return;
+  const std::string dbPath = workspace_->session().dbPath();
+  runInBackground(
+      this, tr("Replaying %1").arg(preset),
+      [dbPath,
+       preset = preset.toStdString()](const JobProgress& progress) -> core::Result<std::string> {
+        auto db = db::Database::open(dbPath);
+        if (!db) return core::Error{db.error()};
+        auto params = replay::loadPreset(preset);
+        if (!params) return core::Error{params.error()};
+        auto field = replay::loadField("spl2015");
+        if (!field) return core::Error{field.error()};
+        replay::RunOptions options;
+        options.params = std::move(*params);
+        options.field = std::move(*field);
+        options.threads = 2;
+        options.progress = [&](std::size_t done, std::size_t total) {
+          progress(static_cast<int>(done), static_cast<int>(total), {});
+        };
+        replay::RunSummary summary;
+        auto run = replay::replayRun(*db, options, summary);
+        if (!run) return core::Error{run.error()};
+        return replay::formatRunSummary(summary);
+      },
+      [this](bool ok, const QString& text) {
+        if (!ok) return showProblem(text);
+        status_->setText(text.section('\n', 0, 0));
+        if (workspace_) workspace_->events().setCurrent(workspace_->events().current());
+      });
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (workspace_) workspace_->labelPanel()->commitComment();
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  QMainWindow::closeEvent(event);
+}
+
+}  // namespace kicklab::app

@@ -1,0 +1,69 @@
+#pragma once
+// The main window: menus (File: open, recent, import a game folder, quit; Edit: undo/redo,
+// annotator; Replay: run a preset), the window-wide hotkeys, and the docks holding the
+// Workspace's views. Remembers the window layout, recent databases and the annotator name in
+// QSettings. GUI thread only.
+
+#include <QMainWindow>
+#include <QString>
+#include <memory>
+#include <vector>
+
+class QAction;
+class QDockWidget;
+class QLabel;
+class QMenu;
+
+namespace kicklab::app {
+
+class Workspace;
+
+struct WindowOptions {
+  QString annotator;  ///< empty: from QSettings, else the user name
+  QString scheme = QStringLiteral("default15");
+  QString preset = QStringLiteral("rc15");
+};
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(WindowOptions options, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// Opens a database (closing the current one); false with a message box-free status line on
+  /// failure (the message is returned through lastError()).
+  bool openDatabase(const QString& path);
+  Workspace* workspace() const { return workspace_.get(); }
+  const QString& lastError() const { return lastError_; }
+  /// The window's action bound to `key` (e.g. "Q", "Space", "Ctrl+Z"), or null.
+  QAction* actionFor(const QKeySequence& key) const;
+  QString annotator() const { return options_.annotator; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildMenus();
+  void installShortcuts();
+  void placeViews();
+  void rememberRecent(const QString& path);
+  void rebuildRecentMenu();
+  void chooseAnnotator();
+  void importFolder();
+  void runReplay();
+  void showProblem(const QString& message);
+  QAction* addKey(const QString& text, const QList<QKeySequence>& keys, std::function<void()> slot);
+
+  WindowOptions options_;
+  std::unique_ptr<Workspace> workspace_;
+  std::vector<QDockWidget*> docks_;
+  std::vector<QAction*> keyActions_;
+  QMenu* recentMenu_ = nullptr;
+  QMenu* editMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
+  QLabel* status_ = nullptr;
+  QString lastError_;
+};
+
+}  // namespace kicklab::app

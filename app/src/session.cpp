@@ -1,0 +1,201 @@
+#include "session.h"
+
+#include <algorithm>
+
+#include "label_scheme_file.h"
+
+namespace kicklab::app {
+
+core::Result<std::unique_ptr<Session>> Session::open(const std::string& dbPath,
+                                                     const std::string& annotator,
+                                                     const std::string& scheme) {
+  auto db = db::Database::open(dbPath);
+  if (!db) return core::Error{db.error()};
+  auto labels = ensureLabelScheme(*db, scheme);
+  if (!labels) return core::Error{labels.error()};
+  std::unique_ptr<Session> session(new Session(std::move(*db), std::move(*labels), annotator));
+  if (auto s = session->reload(); !s) return core::Error{s.error()};
+  return session;
+}
+
+Session::Session(db::Database db, db::LabelScheme scheme, std::string annotator)
+    : db_(std::move(db)), scheme_(std::move(scheme)), annotator_(std::move(annotator)) {}
+
+Session::~Session() {
+  stopTrackLoading();
+}
+
+void Session::setAnnotator(const std::string& name) {
+  annotator_ = name;
+  for (auto& e : events_) updateLabeled(e);
+  emit gameChanged();
+}
+
+core::Status Session::reload() {
+  auto games = db_.games();
+  if (!games) return core::Error{games.error()};
+  std::int64_t current =
+      game_ >= 0 && game_ < static_cast<int>(games_.size()) ? games_[game_].id : 0;
+  games_ = std::move(*games);
+  int index = games_.empty() ? -1 : 0;
+  for (int i = 0; i < static_cast<int>(games_.size()); ++i)
+    if (games_[i].id == current) index = i;
+  return selectGame(index);
+}
+
+core::Status Session::selectGame(int index) {
+  stopTrackLoading();
+  logs_.clear();
+  events_.clear();
+  video_.clear();
+  game_ = -1;
+  tracksLoaded_ = false;
+  if (index < 0 || index >= static_cast<int>(games_.size())) {
+    emit gameChanged();
+    return core::Ok{};
+  }
+  game_ = index;
+  const auto& game = games_[index];
+  auto videos = db_.videos(game.id);
+  if (!videos) return core::Error{videos.error()};
+  if (!videos->empty()) video_ = videos->front().path;
+  auto logs = db_.robotLogs(game.id);
+  if (!logs) return core::Error{logs.error()};
+  std::sort(logs->begin(), logs->end(), [](const db::RobotLog& a, const db::RobotLog& b) {
+    return a.playerNumber != b.playerNumber ? a.playerNumber < b.playerNumber : a.path < b.path;
+  });
+  for (auto& l : *logs) {
+    LogEntry entry;
+    entry.log = std::move(l);
+    auto sync = db_.latestSync(entry.log.id);
+    if (!sync) return core::Error{sync.error()};
+    applyClock(entry, *sync);
+    logs_.push_back(std::move(entry));
+  }
+  for (int li = 0; li < static_cast<int>(logs_.size()); ++li) {
+    auto events = db_.kickEvents(logs_[li].log.id);
+    if (!events) return core::Error{events.error()};
+    for (auto& ev : *events) {
+      EventEntry e;
+      e.event = std::move(ev);
+      e.log = li;
+      updateLabeled(e);
+      events_.push_back(std::move(e));
+    }
+  }
+  std::stable_sort(events_.begin(), events_.end(),
+                   [this](const EventEntry& a, const EventEntry& b) {
+                     return logs_[a.log].clock.toVideo(static_cast<double>(a.event.beginMs)) <
+                            logs_[b.log].clock.toVideo(static_cast<double>(b.event.beginMs));
+                   });
+  emit gameChanged();
+  startTrackLoading();
+  return core::Ok{};
+}
+
+void Session::applyClock(LogEntry& entry, const std::optional<db::SyncResult>& sync) {
+  LogClock c;
+  if (sync) {
+    c.offsetMs = sync->offsetMs;
+    c.drift = sync->drift;
+    c.residualMs = sync->residualMs;
+    c.synced = true;
+    c.method = sync->method;
+  } else if (entry.track && entry.track->firstReadyMs) {
+    c.offsetMs = -static_cast<double>(*entry.track->firstReadyMs);
+    c.method = "unsynced: video starts at READY";
+  } else {
+    c.offsetMs = -static_cast<double>(entry.log.beginMs);
+    c.method = "unsynced: video starts at the log's first frame";
+  }
+  entry.clock = c;
+}
+
+void Session::updateLabeled(EventEntry& e) {
+  e.labeled = false;
+  e.annotators.clear();
+  auto annotations = db_.annotations(e.event.id);
+  if (!annotations) return;
+  for (const auto& a : *annotations) {
+    if (a.labels.empty() && a.comment.empty()) continue;
+    e.annotators.push_back(a.annotator);
+    if (a.annotator == annotator_) e.labeled = true;
+  }
+}
+
+int Session::eventIndex(std::int64_t eventId) const {
+  for (int i = 0; i < static_cast<int>(events_.size()); ++i)
+    if (events_[i].event.id == eventId) return i;
+  return -1;
+}
+
+double Session::eventVideoBegin(int event) const {
+  const auto& e = events_.at(event);
+  return videoTime(e.log, static_cast<double>(e.event.beginMs));
+}
+
+double Session::eventVideoEnd(int event) const {
+  const auto& e = events_.at(event);
+  return videoTime(e.log, static_cast<double>(e.event.endMs));
+}
+
+core::Status Session::reloadSync() {
+  for (auto& l : logs_) {
+    auto sync = db_.latestSync(l.log.id);
+    if (!sync) return core::Error{sync.error()};
+    applyClock(l, *sync);
+  }
+  emit syncChanged();
+  return core::Ok{};
+}
+
+void Session::refreshEvent(std::int64_t eventId) {
+  const int i = eventIndex(eventId);
+  if (i < 0) return;
+  updateLabeled(events_[i]);
+  emit eventLabelsChanged(i);
+}
+
+void Session::startTrackLoading() {
+  std::vector<std::string> paths;
+  for (const auto& l : logs_) paths.push_back(l.log.path);
+  const std::uint64_t generation = ++generation_;
+  trackThread_ = QThread::create([this, paths, generation] {
+    std::vector<std::shared_ptr<const LogTrack>> tracks;
+    std::vector<std::string> errors;
+    for (const auto& p : paths) {
+      auto t = loadLogTrack(p);
+      tracks.push_back(t ? std::make_shared<const LogTrack>(std::move(*t)) : nullptr);
+      errors.push_back(t ? std::string() : t.error());
+    }
+    QMetaObject::invokeMethod(
+        this,
+        [this, tracks, errors, generation] {
+          if (generation != generation_ || tracks.size() != logs_.size()) return;
+          for (std::size_t i = 0; i < logs_.size(); ++i) {
+            logs_[i].track = tracks[i];
+            logs_[i].trackError = errors[i];
+            if (!logs_[i].clock.synced) {
+              auto sync = db_.latestSync(logs_[i].log.id);
+              applyClock(logs_[i], sync ? *sync : std::nullopt);
+            }
+          }
+          tracksLoaded_ = true;
+          emit syncChanged();
+          emit tracksLoaded();
+        },
+        Qt::QueuedConnection);
+  });
+  trackThread_->start();
+}
+
+void Session::stopTrackLoading() {
+  ++generation_;
+  if (trackThread_ != nullptr) {
+    trackThread_->wait();
+    delete trackThread_;
+    trackThread_ = nullptr;
+  }
+}
+
+}  // namespace kicklab::app

@@ -1,0 +1,154 @@
+#include "workspace.h"
+
+#include "field_view.h"
+#include "kicklab/replay/presets.h"
+#include "label_panel.h"
+#include "sync_panel.h"
+#include "timeline_view.h"
+#include "video_view.h"
+
+namespace kicklab::app {
+
+Workspace::Workspace(std::unique_ptr<Session> session, const std::string& preset, QObject* parent)
+    : QObject(parent),
+      session_(std::move(session)),
+      annotations_(*session_),
+      events_(*session_),
+      video_(cursor_) {
+  if (auto p = replay::loadPreset(preset))
+    params_ = std::move(*p);
+  else
+    problems_ << QString::fromStdString(p.error());
+  if (auto f = replay::loadField("spl2015"))
+    field_ = std::move(*f);
+  else
+    problems_ << QString::fromStdString(f.error());
+
+  videoView_ = new VideoView(video_);
+  labelPanel_ = new LabelPanel(*session_, annotations_, events_, undo_);
+  fieldView_ = new FieldView(field_);
+  timeline_ = new TimelineView(*session_, cursor_);
+  syncPanel_ = new SyncPanel(*session_, cursor_);
+
+  connect(&events_, &EventListModel::currentChanged, this, &Workspace::onCurrentEvent);
+  connect(&cursor_, &TimeCursor::timeChanged, this, &Workspace::onCursor);
+  connect(timeline_, &TimelineView::eventClicked, &events_, &EventListModel::setCurrent);
+  connect(&video_, &VideoController::sourceOpened, this, [this] {
+    timeline_->setDuration(video_.source().index.durationSeconds());
+    prefetchAround(events_.current());
+  });
+  connect(&video_, &VideoController::failed, this, &Workspace::problem);
+  connect(session_.get(), &Session::syncChanged, this, [this] {
+    if (!video_.playing()) seekToCurrentEvent();
+    prefetchAround(events_.current());
+  });
+  connect(session_.get(), &Session::gameChanged, this, [this] {
+    undo_.clear();
+    if (!session_->videoPath().empty()) video_.open(QString::fromStdString(session_->videoPath()));
+    events_.next();
+  });
+
+  if (session_->videoPath().empty())
+    problems_ << tr("this game has no video");
+  else
+    video_.open(QString::fromStdString(session_->videoPath()));
+  events_.next();
+}
+
+Workspace::~Workspace() {
+  // Views hold references to the models below: they go first.
+  delete videoView_.data();
+  delete labelPanel_.data();
+  delete fieldView_.data();
+  delete timeline_.data();
+  delete syncPanel_.data();
+}
+
+VideoView* Workspace::videoView() const {
+  return videoView_;
+}
+LabelPanel* Workspace::labelPanel() const {
+  return labelPanel_;
+}
+FieldView* Workspace::fieldView() const {
+  return fieldView_;
+}
+TimelineView* Workspace::timeline() const {
+  return timeline_;
+}
+SyncPanel* Workspace::syncPanel() const {
+  return syncPanel_;
+}
+
+void Workspace::onCurrentEvent(int event) {
+  labelPanel_->commitComment();
+  const bool valid = event >= 0 && event < static_cast<int>(session_->events().size());
+  annotations_.showEvent(valid ? session_->events()[event].event.id : 0);
+  timeline_->setCurrentEvent(event);
+  decision_.reset();
+  if (!valid) {
+    fieldView_->setEvent(nullptr, nullptr);
+    return;
+  }
+  const auto& e = session_->events()[event];
+  if (params_) {
+    auto d = eventDecision(session_->db(), e.event, *params_, field_);
+    if (d)
+      decision_ = std::move(*d);
+    else
+      emit problem(QString::fromStdString(d.error()));
+  }
+  fieldView_->setEvent(&e.event, decision_ ? &*decision_ : nullptr);
+  seekToCurrentEvent();
+  prefetchAround(event);
+}
+
+void Workspace::seekToCurrentEvent() {
+  const int event = events_.current();
+  if (event < 0 || event >= static_cast<int>(session_->events().size())) return;
+  const double begin = session_->eventVideoBegin(event);
+  video_.setLoopWindow(begin - 1.0, session_->eventVideoEnd(event) + 3.0);
+  const auto& clock = session_->logs()[session_->events()[event].log].clock;
+  videoView_->setSyncNote(clock.synced ? QString() : tr("[unsynced]"));
+  video_.pause();
+  cursor_.setTime(begin);
+}
+
+void Workspace::onCursor(double t) {
+  const int event = events_.current();
+  if (event < 0 || event >= static_cast<int>(session_->events().size())) {
+    fieldView_->setBelief(std::nullopt, std::nullopt);
+    return;
+  }
+  const int log = session_->events()[event].log;
+  const auto& track = session_->logs()[log].track;
+  const TrackSample* s =
+      track ? track->at(static_cast<std::int64_t>(session_->logTime(log, t))) : nullptr;
+  if (s == nullptr) {
+    fieldView_->setBelief(std::nullopt, std::nullopt);
+    return;
+  }
+  fieldView_->setBelief(s->robot, s->ballKnown ? std::optional<core::Vec2>(s->ball) : std::nullopt);
+}
+
+void Workspace::prefetchAround(int event) {
+  if (event < 0 || !video_.isOpen()) return;
+  // The likely next jumps first: next, next unlabeled, previous, then the loop start.
+  QVector<double> times;
+  const int row = events_.rowOf(event);
+  for (int r : {row + 1, row + 2, row - 1}) {
+    const int e = events_.eventAt(r);
+    if (e >= 0) times << session_->eventVideoBegin(e);
+  }
+  for (int k = 1; row >= 0 && k < events_.rowCount(); ++k) {
+    const int e = events_.eventAt((row + k) % events_.rowCount());
+    if (e >= 0 && !session_->events()[e].labeled) {
+      times << session_->eventVideoBegin(e);
+      break;
+    }
+  }
+  times << session_->eventVideoBegin(event) - 1.0;
+  video_.prefetch(times);
+}
+
+}  // namespace kicklab::app

@@ -1,0 +1,91 @@
+#pragma once
+// One open database: the Session and everything that works on it — the time cursor, the undo
+// stack, the annotation and event models, the video controller — and the views, wired so that
+// the current event drives the cursor (event begin), the loop window (begin − 1 s … end + 3 s),
+// the field view's decision and the prefetch of the next events, and the cursor drives the video
+// (through the session's clocks) and the field view's belief.
+//
+// The views are created without a parent for the main window to place; the Workspace deletes
+// them before its models. GUI thread only.
+
+#include <QObject>
+#include <QPointer>
+#include <QUndoStack>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "annotation_model.h"
+#include "event_list_model.h"
+#include "kicklab/core/decision.h"
+#include "kicklab/core/field.h"
+#include "sample_decision.h"
+#include "session.h"
+#include "time_cursor.h"
+#include "video_controller.h"
+
+namespace kicklab::app {
+
+class FieldView;
+class LabelPanel;
+class SyncPanel;
+class TimelineView;
+class VideoView;
+
+class Workspace : public QObject {
+  Q_OBJECT
+
+ public:
+  /// `preset`: the decision preset whose stored (or simulated) samples the field view shows.
+  Workspace(std::unique_ptr<Session> session, const std::string& preset, QObject* parent = nullptr);
+  ~Workspace() override;
+
+  Session& session() { return *session_; }
+  TimeCursor& cursor() { return cursor_; }
+  QUndoStack& undoStack() { return undo_; }
+  AnnotationModel& annotations() { return annotations_; }
+  EventListModel& events() { return events_; }
+  VideoController& video() { return video_; }
+
+  VideoView* videoView() const;
+  LabelPanel* labelPanel() const;
+  FieldView* fieldView() const;
+  TimelineView* timeline() const;
+  SyncPanel* syncPanel() const;
+
+  /// The decision the field view shows for the current event (empty when none).
+  const std::optional<EventDecision>& decision() const { return decision_; }
+  /// One-line problems (missing video, preset, log) for the status bar.
+  const QStringList& problems() const { return problems_; }
+
+ public slots:
+  /// Seeks the cursor to the current event's begin (e.g. after a sync change).
+  void seekToCurrentEvent();
+
+ signals:
+  void problem(const QString& message);
+
+ private:
+  void onCurrentEvent(int event);
+  void onCursor(double t);
+  void prefetchAround(int event);
+
+  std::unique_ptr<Session> session_;
+  TimeCursor cursor_;
+  QUndoStack undo_;
+  AnnotationModel annotations_;
+  EventListModel events_;
+  VideoController video_;
+  std::optional<core::DecisionParams> params_;
+  core::FieldGeometry field_;
+  std::optional<EventDecision> decision_;
+  QStringList problems_;
+
+  QPointer<VideoView> videoView_;
+  QPointer<LabelPanel> labelPanel_;
+  QPointer<FieldView> fieldView_;
+  QPointer<TimelineView> timeline_;
+  QPointer<SyncPanel> syncPanel_;
+};
+
+}  // namespace kicklab::app

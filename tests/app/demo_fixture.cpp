@@ -1,0 +1,94 @@
+#include "demo_fixture.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <fstream>
+
+#include "kicklab/db/database.h"
+#include "kicklab/replay/demo_game.h"
+#include "kicklab/replay/import.h"
+#include "kicklab/replay/presets.h"
+#include "kicklab/replay/replay_run.h"
+
+namespace fs = std::filesystem;
+
+namespace kicklab::app::test {
+
+namespace {
+
+fs::path demoFolder() {
+  const fs::path dir = fs::path(KICKLAB_BINARY_DIR) / "tests" / "app" / "demo-s7-0.5min";
+  const fs::path done = dir / "complete";
+  if (fs::exists(done)) return dir;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto home = replay::loadPreset("rc15");
+  auto away = replay::loadPreset("legacy");
+  if (!home || !away) {
+    ADD_FAILURE() << "presets: " << (home ? away.error() : home.error());
+    return {};
+  }
+  replay::DemoGameSpec spec;
+  spec.name = "RC15-demo-half1";
+  spec.group = "new";
+  spec.home = *home;
+  spec.away = *away;
+  spec.seed = 7;
+  spec.minutes = 0.5;
+  replay::DemoVideoSettings video;
+  video.width = 640;
+  video.height = 360;
+  if (auto s = replay::generateDemoGame(spec, video, dir, {}); !s) {
+    ADD_FAILURE() << "demo: " << s.error();
+    return {};
+  }
+  std::ofstream(done) << "ok\n";
+  return dir;
+}
+
+DemoDatabase build() {
+  DemoDatabase d;
+  const fs::path demo = demoFolder();
+  d.dir = fs::temp_directory_path() / ("kicklab-app-test-" + std::to_string(::getpid()));
+  fs::remove_all(d.dir);
+  fs::create_directories(d.dir);
+  d.db = (d.dir / "demo.db").string();
+  if (demo.empty()) return d;
+  auto db = db::Database::open(d.db);
+  if (!db) {
+    ADD_FAILURE() << db.error();
+    return d;
+  }
+  replay::ImportOptions io;
+  io.group = "new";
+  auto imported = replay::importGames(demo, *db, io);
+  if (!imported) {
+    ADD_FAILURE() << "import: " << imported.error();
+    return d;
+  }
+  replay::RunOptions ro;
+  ro.params = *replay::loadPreset("rc15");
+  ro.field = *replay::loadField("spl2015");
+  replay::RunSummary summary;
+  if (auto run = replay::replayRun(*db, ro, summary); !run) ADD_FAILURE() << "run: " << run.error();
+  return d;
+}
+
+}  // namespace
+
+const DemoDatabase& demoDatabase() {
+  static const DemoDatabase d = build();
+  return d;
+}
+
+std::string freshDemoCopy(const std::string& name) {
+  const auto& d = demoDatabase();
+  const fs::path copy = d.dir / (name + ".db");
+  fs::remove(copy);
+  // The demo database is closed (WAL checkpointed) between uses, so the main file is complete.
+  fs::copy_file(d.db, copy);
+  return copy.string();
+}
+
+}  // namespace kicklab::app::test

@@ -1,0 +1,241 @@
+// The real window on the demo game: events shown, hotkeys written through to the database,
+// undo/redo written through, navigation and the video frame it seeks to, frame steps, the
+// field view's samples and manual sync (issue 8).
+#include <QCheckBox>
+#include <QLineEdit>
+#include <QTableView>
+
+#include "app_fixture.h"
+#include "field_view.h"
+#include "kicklab/replay/presets.h"
+#include "kicklab/video/frame_reader.h"
+#include "label_panel.h"
+#include "sync_panel.h"
+#include "video_view.h"
+
+namespace kicklab::app::test {
+namespace {
+
+// The frame video/ returns for time t, as an image to compare with what the window shows.
+QImage referenceFrame(const std::string& video, double t) {
+  auto reader = video::FrameReader::open(video);
+  EXPECT_TRUE(reader.ok());
+  if (!reader) return {};
+  auto f = reader->frameAtTime(t);
+  EXPECT_TRUE(f.ok()) << (f ? "" : f.error());
+  return f ? toImage(*f).copy() : QImage();
+}
+
+std::size_t eventsInDatabase(db::Database& db) {
+  std::size_t n = 0;
+  auto games = db.games();
+  EXPECT_TRUE(games.ok());
+  if (!games) return 0;
+  for (const auto& g : games.value()) {
+    auto logs = db.robotLogs(g.id);
+    if (!logs) continue;
+    for (const auto& l : logs.value()) {
+      auto events = db.kickEvents(l.id);
+      if (events) n += events.value().size();
+    }
+  }
+  return n;
+}
+
+TEST_F(WindowTest, OpeningTheDatabaseShowsItsEvents) {
+  auto db = readBack();
+  EXPECT_EQ(w().session().events().size(), eventsInDatabase(db));
+  EXPECT_EQ(w().labelPanel()->eventTable()->model()->rowCount(),
+            static_cast<int>(eventsInDatabase(db)));
+  EXPECT_EQ(w().events().current(), 0);
+  // Events are in video time order.
+  for (std::size_t i = 1; i < w().session().events().size(); ++i)
+    EXPECT_LE(w().session().eventVideoBegin(static_cast<int>(i) - 1),
+              w().session().eventVideoBegin(static_cast<int>(i)));
+  // Unsynced logs map through "video starts at READY".
+  for (const auto& l : w().session().logs()) {
+    ASSERT_TRUE(l.track) << l.trackError;
+    ASSERT_TRUE(l.track->firstReadyMs.has_value());
+    EXPECT_FALSE(l.clock.synced);
+    EXPECT_NEAR(l.clock.toVideo(static_cast<double>(*l.track->firstReadyMs)), 0.0, 1e-9);
+  }
+}
+
+TEST_F(WindowTest, HotkeyWritesTheLabelAndUndoRemovesIt) {
+  const std::int64_t id = currentEventId();
+  EXPECT_TRUE(storedLabels(id).empty());
+  key(Qt::Key_Q);  // badView
+  EXPECT_EQ(storedLabels(id), std::vector<std::string>{"badView"});
+  EXPECT_TRUE(w().labelPanel()->box("badView")->isChecked());
+  EXPECT_TRUE(w().labelPanel()->savedText().contains("saved"))
+      << w().labelPanel()->savedText().toStdString();
+  key(Qt::Key_G);  // balldirection
+  EXPECT_EQ(storedLabels(id), (std::vector<std::string>{"badView", "balldirection"}));
+  key(Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(storedLabels(id), std::vector<std::string>{"badView"});
+  key(Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(storedLabels(id).empty());
+  EXPECT_FALSE(w().labelPanel()->box("badView")->isChecked());
+  key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(storedLabels(id), std::vector<std::string>{"badView"});
+  // The event list shows who labeled it.
+  EXPECT_TRUE(w().session().events()[0].labeled);
+}
+
+TEST_F(WindowTest, RepeatedTogglesMergeAndUndoAfterMovingOnChangesTheRightEvent) {
+  const std::int64_t first = currentEventId();
+  key(Qt::Key_W);
+  key(Qt::Key_W);
+  key(Qt::Key_W);  // on, off, on: one command
+  EXPECT_EQ(w().undoStack().count(), 1);
+  EXPECT_EQ(storedLabels(first), std::vector<std::string>{"nokick"});
+  key(Qt::Key_Down);
+  const std::int64_t second = currentEventId();
+  ASSERT_NE(first, second);
+  key(Qt::Key_A);
+  EXPECT_EQ(storedLabels(second), std::vector<std::string>{"moved"});
+  key(Qt::Key_Z, Qt::ControlModifier);
+  key(Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(storedLabels(second).empty());
+  EXPECT_TRUE(storedLabels(first).empty());
+}
+
+TEST_F(WindowTest, CommentIsStoredAndUndone) {
+  const std::int64_t id = currentEventId();
+  auto* edit = w().labelPanel()->commentEdit();
+  edit->setFocus();
+  QTest::keyClicks(edit, "late kick");
+  // Typed letters go into the comment, not to the label hotkeys.
+  EXPECT_TRUE(storedLabels(id).empty());
+  QTest::keyClick(edit, Qt::Key_Return);
+  EXPECT_FALSE(edit->hasFocus());  // Return hands the keys back to the hotkeys
+  auto db = readBack();
+  auto stored = db.annotation(id, "tester");
+  ASSERT_TRUE(stored.ok() && stored->has_value());
+  EXPECT_EQ((*stored)->comment, "late kick");
+  EXPECT_EQ(w().undoStack().count(), 1);
+  key(Qt::Key_Z, Qt::ControlModifier);
+  stored = db.annotation(id, "tester");
+  ASSERT_TRUE(stored.ok() && stored->has_value());
+  EXPECT_EQ((*stored)->comment, "");
+}
+
+TEST_F(WindowTest, NavigationSeeksTheVideoToTheEventsSyncedFrame) {
+  const auto& s = w().session();
+  const int n = static_cast<int>(s.events().size());
+  const auto check = [&](int expected) {
+    ASSERT_EQ(w().events().current(), expected);
+    ASSERT_TRUE(settle());
+    const double t = s.eventVideoBegin(expected);
+    EXPECT_DOUBLE_EQ(w().cursor().time(), t);
+    const QImage want = referenceFrame(s.videoPath(), t);
+    const QImage shown = w().videoView()->image();
+    ASSERT_FALSE(shown.isNull());
+    EXPECT_EQ(shown.convertToFormat(QImage::Format_RGB888), want) << "event " << expected;
+  };
+  check(0);
+  key(Qt::Key_Down);
+  check(1);
+  key(Qt::Key_Down);
+  check(2);
+  key(Qt::Key_Up);
+  check(1);
+  key(Qt::Key_P);
+  check(0);
+  key(Qt::Key_Up);  // at the first event: stays
+  check(0);
+  // Label events 0 and 1; next unlabeled from 0 is 2, and from the last one it wraps to 2.
+  key(Qt::Key_Q);
+  key(Qt::Key_Down);
+  key(Qt::Key_Q);
+  key(Qt::Key_Up);
+  key(Qt::Key_U);
+  check(2);
+  w().events().setCurrent(n - 1);
+  key(Qt::Key_Q);
+  key(Qt::Key_U);
+  check(2);
+  // The labeled filter narrows navigation to labeled events.
+  EventFilter f;
+  f.labeled = EventFilter::Labeled::kLabeled;
+  w().events().setFilter(f);
+  EXPECT_EQ(w().events().rowCount(), 3);
+  w().events().setCurrent(0);
+  EXPECT_TRUE(w().events().next());
+  EXPECT_EQ(w().events().current(), 1);
+  EXPECT_TRUE(w().events().next());
+  EXPECT_EQ(w().events().current(), n - 1);
+  EXPECT_FALSE(w().events().next());
+  EXPECT_FALSE(w().events().nextUnlabeled());
+}
+
+TEST_F(WindowTest, FrameStepsAreExact) {
+  ASSERT_TRUE(settle());
+  const qint64 n = w().video().current().number;
+  key(Qt::Key_Right);
+  ASSERT_TRUE(settle());
+  EXPECT_EQ(w().video().current().number, n + 1);
+  auto reader = video::FrameReader::open(w().session().videoPath());
+  ASSERT_TRUE(reader.ok());
+  auto f = reader->frame(n + 1);
+  ASSERT_TRUE(f.ok());
+  EXPECT_EQ(w().videoView()->image().convertToFormat(QImage::Format_RGB888), toImage(*f).copy());
+  key(Qt::Key_Left);
+  key(Qt::Key_Left);
+  ASSERT_TRUE(settle());
+  EXPECT_EQ(w().video().current().number, n - 1);
+  const double t = w().cursor().time();
+  key(Qt::Key_Right, Qt::ShiftModifier);
+  EXPECT_NEAR(w().cursor().time(), t + 1.0, 1e-9);
+  ASSERT_TRUE(settle());
+  EXPECT_EQ(w().video().current().number, reader->index().frameAt(t + 1.0));
+}
+
+TEST_F(WindowTest, FieldViewShowsOneItemPerSimulatedSample) {
+  for (int i = 0; i < static_cast<int>(w().session().events().size()); ++i) {
+    w().events().setCurrent(i);
+    ASSERT_TRUE(w().decision().has_value());
+    const auto& d = *w().decision();
+    EXPECT_GT(d.sampleCount(), 0u);
+    EXPECT_EQ(static_cast<std::size_t>(w().fieldView()->sampleItemCount()), d.sampleCount());
+    // Kick events were replayed with rc15 in the set-up: the stored decision is shown, and it is
+    // what a live simulation of the same state gives.
+    const auto& e = w().session().events()[i].event;
+    if (e.action == "turn") continue;
+    EXPECT_EQ(d.source, "stored rc15");
+    auto params = replay::loadPreset("rc15");
+    auto field = replay::loadField("spl2015");
+    const EventDecision live = simulateEvent(e, *params, *field);
+    EXPECT_EQ(live.sampleCount(), d.sampleCount());
+    EXPECT_EQ(live.chosen, d.chosen);
+  }
+}
+
+TEST_F(WindowTest, ManualSyncPointIsStoredAndMovesTheEvents) {
+  const double before = w().session().eventVideoBegin(0);
+  const int log = w().session().events()[0].log;
+  auto* sync = w().syncPanel();
+  sync->selectLog(log);
+  EXPECT_FALSE(sync->storeManualSync());  // no points yet
+  // The robot's first READY is seen 0.5 s into the video (the READY rule said 0 s).
+  const double readyS =
+      static_cast<double>(*w().session().logs()[log].track->firstReadyMs) / 1000.0;
+  w().cursor().setTime(0.5);
+  sync->markPoint(readyS);
+  ASSERT_EQ(sync->pointCount(), 1);
+  ASSERT_TRUE(sync->storeManualSync());
+  auto db = readBack();
+  auto stored = db.latestSync(w().session().logs()[log].log.id);
+  ASSERT_TRUE(stored.ok() && stored->has_value());
+  EXPECT_EQ((*stored)->method, "manual");
+  EXPECT_TRUE(w().session().logs()[log].clock.synced);
+  // One point fixes the offset only.
+  EXPECT_NEAR((*stored)->drift, 0.0, 1e-12);
+  EXPECT_NEAR((*stored)->offsetMs, 500.0 - readyS * 1000.0, 1e-6);
+  EXPECT_NEAR(w().session().eventVideoBegin(0), before + 0.5, 1e-6);
+  // The view follows: the cursor is back on the (moved) event's first frame.
+  EXPECT_NEAR(w().cursor().time(), before + 0.5, 1e-6);
+}
+
+}  // namespace
+}  // namespace kicklab::app::test
