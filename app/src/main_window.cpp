@@ -73,6 +73,7 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
   editMenu_ = menuBar()->addMenu(tr("&Edit"));
+  gameMenu_ = menuBar()->addMenu(tr("&Game"));
   auto* replay = menuBar()->addMenu(tr("&Replay"));
   replay->addAction(tr("&Run a preset on all kick events…"), this, &MainWindow::runReplay);
   viewMenu_ = menuBar()->addMenu(tr("&View"));
@@ -209,6 +210,8 @@ bool MainWindow::openDatabase(const QString& path) {
   connect(workspace_.get(), &Workspace::problem, this, &MainWindow::showProblem);
   placeViews();
   installShortcuts();
+  rebuildGameMenu();
+  connect(&workspace_->session(), &Session::gameChanged, this, &MainWindow::rebuildGameMenu);
   rememberRecent(path);
   const auto& s = workspace_->session();
   const QString game =
@@ -224,6 +227,35 @@ bool MainWindow::openDatabase(const QString& path) {
            ? QString()
            : QStringLiteral(" · ") + workspace_->problems().join(QStringLiteral("; "))));
   return true;
+}
+
+void MainWindow::rebuildGameMenu() {
+  gameMenu_->clear();
+  if (!workspace_) return;
+  Session& s = workspace_->session();
+  auto* group = new QActionGroup(gameMenu_);
+  for (int i = 0; i < static_cast<int>(s.games().size()); ++i) {
+    const auto& g = s.games()[i];
+    auto* a = gameMenu_->addAction(tr("%1 (half %2, %3)")
+                                       .arg(QString::fromStdString(g.name))
+                                       .arg(g.half)
+                                       .arg(QString::fromStdString(g.groupTag)));
+    a->setCheckable(true);
+    a->setChecked(i == s.gameIndex());
+    group->addAction(a);
+    connect(a, &QAction::triggered, this, [this, i] {
+      if (!workspace_ || workspace_->session().gameIndex() == i) return;
+      if (auto st = workspace_->session().selectGame(i); !st)
+        showProblem(QString::fromStdString(st.error()));
+      const auto& ss = workspace_->session();
+      if (ss.gameIndex() >= 0)
+        status_->setText(tr("%1: %2 events of %3 robot logs")
+                             .arg(QString::fromStdString(ss.games()[ss.gameIndex()].name))
+                             .arg(ss.events().size())
+                             .arg(ss.logs().size()));
+    });
+  }
+  gameMenu_->setEnabled(!gameMenu_->isEmpty());
 }
 
 void MainWindow::showProblem(const QString& message) {
@@ -261,6 +293,7 @@ void MainWindow::chooseAnnotator() {
   if (workspace_) {
     workspace_->session().setAnnotator(name.toStdString());
     workspace_->undoStack().clear();
+    workspace_->annotations().showEvent(workspace_->annotations().eventId());
   }
 }
 

@@ -1,8 +1,8 @@
 #pragma once
-// The main window: menus (File: open, recent, import a game folder, quit; Edit: undo/redo,
-// annotator; Replay: run a preset), the window-wide hotkeys, and the docks holding the
-// Workspace's views. Remembers the window layout, recent databases and the annotator name in
-// QSettings. GUI thread only.
+// The main window: menus (File: open, recent, import a game folder, quit; Edit: undo/redo;
+// Game: which game of the database; Replay: run a preset; Settings: annotator), the window-wide
+// hotkeys, and the docks holding the Workspace's views. Remembers the window layout, recent
+// databases and the annotator name in QSettings. GUI thread only.
 
 #include <QMainWindow>
 #include <QString>
@@ -49,6 +49,7 @@ class MainWindow : public QMainWindow {
   void placeViews();
   void rememberRecent(const QString& path);
   void rebuildRecentMenu();
+  void rebuildGameMenu();
   void chooseAnnotator();
   void importFolder();
   void runReplay();
@@ -61,6 +62,7 @@ class MainWindow : public QMainWindow {
   std::vector<QAction*> keyActions_;
   QMenu* recentMenu_ = nullptr;
   QMenu* editMenu_ = nullptr;
+  QMenu* gameMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QLabel* status_ = nullptr;
   QString lastError_;

@@ -27,8 +27,10 @@ Session::~Session() {
 
 void Session::setAnnotator(const std::string& name) {
   annotator_ = name;
-  for (auto& e : events_) updateLabeled(e);
-  emit gameChanged();
+  for (int i = 0; i < static_cast<int>(events_.size()); ++i) {
+    updateLabeled(events_[i]);
+    emit eventLabelsChanged(i);
+  }
 }
 
 core::Status Session::reload() {
