@@ -16,5 +16,5 @@ add_dependencies(app_tests kicklab)
 kicklab_configure_target(app_tests)
 add_test(NAME app_tests COMMAND app_tests)
 set_tests_properties(app_tests PROPERTIES
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR}"
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
   TIMEOUT 300)
