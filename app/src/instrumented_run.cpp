@@ -42,7 +42,7 @@ void runJumps(Workspace& w, int jumps) {
     int left = 0;
     QElapsedTimer clock;
     std::vector<double> ms;
-    double decodeSum = 0.0, decodeMax = 0.0;
+    double decodeSum = 0.0, decodeMax = 0.0, guiSum = 0.0;
     QMetaObject::Connection conn;
   };
   auto st = std::make_shared<State>();
@@ -59,14 +59,16 @@ void runJumps(Workspace& w, int jumps) {
         return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(p * v.size()))];
       };
       say(QStringLiteral("jumps %1 mean_ms %2 median_ms %3 p95_ms %4 max_ms %5 "
-                         "(worker decode: mean_ms %6 max_ms %7)")
+                         "(worker decode: mean_ms %6 max_ms %7; event change on the GUI thread: "
+                         "mean_ms %8)")
               .arg(v.size())
               .arg(v.empty() ? 0 : sum / v.size(), 0, 'f', 2)
               .arg(pct(0.5), 0, 'f', 2)
               .arg(pct(0.95), 0, 'f', 2)
               .arg(v.empty() ? 0 : v.back(), 0, 'f', 2)
               .arg(v.empty() ? 0 : st->decodeSum / v.size(), 0, 'f', 2)
-              .arg(st->decodeMax, 0, 'f', 2));
+              .arg(st->decodeMax, 0, 'f', 2)
+              .arg(v.empty() ? 0 : st->guiSum / v.size(), 0, 'f', 2));
       QApplication::quit();
       return;
     }
@@ -74,6 +76,7 @@ void runJumps(Workspace& w, int jumps) {
     QTimer::singleShot(400, &w, [&w, st] {
       st->clock.start();
       if (!w.events().next()) w.events().setCurrent(w.events().eventAt(0));
+      st->guiSum += static_cast<double>(st->clock.nsecsElapsed()) / 1e6;
     });
   };
   st->conn = QObject::connect(&w.video(), &VideoController::frameShown, &w, [&w, st, step] {
