@@ -11,8 +11,3 @@ kicklab_add_test(kicklab_db_tests
 add_dependencies(kicklab_db_tests kicklab_db_label_writer)
 target_compile_definitions(kicklab_db_tests
   PRIVATE KICKLAB_DB_LABEL_WRITER="$<TARGET_FILE:kicklab_db_label_writer>")
-
-# Label import/export, statistics and the Table 4.1 report (kicklab_replay's label side).
-kicklab_add_test(kicklab_report_tests
-  SOURCES stats_test.cpp report_test.cpp labels_io_test.cpp
-  LIBS kicklab_replay)

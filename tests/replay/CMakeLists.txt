@@ -12,3 +12,10 @@ set(KICKLAB_REPLAY_TEST_SOURCES
 kicklab_add_test(kicklab_replay_tests
   SOURCES ${KICKLAB_REPLAY_TEST_SOURCES}
   LIBS kicklab_replay kicklab_db kicklab_video Qt5::Gui)
+
+# Label import/export, statistics and the Table 4.1 report.
+kicklab_add_test(kicklab_report_tests
+  SOURCES labels_io_test.cpp report_test.cpp stats_test.cpp
+  LIBS kicklab_replay kicklab_db)
+# Shares the database fixtures of tests/db.
+target_include_directories(kicklab_report_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/db)
