@@ -1,6 +1,8 @@
 # Shared by scripts/demo and scripts/test: repository root, job count, configure+build helper.
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc 2>/dev/null || echo 2)"
+# ccache hits across clones of the repository (CI builds a fresh clone each time).
+export CCACHE_BASEDIR="$root"
 
 # kicklab_build <build-dir> [cmake -D options...]: configures (once) and builds everything.
 kicklab_build() {

@@ -176,7 +176,7 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
     json labels = json::object(), grouped = {{"basisLabels", json::array()},
                                              {"situationLabels", json::array()},
                                              {"resultLabels", json::array()},
-                                             {"comment", ""}};
+                                             {"comment", "synthetic ground truth"}};
     for (const auto& [key, value] : k.labels(config.field)) {
       labels[std::string(key)] = value;
       if (value) grouped[labelGroup(key)].push_back(std::string(key));
