@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
@@ -21,6 +22,8 @@
 #include "kicklab/replay/import.h"
 #include "kicklab/replay/presets.h"
 #include "kicklab/replay/replay_run.h"
+#include "kicklab/replay/report.h"
+#include "kicklab/replay/sync.h"
 #include "label_panel.h"
 #include "sync_panel.h"
 #include "timeline_view.h"
@@ -76,6 +79,8 @@ void MainWindow::buildMenus() {
   gameMenu_ = menuBar()->addMenu(tr("&Game"));
   auto* replay = menuBar()->addMenu(tr("&Replay"));
   replay->addAction(tr("&Run a preset on all kick events…"), this, &MainWindow::runReplay);
+  replay->addAction(tr("Run automatic &sync"), this, &MainWindow::runAutoSync);
+  replay->addAction(tr("&Export report…"), this, &MainWindow::exportReport);
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   auto* settingsMenu = menuBar()->addMenu(tr("&Settings"));
   settingsMenu->addAction(tr("&Annotator name…"), this, &MainWindow::chooseAnnotator);
@@ -365,6 +370,58 @@ void MainWindow::runReplay() {
         status_->setText(text.section('\n', 0, 0));
         if (workspace_) workspace_->events().setCurrent(workspace_->events().current());
       });
+}
+
+void MainWindow::runAutoSync() {
+  if (!workspace_) return;
+  const std::string dbPath = workspace_->session().dbPath();
+  runInBackground(
+      this, tr("Synchronising every robot log"),
+      [dbPath](const JobProgress& progress) -> core::Result<std::string> {
+        auto db = db::Database::open(dbPath);
+        if (!db) return core::Error{db.error()};
+        replay::SyncOptions options;
+        int lines = 0;
+        options.report = [&](const std::string& line) { progress(++lines, 0, line); };
+        auto synced = replay::syncGames(*db, options);
+        if (!synced) return core::Error{synced.error()};
+        int failed = 0;
+        for (const auto& r : *synced) failed += !r.result;
+        return "synchronised " + std::to_string(synced->size() - failed) + " robot logs" +
+               (failed > 0 ? ", " + std::to_string(failed) + " failed" : std::string());
+      },
+      [this](bool ok, const QString& text) {
+        if (!ok) return showProblem(text);
+        status_->setText(text);
+        if (workspace_) {
+          if (auto s = workspace_->session().reload(); !s)
+            showProblem(QString::fromStdString(s.error()));
+        }
+      });
+}
+
+void MainWindow::exportReport() {
+  if (!workspace_) return;
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export report"), QString(),
+      tr("HTML report (*.html);;Markdown (*.md);;CSV (*.csv);;JSON (*.json)"));
+  if (path.isEmpty()) return;
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  auto format = replay::parseReportFormat(suffix == "markdown" ? "md" : suffix.toStdString());
+  if (!format) return showProblem(QString::fromStdString(format.error()));
+  // The report is quick (tens of ms) and paints charts: it runs here, on the GUI thread.
+  auto db = db::Database::open(workspace_->session().dbPath());
+  if (!db) return showProblem(QString::fromStdString(db.error()));
+  auto report = replay::buildReport(*db, {});
+  if (!report) return showProblem(QString::fromStdString(report.error()));
+  auto text = replay::formatReport(*report, *format);
+  if (!text) return showProblem(QString::fromStdString(text.error()));
+  QFile file(path);
+  if (!file.open(QIODevice::WriteOnly) ||
+      file.write(text->data(), static_cast<qint64>(text->size())) !=
+          static_cast<qint64>(text->size()))
+    return showProblem(tr("%1: cannot write the report").arg(path));
+  status_->setText(tr("report written to %1").arg(path));
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

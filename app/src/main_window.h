@@ -53,6 +53,8 @@ class MainWindow : public QMainWindow {
   void chooseAnnotator();
   void importFolder();
   void runReplay();
+  void runAutoSync();
+  void exportReport();
   void showProblem(const QString& message);
   QAction* addKey(const QString& text, const QList<QKeySequence>& keys, std::function<void()> slot);
 
