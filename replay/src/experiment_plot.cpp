@@ -11,14 +11,6 @@
 #include <cstdlib>
 #include "kicklab/replay/offscreen_gui.h"
 
-#if defined(__SANITIZE_ADDRESS__)
-// fontconfig (loaded by Qt's text rendering) keeps a process-lifetime cache that LeakSanitizer
-// reports at exit; it is not ours to free.
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:libfontconfig\n";
-}
-#endif
-
 namespace kicklab::replay::detail {
 namespace {
 

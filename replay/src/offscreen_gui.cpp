@@ -7,6 +7,14 @@
 #include <cstdlib>
 #include <string>
 
+#if defined(__SANITIZE_ADDRESS__)
+// fontconfig (loaded by Qt's text rendering) keeps a process-lifetime cache that LeakSanitizer
+// reports at exit; it is not ours to free. Every user of Qt text in replay comes through here.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libfontconfig\n";
+}
+#endif
+
 namespace kicklab::replay {
 
 void ensureOffscreenGui() {

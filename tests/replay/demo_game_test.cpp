@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <QGuiApplication>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -13,6 +12,7 @@
 #include "kicklab/db/database.h"
 #include "kicklab/replay/demo_game.h"
 #include "kicklab/replay/import.h"
+#include "kicklab/replay/offscreen_gui.h"
 #include "kicklab/replay/presets.h"
 #include "kicklab/replay/replay_run.h"
 #include "kicklab/replay/sync.h"
@@ -28,11 +28,7 @@ namespace {
 class DemoGame : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    setenv("QT_QPA_PLATFORM", "offscreen", 0);
-    static int argc = 1;
-    static char name[] = "test";
-    static char* argv[] = {name, nullptr};
-    app_ = new QGuiApplication(argc, argv);
+    ensureOffscreenGui();  // rendering needs Qt's fonts
     // ctest runs every test in its own process: the game is generated once into the build tree
     // (in a private folder, then renamed into place) and reused by the others. Bump the "-v1"
     // when the generator changes what it writes.
@@ -58,10 +54,8 @@ class DemoGame : public ::testing::Test {
     std::ifstream in(game() / "truth.json");
     truth_ = nlohmann::json::parse(in);
   }
-  static void TearDownTestSuite() { delete app_; }
   static fs::path game() { return dir_ / "RC15-test-half1"; }
 
-  static inline QGuiApplication* app_ = nullptr;
   static inline fs::path dir_;
   static inline std::string status_;
   static inline nlohmann::json truth_;

@@ -199,8 +199,3 @@ TEST(Report, CsvJsonAndHtml) {
 
 }  // namespace
 }  // namespace kicklab::replay
-
-// Under LeakSanitizer: fontconfig (loaded by Qt's offscreen fonts) keeps a cache it never frees.
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:libfontconfig.so\n";
-}
