@@ -3,6 +3,8 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc 2>/dev/null || echo 2)"
 # ccache hits across clones of the repository (CI builds a fresh clone each time).
 export CCACHE_BASEDIR="$root"
+# Debug info then names paths relative to the build folder; needed for hits across folders.
+export CCACHE_NOHASHDIR=1
 
 # kicklab_build <build-dir> [cmake -D options...]: configures (once) and builds everything.
 kicklab_build() {
