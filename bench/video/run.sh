@@ -33,6 +33,10 @@ echo "== baselines: ffmpeg -benchmark, $threads threads"
 echo "index build: ffprobe packets only, 10 min 1080p: $( { /usr/bin/time -f '%e s' ffprobe -v error -select_streams v:0 -show_entries packet=pts,flags,pos -of csv "$tmp/long1080.mp4" > /dev/null; } 2>&1 )"
 echo "decode 1080p (1 min), -f null: $(bench -threads "$threads" -i "$tmp/g250.mp4" -f null -)"
 echo "decode 1080p (1 min), -pix_fmt rgb24 -f null: $(bench -threads "$threads" -i "$tmp/g250.mp4" -pix_fmt rgb24 -f null -)"
+# The floor for an exact seek: every reference frame from the keyframe on must be decoded. This
+# is ffmpeg decoding only those (1800 frames = 7.2 GOPs of 250); a seek to the end of a GOP costs
+# about rtime / 7.2.
+echo "decode 1080p (1 min) reference frames only, -skip_frame noref -f null: $(bench -threads "$threads" -skip_frame noref -i "$tmp/g250.mp4" -f null -)"
 echo "decode 720p (1 min), -f null: $(bench -threads "$threads" -i "$tmp/s720.mp4" -f null -)"
 echo "decode 720p (1 min), -pix_fmt rgb24 -f null: $(bench -threads "$threads" -i "$tmp/s720.mp4" -pix_fmt rgb24 -f null -)"
 preset="${KICKLAB_BENCH_PRESET:-superfast}"

@@ -120,6 +120,9 @@ void BM_RandomSeek(benchmark::State& state) {
   state.counters["p50_ms"] = percentile(latencies, 0.5);
   state.counters["p95_ms"] = percentile(latencies, 0.95);
   state.counters["max_ms"] = percentile(latencies, 1.0);
+  const auto stats = reader->stats();
+  state.counters["seeks"] = static_cast<double>(stats.seeks);
+  state.counters["packets"] = static_cast<double>(stats.packetsSent);
 }
 BENCHMARK(BM_RandomSeek)
     ->Arg(1)

@@ -42,6 +42,11 @@ const ClipSpec kClips[] = {
      "-f lavfi -i testsrc2=s=320x180:r=50:d=6 -vf select='not(mod(n\\,3))+not(mod(n\\,5))' "
      "-fps_mode vfr -c:v libx264 -preset veryfast -g 50 -bf 3 -pix_fmt yuv420p",
      -1, true},
+    // AVCHD camcorders write MPEG-TS (.mts): no index, the demuxer seeks by searching timestamps.
+    {"avchd.ts",
+     "-f lavfi -i testsrc2=s=320x180:r=25:d=8 -c:v libx264 -preset veryfast -g 50 "
+     "-keyint_min 50 -sc_threshold 0 -bf 3 -pix_fmt yuv420p",
+     200, false},
 };
 
 class FrameAccuracy : public ::testing::TestWithParam<ClipSpec> {
@@ -105,6 +110,26 @@ TEST_P(FrameAccuracy, ForwardAndBackwardStepsMatchFfmpeg) {
   EXPECT_LE(backward.decodes - forward.decodes, 7) << backward.decodes - forward.decodes;
   EXPECT_LE(backward.seeks - forward.seeks, 7);
   EXPECT_GE(backward.cacheHits - forward.cacheHits, 60);
+}
+
+// A seek lands on the keyframe before the target, not a GOP earlier: it reads no more packets
+// than lie between that keyframe and the target, plus the decoder's reordering delay.
+TEST_P(FrameAccuracy, SeeksReadFromTheKeyframeBeforeTheTarget) {
+  const auto& index = reader_->index();
+  int checked = 0;
+  // Backwards, so that every request needs a seek rather than continuing the decoder.
+  for (std::int64_t n = reader_->frameCount() - 2; n > 0; n -= 37) {
+    const std::int64_t key = index.keyframeAtOrBefore(n);
+    if (key == 0) continue;
+    const auto before = reader_->stats();
+    expectFrame(reader_->frame(n), n);
+    const auto after = reader_->stats();
+    EXPECT_EQ(after.seeks - before.seeks, 1) << "frame " << n;
+    EXPECT_LE(after.packetsSent - before.packetsSent, n - key + 1 + 8)
+        << "frame " << n << " after keyframe " << key;
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
 }
 
 TEST_P(FrameAccuracy, StepsAfterSeeksMatchFfmpeg) {

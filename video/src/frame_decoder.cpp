@@ -37,16 +37,46 @@ std::int64_t FrameDecoder::numberOf(std::int64_t pts) const {
 
 std::string FrameDecoder::seekTo(std::int64_t keyframe) {
   ++stats_.seeks;
-  const int rc = av_seek_frame(fmt_.get(), index_.streamIndex(), index_.entry(keyframe).dts,
-                               AVSEEK_FLAG_BACKWARD);
-  if (rc < 0) {
-    return path_ + ": seek to frame " + std::to_string(keyframe) + " failed: " + avErrorText(rc);
+  // Demuxers differ in which timestamp they search: mov with an edit list indexes by
+  // presentation time and lands a whole GOP early on the keyframe's dts; MPEG-TS searches dts
+  // and lands after the keyframe on its pts. So try the latest timestamp first and check where
+  // the demuxer landed: on or before the keyframe is right (frames before it are not passed on).
+  std::vector<std::int64_t> candidates = {index_.entry(keyframe).pts, index_.entry(keyframe).dts};
+  for (std::int64_t k = keyframe; k > 0 && candidates.size() < 5;) {
+    k = index_.keyframeAtOrBefore(k - 1);
+    candidates.push_back(index_.entry(k).dts);
   }
-  avcodec_flush_buffers(codec_.get());
-  lastOut_ = -1;
-  demuxEof_ = false;
-  drained_ = false;
-  return {};
+  candidates.push_back(index_.entry(0).dts - 1);
+  std::string lastError = path_ + ": seek to frame " + std::to_string(keyframe) + " failed";
+  for (const std::int64_t ts : candidates) {
+    const int rc = av_seek_frame(fmt_.get(), index_.streamIndex(), ts, AVSEEK_FLAG_BACKWARD);
+    if (rc < 0) {
+      lastError =
+          path_ + ": seek to frame " + std::to_string(keyframe) + " failed: " + avErrorText(rc);
+      continue;
+    }
+    avcodec_flush_buffers(codec_.get());
+    lastOut_ = -1;
+    demuxEof_ = false;
+    drained_ = false;
+    pending_ = false;
+    while (av_read_frame(fmt_.get(), packet_.get()) >= 0) {
+      if (packet_->stream_index == index_.streamIndex()) {
+        pending_ = true;
+        break;
+      }
+      av_packet_unref(packet_.get());
+    }
+    if (!pending_) {
+      demuxEof_ = true;
+      return {};  // nothing left to read: decode() drains and reports what is missing
+    }
+    const std::int64_t n = numberOf(packet_->pts);
+    if (n <= keyframe) return {};  // on or before the keyframe (or not numbered: let it decode)
+    av_packet_unref(packet_.get());
+    pending_ = false;
+  }
+  return lastError;
 }
 
 VideoFrame FrameDecoder::convert(const AVFrame* f, std::int64_t n, int outW, int outH) {
@@ -143,7 +173,9 @@ std::string FrameDecoder::decode(std::int64_t first, std::int64_t last, int outW
         avcodec_send_packet(codec_.get(), nullptr);  // drain what is buffered
         continue;
       }
-      rc = av_read_frame(fmt_.get(), packet_.get());
+      // The packet seekTo() read to see where the demuxer landed comes first.
+      rc = pending_ ? 0 : av_read_frame(fmt_.get(), packet_.get());
+      pending_ = false;
       if (rc < 0) {
         demuxEof_ = true;  // end of file, or a truncated/unreadable tail: drain what we have
         continue;

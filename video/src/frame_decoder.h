@@ -41,6 +41,7 @@ class FrameDecoder {
  private:
   FrameDecoder(const std::string& path, const FrameIndex& index) : path_(path), index_(index) {}
   std::int64_t numberOf(std::int64_t pts) const;
+  /// Positions the demuxer on or before `keyframe` and resets the decoder; "" or an error.
   std::string seekTo(std::int64_t keyframe);
   VideoFrame convert(const AVFrame* frame, std::int64_t n, int outW, int outH);
 
@@ -55,6 +56,7 @@ class FrameDecoder {
   int swsColorspace_ = -1, swsRange_ = -1;
   std::int64_t lastOut_ = -1;  // number of the last frame the decoder returned since the seek
   bool demuxEof_ = false, drained_ = true, skipNonReference_ = true;
+  bool pending_ = false;  // packet_ holds the first packet after a seek, not yet sent
   DecodeStats stats_;
 };
 

@@ -86,6 +86,7 @@ struct FrameReader::Impl {
     stats.seeks = ds.seeks;
     stats.framesConverted = ds.framesConverted;
     stats.badPackets = ds.badPackets;
+    stats.packetsSent = ds.packetsSent;
     if (!err.empty()) return Error{err};
     cursor = last;
     auto it = cache.find(last);

@@ -49,7 +49,7 @@ struct ReaderOptions {
 
 struct ReaderStats {
   std::int64_t cacheHits = 0, prefetchHits = 0, decodes = 0, seeks = 0, framesConverted = 0,
-               badPackets = 0;
+               badPackets = 0, packetsSent = 0;
 };
 
 class FrameReader {
