@@ -1,6 +1,8 @@
 // One label change committed (its own transaction, audit row, synchronous=FULL in WAL mode) on
 // a database file on disk. Reports p50/p99/max latency per change as counters (aim: p99 < 5 ms).
 // The file lives in $KICKLAB_BENCH_DIR or the current directory (the disk under test).
+// Baseline in the same process: appending 4 KiB to a file and fdatasync()ing it, the least a
+// durable commit costs on this disk.
 
 #include <benchmark/benchmark.h>
 
@@ -9,6 +11,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "kicklab/db/database.h"
 
@@ -25,6 +30,15 @@ struct Fixture {
   Database db;
   std::vector<std::int64_t> events;
 };
+
+void reportPercentiles(benchmark::State& state, std::vector<double>& ms) {
+  if (ms.empty()) return;
+  std::sort(ms.begin(), ms.end());
+  auto pct = [&](double q) { return ms[std::min(ms.size() - 1, std::size_t(q * ms.size()))]; };
+  state.counters["p50_ms"] = pct(0.50);
+  state.counters["p99_ms"] = pct(0.99);
+  state.counters["max_ms"] = ms.back();
+}
 
 Fixture makeFixture(const std::filesystem::path& file, int events, bool syncEveryCommit) {
   std::filesystem::remove(file);
@@ -82,19 +96,38 @@ void BM_LabelChangeCommitted(benchmark::State& state) {
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     ++i;
   }
-  if (!ms.empty()) {
-    std::sort(ms.begin(), ms.end());
-    auto pct = [&](double q) { return ms[std::min(ms.size() - 1, std::size_t(q * ms.size()))]; };
-    state.counters["p50_ms"] = pct(0.50);
-    state.counters["p99_ms"] = pct(0.99);
-    state.counters["max_ms"] = ms.back();
-  }
+  reportPercentiles(state, ms);
   std::filesystem::remove(file);
   std::filesystem::remove(file.string() + "-wal");
   std::filesystem::remove(file.string() + "-shm");
 }
 // Arg 1: synchronous=FULL (default, fsync per commit); arg 0: synchronous=NORMAL.
 BENCHMARK(BM_LabelChangeCommitted)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+void BM_RawFdatasyncBaseline(benchmark::State& state) {
+  const auto file = benchFile("kicklab-bench-fsync.tmp");
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) return state.SkipWithError("cannot create the baseline file");
+  const std::vector<char> block(4096, 'x');
+  std::vector<double> ms;
+  for (auto _ : state) {
+    if (::write(fd, block.data(), block.size()) != static_cast<ssize_t>(block.size())) {
+      state.SkipWithError("write failed");
+      break;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    if (::fdatasync(fd) != 0) {
+      state.SkipWithError("fdatasync failed");
+      break;
+    }
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  ::close(fd);
+  std::filesystem::remove(file);
+  reportPercentiles(state, ms);
+}
+BENCHMARK(BM_RawFdatasyncBaseline)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 }  // namespace
 
