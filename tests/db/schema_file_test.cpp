@@ -68,6 +68,43 @@ TEST(Migration, V1DatabaseUpgradesKeepingData) {
   EXPECT_TRUE(db->integrityCheck());
 }
 
+// Every older schema version, the previous one above all, upgrades to the current one keeping
+// what it could hold; what the current version adds works afterwards.
+TEST(Migration, EveryOlderVersionUpgradesKeepingData) {
+  for (int version = 1; version < kSchemaVersion; ++version) {
+    SCOPED_TRACE("from schema version " + std::to_string(version));
+    test::TempDir dir;
+    const auto file = dir.file("old.db");
+    test::Seeded s;
+    {
+      OpenOptions old;
+      old.schemaVersion = version;
+      auto db = Database::open(file.string(), old);
+      ASSERT_TRUE(db) << db.error();
+      s = test::seed(*db);
+      ASSERT_TRUE(db->putAnnotation({s.events[1], "ben", "test"}, {"moved"}, "old"));
+      if (version >= 2) {
+        ASSERT_TRUE(db->upsertReplayedDecision({0, s.events[1], "rc15", "kick_short", "{}", 7}));
+      }
+    }
+    auto db = Database::open(file.string());
+    ASSERT_TRUE(db) << db.error();
+    EXPECT_EQ(*db->schemaVersion(), kSchemaVersion);
+    auto a = db->annotation(s.events[1], "ben");
+    ASSERT_TRUE(a && a->has_value());
+    EXPECT_EQ((*a)->labels, std::vector<std::string>{"moved"});
+    EXPECT_EQ((*a)->comment, "old");
+    auto replayed = db->replayedDecisions(s.events[1]);
+    ASSERT_TRUE(replayed) << replayed.error();
+    EXPECT_EQ(replayed->size(), version >= 2 ? 1u : 0u);
+    ASSERT_TRUE(db->upsertGameFile({0, s.game, "gamecontroller", "gc/game.yaml"}));
+    auto files = db->gameFiles(s.game);
+    ASSERT_TRUE(files);
+    EXPECT_EQ(files->size(), 1u);
+    EXPECT_TRUE(db->integrityCheck());
+  }
+}
+
 TEST(Migration, AuditIsAppendOnlyFromVersion2) {
   test::TempDir dir;
   const auto file = dir.file("a.db");
