@@ -21,8 +21,10 @@ bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
   return std::any_of(exts.begin(), exts.end(), [&](const char* x) { return e == x; });
 }
 
+// Camera files as they come: MP4/MOV (action cameras, phones), MKV, AVI, and MPEG-TS as AVCHD
+// camcorders write it (.mts, .m2ts).
 bool isVideo(const fs::path& p) {
-  return hasExtension(p, {".mp4", ".mov", ".mkv", ".avi"});
+  return hasExtension(p, {".mp4", ".mov", ".mkv", ".avi", ".mts", ".m2ts", ".ts"});
 }
 
 std::vector<fs::path> sortedFiles(const fs::path& dir, bool recursive) {
@@ -87,29 +89,54 @@ std::optional<DiscoveredGame> archiveGame(const fs::path& game) {
   return g;
 }
 
+std::vector<fs::path> sortedFolders(const fs::path& dir) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.is_directory(ec)) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 // The labeling-tool layout: log/<game>/<half>.mp4 and log/<game>/<half>/<robotlog>/game.log.
+// A half is a subfolder of `game` with robot folders holding game.log, named like a half
+// ("half1", "h2", ...) or with a video of its name next to it. No halves: not such a game.
 std::vector<DiscoveredGame> labelingToolGames(const fs::path& game) {
   std::vector<DiscoveredGame> out;
-  std::error_code ec;
-  std::vector<fs::path> halves;
-  for (const auto& e : fs::directory_iterator(game, ec))
-    if (e.is_directory(ec)) halves.push_back(e.path());
-  std::sort(halves.begin(), halves.end());
-  for (const auto& h : halves) {
+  const auto files = sortedFiles(game, false);
+  for (const auto& h : sortedFolders(game)) {
     DiscoveredGame g;
-    // As the labeling tool names them: the game folder, and the half from its folder's name.
-    g.half = halfFromName(h.filename().string());
-    g.name = g.half != 0 ? game.filename().string()
-                         : game.filename().string() + "_" + h.filename().string();
-    for (const auto& f : sortedFiles(h, true))
-      if (f.filename() == "game.log") g.robotLogs.push_back(f);
+    const std::string halfName = h.filename().string();
+    for (const auto& f : files)
+      if (f.stem() == halfName && isVideo(f)) g.videos.push_back(f);
+    g.half = halfFromName(halfName);
+    if (g.half == 0 && g.videos.empty()) continue;
+    std::error_code ec;
+    if (fs::is_directory(h / "game_logs", ec)) return {};  // a folder of archive-layout games
+    for (const auto& robot : sortedFolders(h))
+      for (const auto& f : sortedFiles(robot, true))
+        if (f.filename() == "game.log") g.robotLogs.push_back(f);
     if (g.robotLogs.empty()) continue;
-    for (const char* ext : {".mp4", ".MP4", ".mov", ".mkv"})
-      if (fs::exists(game / (h.filename().string() + ext), ec))
-        g.videos.push_back(game / (h.filename().string() + ext));
+    // As the labeling tool names them: the game folder, and the half from its folder's name.
+    g.name = g.half != 0 ? game.filename().string() : game.filename().string() + "_" + halfName;
     out.push_back(std::move(g));
   }
   return out;
+}
+
+// Depth-first below `dir`: a folder that is a game (either layout) is not searched further.
+void findGames(const fs::path& dir, int depthLeft, std::vector<DiscoveredGame>& out) {
+  if (auto g = archiveGame(dir)) {
+    out.push_back(std::move(*g));
+    return;
+  }
+  auto halves = labelingToolGames(dir);
+  if (!halves.empty()) {
+    for (auto& g : halves) out.push_back(std::move(g));
+    return;
+  }
+  if (depthLeft == 0) return;
+  for (const auto& child : sortedFolders(dir)) findGames(child, depthLeft - 1, out);
 }
 
 std::string hex64(std::uint64_t v) {
@@ -124,23 +151,8 @@ core::Result<std::vector<DiscoveredGame>> discoverGames(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return core::Error{dir.string() + ": not a folder"};
   std::vector<DiscoveredGame> games;
-  if (auto g = archiveGame(dir)) {
-    games.push_back(std::move(*g));
-  } else {
-    std::vector<fs::path> children;
-    for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.is_directory(ec)) children.push_back(e.path());
-    std::sort(children.begin(), children.end());
-    for (const auto& c : children) {
-      if (auto child = archiveGame(c)) {
-        games.push_back(std::move(*child));
-        continue;
-      }
-      for (auto& g2 : labelingToolGames(c)) games.push_back(std::move(g2));
-    }
-    if (games.empty())
-      for (auto& g2 : labelingToolGames(dir)) games.push_back(std::move(g2));
-  }
+  // A game, a folder of games, or the labeling tool's root above log/<game>.
+  findGames(dir, 3, games);
   if (games.empty())
     return core::Error{dir.string() +
                        ": no game found (expected <game>/game_logs/<robot>/game.log or "

@@ -3,6 +3,7 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Gui)
 # kicklab_replay's tests: add new test files to the list below.
 set(KICKLAB_REPLAY_TEST_SOURCES
   demo_game_test.cpp
+  discover_test.cpp
   experiment_test.cpp
   grid_potential_file_test.cpp
   presets_test.cpp

@@ -21,7 +21,7 @@ struct DiscoveredGame {
   std::string name;  ///< folder name, e.g. "RC15-demo-half1"; labeling-tool layout: "<game>"
   int half = 0;      ///< 1, 2 or 0 when the name does not tell
   std::vector<std::filesystem::path> robotLogs;  ///< game.log files
-  std::vector<std::filesystem::path> videos;     ///< *.mp4 (also .mov, .mkv)
+  std::vector<std::filesystem::path> videos;     ///< .mp4 .mov .mkv .avi .mts .m2ts .ts
   std::vector<std::filesystem::path> gcLogs;     ///< GameController logs (yaml, txt, log)
 };
 
