@@ -1,6 +1,7 @@
 // The real window on the demo game: events shown, hotkeys written through to the database,
 // undo/redo written through, navigation and the video frame it seeks to, frame steps, the
 // field view's samples and manual sync (issue 8).
+#include <QAction>
 #include <QCheckBox>
 #include <QLineEdit>
 #include <QTableView>
@@ -167,6 +168,48 @@ TEST_F(WindowTest, NavigationSeeksTheVideoToTheEventsSyncedFrame) {
   EXPECT_EQ(w().events().current(), n - 1);
   EXPECT_FALSE(w().events().next());
   EXPECT_FALSE(w().events().nextUnlabeled());
+}
+
+// Issue 8: default15 had ballToOppGoal on N, which took N (next event) away from navigation.
+TEST_F(WindowTest, NextEventKeyAndBallToOppGoalHotkeyAreBothThereWithTheDefaultScheme) {
+  const auto& s = w().session();
+  const std::int64_t first = currentEventId();
+  key(Qt::Key_N);
+  ASSERT_EQ(w().events().current(), 1);
+  ASSERT_TRUE(settle());
+  EXPECT_DOUBLE_EQ(w().cursor().time(), s.eventVideoBegin(1));
+  const std::int64_t second = currentEventId();
+  key(Qt::Key_M);
+  EXPECT_EQ(storedLabels(second), std::vector<std::string>{"ballToOppGoal"});
+  EXPECT_TRUE(storedLabels(first).empty());
+  key(Qt::Key_M);
+  EXPECT_TRUE(storedLabels(second).empty());
+  key(Qt::Key_P);
+  EXPECT_EQ(w().events().current(), 0);
+}
+
+// Every shipped scheme leaves the navigation letters to navigation (issue 8).
+TEST(ShippedSchemes, LeaveTheNavigationLettersFree) {
+  for (const char* scheme : {"default15", "labels2018"}) {
+    WindowOptions o;
+    o.annotator = "tester";
+    o.scheme = scheme;
+    MainWindow window(o);
+    ASSERT_TRUE(window.openDatabase(QString::fromStdString(freshDemoCopy(scheme))))
+        << window.lastError().toStdString();
+    const std::pair<const char*, const char*> navigation[] = {{"N", "Next event"},
+                                                              {"P", "Previous event"},
+                                                              {"U", "Next unlabeled event"},
+                                                              {"L", "Loop event on/off"}};
+    for (const auto& [letter, action] : navigation) {
+      QAction* a = window.actionFor(QKeySequence(QString::fromLatin1(letter)));
+      ASSERT_NE(a, nullptr) << scheme << ": " << letter;
+      EXPECT_EQ(a->text().toStdString(), action) << scheme << ": " << letter;
+    }
+    QAction* m = window.actionFor(QKeySequence(QStringLiteral("M")));
+    ASSERT_NE(m, nullptr) << scheme;
+    EXPECT_EQ(m->text().toStdString(), "Toggle ballToOppGoal") << scheme;
+  }
 }
 
 TEST_F(WindowTest, FrameStepsAreExact) {
