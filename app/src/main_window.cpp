@@ -204,8 +204,7 @@ bool MainWindow::openDatabase(const QString& path) {
   auto session = Session::open(path.toStdString(), options_.annotator.toStdString(),
                                options_.scheme.toStdString());
   if (!session) {
-    lastError_ = QString::fromStdString(session.error());
-    showProblem(lastError_);
+    showProblem(QString::fromStdString(session.error()));
     return false;
   }
   workspace_.reset();
@@ -222,15 +221,14 @@ bool MainWindow::openDatabase(const QString& path) {
   const QString game =
       s.gameIndex() >= 0 ? QString::fromStdString(s.games()[s.gameIndex()].name) : tr("no game");
   setWindowTitle(tr("KickLab — %1 — %2").arg(QFileInfo(path).fileName(), game));
-  status_->setText(
-      tr("%1: %2 events of %3 robot logs · annotator %4 · scheme %5")
-          .arg(game)
-          .arg(s.events().size())
-          .arg(s.logs().size())
-          .arg(options_.annotator, QString::fromStdString(s.scheme().name)) +
-      (workspace_->problems().isEmpty()
-           ? QString()
-           : QStringLiteral(" · ") + workspace_->problems().join(QStringLiteral("; "))));
+  showStatus(tr("%1: %2 events of %3 robot logs · annotator %4 · scheme %5")
+                 .arg(game)
+                 .arg(s.events().size())
+                 .arg(s.logs().size())
+                 .arg(options_.annotator, QString::fromStdString(s.scheme().name)) +
+             (workspace_->problems().isEmpty()
+                  ? QString()
+                  : QStringLiteral(" · ") + workspace_->problems().join(QStringLiteral("; "))));
   return true;
 }
 
@@ -254,18 +252,28 @@ void MainWindow::rebuildGameMenu() {
         showProblem(QString::fromStdString(st.error()));
       const auto& ss = workspace_->session();
       if (ss.gameIndex() >= 0)
-        status_->setText(tr("%1: %2 events of %3 robot logs")
-                             .arg(QString::fromStdString(ss.games()[ss.gameIndex()].name))
-                             .arg(ss.events().size())
-                             .arg(ss.logs().size()));
+        showStatus(tr("%1: %2 events of %3 robot logs")
+                       .arg(QString::fromStdString(ss.games()[ss.gameIndex()].name))
+                       .arg(ss.events().size())
+                       .arg(ss.logs().size()));
     });
   }
   gameMenu_->setEnabled(!gameMenu_->isEmpty());
 }
 
+QString MainWindow::statusText() const {
+  return status_->text();
+}
+
 void MainWindow::showProblem(const QString& message) {
+  lastError_ = message;
   status_->setText(message);
   status_->setStyleSheet(QStringLiteral("color: #c02020"));
+}
+
+void MainWindow::showStatus(const QString& text) {
+  status_->setText(text);
+  status_->setStyleSheet(QString());
 }
 
 void MainWindow::rememberRecent(const QString& path) {
@@ -326,7 +334,7 @@ void MainWindow::importFolder() {
       },
       [this](bool ok, const QString& text) {
         if (!ok) return showProblem(text);
-        status_->setText(text);
+        showStatus(text);
         if (workspace_) {
           if (auto s = workspace_->session().reload(); !s)
             showProblem(QString::fromStdString(s.error()));
@@ -367,7 +375,7 @@ void MainWindow::runReplay() {
       },
       [this](bool ok, const QString& text) {
         if (!ok) return showProblem(text);
-        status_->setText(text.section('\n', 0, 0));
+        showStatus(text.section('\n', 0, 0));
         if (workspace_) workspace_->events().setCurrent(workspace_->events().current());
       });
 }
@@ -392,7 +400,7 @@ void MainWindow::runAutoSync() {
       },
       [this](bool ok, const QString& text) {
         if (!ok) return showProblem(text);
-        status_->setText(text);
+        showStatus(text);
         if (workspace_) {
           if (auto s = workspace_->session().reload(); !s)
             showProblem(QString::fromStdString(s.error()));
@@ -420,8 +428,8 @@ void MainWindow::exportReport() {
   if (!file.open(QIODevice::WriteOnly) ||
       file.write(text->data(), static_cast<qint64>(text->size())) !=
           static_cast<qint64>(text->size()))
-    return showProblem(tr("%1: cannot write the report").arg(path));
-  status_->setText(tr("report written to %1").arg(path));
+    return showProblem(tr("%1: cannot write the report: %2").arg(path, file.errorString()));
+  showStatus(tr("report written to %1").arg(path));
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -35,7 +35,11 @@ class MainWindow : public QMainWindow {
   /// failure (the message is returned through lastError()).
   bool openDatabase(const QString& path);
   Workspace* workspace() const { return workspace_.get(); }
+  /// The newest problem shown in the status line (a failed open, import, replay, sync or
+  /// export), "" before the first.
   const QString& lastError() const { return lastError_; }
+  /// The status line as shown (the outcome of the last menu action, or the last problem).
+  QString statusText() const;
   /// The window's action bound to `key` (e.g. "Q", "Space", "Ctrl+Z"), or null.
   QAction* actionFor(const QKeySequence& key) const;
   QString annotator() const { return options_.annotator; }
@@ -56,6 +60,7 @@ class MainWindow : public QMainWindow {
   void runAutoSync();
   void exportReport();
   void showProblem(const QString& message);
+  void showStatus(const QString& text);
   QAction* addKey(const QString& text, const QList<QKeySequence>& keys, std::function<void()> slot);
 
   WindowOptions options_;

@@ -15,9 +15,7 @@ namespace fs = std::filesystem;
 
 namespace kicklab::app::test {
 
-namespace {
-
-fs::path demoFolder() {
+fs::path demoGameFolder() {
   const fs::path dir = fs::path(KICKLAB_BINARY_DIR) / "tests" / "app" / "demo-s7-0.5min";
   const fs::path done = dir / "complete";
   if (fs::exists(done)) return dir;
@@ -47,9 +45,11 @@ fs::path demoFolder() {
   return dir;
 }
 
+namespace {
+
 DemoDatabase build() {
   DemoDatabase d;
-  const fs::path demo = demoFolder();
+  const fs::path demo = demoGameFolder();
   d.dir = fs::temp_directory_path() / ("kicklab-app-test-" + std::to_string(::getpid()));
   fs::remove_all(d.dir);
   fs::create_directories(d.dir);

@@ -13,6 +13,8 @@ struct DemoDatabase {
   std::string db;             ///< the database file in it
 };
 
+/// The generated demo game folder (what File ▸ Import takes); empty after a gtest failure.
+std::filesystem::path demoGameFolder();
 /// The demo database of this run; the first call builds it (gtest failure when it cannot).
 const DemoDatabase& demoDatabase();
 /// A fresh copy of the demo database (its own file) for tests that must not see others' labels.
