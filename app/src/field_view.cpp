@@ -3,6 +3,7 @@
 #include <QGraphicsEllipseItem>
 #include <QGraphicsItemGroup>
 #include <QGraphicsScene>
+#include <QGraphicsSimpleTextItem>
 #include <QGraphicsView>
 #include <QLabel>
 #include <QVBoxLayout>
@@ -205,10 +206,50 @@ void FieldView::setBelief(const std::optional<core::Pose2D>& robot,
   }
 }
 
+void FieldView::setShowOthers(bool on) {
+  showOthers_ = on;
+  if (!on) setOtherBeliefs({});
+}
+
+void FieldView::setOtherBeliefs(const std::vector<OtherBelief>& others) {
+  for (auto* item : otherItems_) delete item;
+  otherItems_.clear();
+  if (!showOthers_) return;
+  const QColor color(120, 220, 230);
+  for (const auto& o : others) {
+    auto* robot = makeRobot(o.robot, color);
+    auto* number = new QGraphicsSimpleTextItem(QString::number(o.player), robot);
+    number->setBrush(Qt::black);
+    number->setRotation(o.robot.rotation * 180.0 / M_PI);  // upright against the group's turn
+    number->setPos(-5, -9);
+    robot->setData(0, kOtherRobotTag);
+    robot->setData(1, o.player);
+    robot->setOpacity(0.8);
+    robot->setToolTip(tr("#%1's belief").arg(o.player));
+    scene_->addItem(robot);
+    otherItems_.push_back(robot);
+    if (!o.ball) continue;
+    const double br = field_.ballRadius * kScale * 1.2;
+    auto* ball = new QGraphicsEllipseItem(QRectF(-br, -br, 2 * br, 2 * br));
+    ball->setBrush(color);
+    ball->setPen(QPen(QColor(255, 140, 0), 2));
+    ball->setPos(toScene(o.ball->x(), o.ball->y()));
+    ball->setData(0, kOtherBallTag);
+    ball->setData(1, o.player);
+    ball->setToolTip(tr("ball as #%1 believes it").arg(o.player));
+    scene_->addItem(ball);
+    otherItems_.push_back(ball);
+  }
+}
+
 int FieldView::sampleItemCount() const {
+  return itemCount(kSampleTag);
+}
+
+int FieldView::itemCount(int tag) const {
   int n = 0;
   for (const auto* item : scene_->items())
-    if (item->data(0).toInt() == kSampleTag) ++n;
+    if (item->data(0).toInt() == tag) ++n;
   return n;
 }
 

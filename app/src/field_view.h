@@ -3,7 +3,9 @@
 // the robot's believed pose and ball at the start of the current event, the belief at the time
 // cursor (lighter), and the current event's simulated samples of every action — coloured per
 // action, marker shape per sample label, the chosen action opaque and the others faded. A
-// legend beside it compares the logged decision with the replayed one.
+// legend beside it compares the logged decision with the replayed one. Optionally (off by
+// default) the other robots' beliefs at the cursor: each one's believed pose, labelled with its
+// number, and its believed ball.
 // GUI thread only.
 
 #include <QWidget>
@@ -24,12 +26,22 @@ class QLabel;
 
 namespace kicklab::app {
 
+/// Another robot's belief at the cursor (field, m, rad).
+struct OtherBelief {
+  int player = 0;
+  core::Pose2D robot;
+  std::optional<core::Vec2> ball;
+};
+
 class FieldView : public QWidget {
   Q_OBJECT
 
  public:
-  /// Item data key 0 holds this for every sample marker.
+  /// Item data key 0 holds this for every sample marker ...
   static constexpr int kSampleTag = 1;
+  /// ... and these for the other robots' pose and ball (data key 1: their player number).
+  static constexpr int kOtherRobotTag = 2;
+  static constexpr int kOtherBallTag = 3;
 
   explicit FieldView(const core::FieldGeometry& field, QWidget* parent = nullptr);
 
@@ -38,8 +50,16 @@ class FieldView : public QWidget {
   /// The believed robot pose and ball at the cursor (nullopt hides them).
   void setBelief(const std::optional<core::Pose2D>& robot, const std::optional<core::Vec2>& ball);
 
+  /// Whether other robots' beliefs are drawn; off hides them and ignores setOtherBeliefs().
+  void setShowOthers(bool on);
+  bool showsOthers() const { return showOthers_; }
+  /// The other robots' beliefs at the cursor (replaces the previous ones).
+  void setOtherBeliefs(const std::vector<OtherBelief>& others);
+
   /// Number of sample markers in the scene.
   int sampleItemCount() const;
+  /// Number of scene items carrying data key 0 == `tag`.
+  int itemCount(int tag) const;
   QGraphicsScene* scene() const { return scene_; }
 
   /// Colour of an action's samples.
@@ -60,6 +80,8 @@ class FieldView : public QWidget {
   std::vector<QGraphicsItem*> eventItems_;  ///< owned by the scene; deleted on the next event
   QGraphicsItem* beliefRobot_ = nullptr;
   QGraphicsItem* beliefBall_ = nullptr;
+  bool showOthers_ = false;
+  std::vector<QGraphicsItem*> otherItems_;  ///< owned by the scene
 };
 
 }  // namespace kicklab::app

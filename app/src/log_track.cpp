@@ -41,6 +41,7 @@ core::Result<LogTrack> loadLogTrack(const std::filesystem::path& path) {
   // Bands end where the next one begins, so the timeline shows no gaps.
   for (std::size_t i = 0; i + 1 < track.bands.size(); ++i)
     track.bands[i].endMs = track.bands[i + 1].beginMs;
+  for (std::uint32_t ms : log::heardWhistles(*reader)) track.whistlesMs.push_back(ms);
   std::stable_sort(track.samples.begin(), track.samples.end(),
                    [](const TrackSample& a, const TrackSample& b) { return a.timeMs < b.timeMs; });
   return track;

@@ -1,6 +1,7 @@
 #pragma once
 // What the views need from one robot log over time: the believed robot pose and ball per
-// behavior frame, game-state bands and the first READY (for the "video starts at READY" rule).
+// behavior frame, game-state bands, the whistles the robot heard and the first READY (for the
+// "video starts at READY" rule).
 // A LogTrack is an immutable value once loaded; share it between threads freely.
 
 #include <cstdint>
@@ -28,8 +29,9 @@ struct StateBand {
 };
 
 struct LogTrack {
-  std::vector<TrackSample> samples;  ///< in time order
-  std::vector<StateBand> bands;      ///< in time order, not overlapping
+  std::vector<TrackSample> samples;      ///< in time order
+  std::vector<StateBand> bands;          ///< in time order, not overlapping
+  std::vector<std::int64_t> whistlesMs;  ///< robot clock, ms: each whistle the robot heard
   std::optional<std::int64_t> firstReadyMs;
 
   /// The last sample at or before `timeMs` (the first one before the log starts); nullptr when

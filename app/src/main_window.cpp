@@ -194,6 +194,15 @@ void MainWindow::placeViews() {
   tabifyDockWidget(field, sync);
   field->raise();
   dock(w->timeline(), tr("Timeline"), "timeline", Qt::BottomDockWidgetArea);
+  viewMenu_->addSeparator();
+  auto* others = viewMenu_->addAction(tr("Other robots' beliefs"));
+  others->setCheckable(true);
+  others->setChecked(QSettings().value("view/otherRobots", false).toBool());
+  w->setShowOtherRobots(others->isChecked());
+  connect(others, &QAction::toggled, this, [w](bool on) {
+    QSettings().setValue("view/otherRobots", on);
+    w->setShowOtherRobots(on);
+  });
   resizeDocks({docks_[1]}, {520}, Qt::Horizontal);
   resizeDocks({docks_[0]}, {470}, Qt::Horizontal);
   QSettings settings;

@@ -1,10 +1,28 @@
 #include "session.h"
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 
 #include "label_scheme_file.h"
 
 namespace kicklab::app {
+
+namespace {
+
+// The video times of a stored sync result's whistle anchors (replay::anchorsToJson); a result
+// whose anchors do not parse has none.
+std::vector<double> whistleAnchors(const std::string& anchorsJson) {
+  std::vector<double> out;
+  const auto anchors = nlohmann::json::parse(anchorsJson, nullptr, false);
+  if (!anchors.is_array()) return out;
+  for (const auto& a : anchors)
+    if (a.is_object() && a.value("kind", std::string()) == "whistle" && a.contains("video_s") &&
+        a["video_s"].is_number())
+      out.push_back(a["video_s"].get<double>());
+  return out;
+}
+
+}  // namespace
 
 core::Result<std::unique_ptr<Session>> Session::open(const std::string& dbPath,
                                                      const std::string& annotator,
@@ -97,6 +115,7 @@ core::Status Session::selectGame(int index) {
 
 void Session::applyClock(LogEntry& entry, const std::optional<db::SyncResult>& sync) {
   LogClock c;
+  entry.syncWhistlesS = sync ? whistleAnchors(sync->anchorsJson) : std::vector<double>{};
   if (sync) {
     c.offsetMs = sync->offsetMs;
     c.drift = sync->drift;

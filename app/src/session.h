@@ -41,6 +41,9 @@ struct LogClock {
 struct LogEntry {
   db::RobotLog log;
   LogClock clock;
+  /// Video times (s) of the whistles in the video's audio that the stored SyncResult paired with
+  /// this robot's (its "whistle" anchors); empty without one.
+  std::vector<double> syncWhistlesS;
   std::shared_ptr<const LogTrack> track;  ///< null until loaded (or when unreadable)
   std::string trackError;
 };

@@ -81,6 +81,23 @@ void TimelineView::follow(double t) {
   }
 }
 
+std::vector<WhistleTick> TimelineView::whistleTicks() const {
+  std::vector<WhistleTick> ticks;
+  const auto& logs = session_.logs();
+  std::vector<double> video;
+  for (int li = 0; li < static_cast<int>(logs.size()); ++li) {
+    if (logs[li].track)
+      for (std::int64_t ms : logs[li].track->whistlesMs)
+        ticks.push_back({li, session_.videoTime(li, static_cast<double>(ms))});
+    video.insert(video.end(), logs[li].syncWhistlesS.begin(), logs[li].syncWhistlesS.end());
+  }
+  std::sort(video.begin(), video.end());
+  for (double t : video)
+    if (ticks.empty() || ticks.back().lane != -1 || t - ticks.back().videoS >= 0.05)
+      ticks.push_back({-1, t});
+  return ticks;
+}
+
 int TimelineView::eventAt(const QPoint& pos) const {
   const int lane = (pos.y() - kRuler) / kLane;
   if (pos.y() < kRuler || lane < 0 || lane >= static_cast<int>(session_.logs().size())) return -1;
@@ -130,6 +147,23 @@ void TimelineView::paintEvent(QPaintEvent*) {
     p.setPen(Qt::white);
     p.drawText(QRect(2, y, kLabelWidth - 4, kLane), Qt::AlignVCenter | Qt::AlignLeft,
                tr("#%1%2").arg(logs[li].log.playerNumber).arg(logs[li].clock.synced ? "" : " ~"));
+  }
+  const QColor whistle(250, 220, 60);
+  for (const WhistleTick& tick : whistleTicks()) {
+    const double x = xOf(tick.videoS);
+    if (x < kLabelWidth || x > w) continue;
+    if (tick.lane < 0) {
+      p.setPen(QPen(whistle, 1, Qt::DashLine));
+      p.drawLine(QPointF(x, kRuler), QPointF(x, kRuler + kLane * static_cast<int>(logs.size())));
+      p.setPen(Qt::NoPen);
+      p.setBrush(whistle);
+      p.drawPolygon(QPolygonF({QPointF(x - 4, 0), QPointF(x + 4, 0), QPointF(x, kRuler - 2)}));
+      p.setBrush(Qt::NoBrush);
+    } else {
+      const int y = kRuler + tick.lane * kLane;
+      p.setPen(QPen(whistle, 2));
+      p.drawLine(QPointF(x, y + 1), QPointF(x, y + kLane - 1));
+    }
   }
   for (int i = 0; i < static_cast<int>(session_.events().size()); ++i) {
     const auto& e = session_.events()[i];

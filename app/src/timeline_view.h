@@ -1,16 +1,26 @@
 #pragma once
-// Timelines on the video clock: one lane per robot log with its game-state bands as background
-// and its kick events as blocks coloured by action, a time ruler and the shared cursor.
+// Timelines on the video clock: one lane per robot log with its game-state bands as background,
+// the whistles the robot heard as ticks and its kick events as blocks coloured by action; a time
+// ruler with the whistles of the video's audio that the stored sync paired (a dashed line through
+// every lane, so a lane's ticks sit on it when its clock is right); the shared cursor.
 // Click sets the cursor (on a block: jumps to that event); wheel zooms around the mouse;
 // Shift+wheel or dragging with the right button scrolls. The view follows the cursor.
 // GUI thread only; Session and TimeCursor must outlive it.
 
 #include <QWidget>
+#include <vector>
 
 namespace kicklab::app {
 
 class Session;
 class TimeCursor;
+
+/// A whistle on the timeline: one the robot of lane `lane` heard (its log time on its clock), or
+/// (lane -1) one in the video's audio, from the stored sync anchors.
+struct WhistleTick {
+  int lane = -1;
+  double videoS = 0.0;
+};
 
 class TimelineView : public QWidget {
   Q_OBJECT
@@ -23,6 +33,9 @@ class TimelineView : public QWidget {
   void setDuration(double seconds);
   double viewBegin() const { return begin_; }
   double viewSpan() const { return span_; }
+  /// Every whistle tick the timeline draws (visible or scrolled away): the lanes' in lane order,
+  /// then the video's, each in time order; video whistles closer than 50 ms are one tick.
+  std::vector<WhistleTick> whistleTicks() const;
   /// Session event index at a widget position, -1 for none.
   int eventAt(const QPoint& pos) const;
   QSize sizeHint() const override;

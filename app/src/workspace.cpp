@@ -114,21 +114,38 @@ void Workspace::seekToCurrentEvent() {
   cursor_.setTime(begin);
 }
 
+void Workspace::setShowOtherRobots(bool on) {
+  fieldView_->setShowOthers(on);
+  onCursor(cursor_.time());
+}
+
 void Workspace::onCursor(double t) {
   const int event = events_.current();
-  if (event < 0 || event >= static_cast<int>(session_->events().size())) {
-    fieldView_->setBelief(std::nullopt, std::nullopt);
-    return;
+  const int current = event >= 0 && event < static_cast<int>(session_->events().size())
+                          ? session_->events()[event].log
+                          : -1;
+  const auto& logs = session_->logs();
+  std::optional<core::Pose2D> robot;
+  std::optional<core::Vec2> ball;
+  std::vector<OtherBelief> others;
+  for (int log = 0; log < static_cast<int>(logs.size()); ++log) {
+    if (log != current && !fieldView_->showsOthers()) continue;
+    const auto& track = logs[log].track;
+    if (!track || track->samples.empty()) continue;
+    const auto ms = static_cast<std::int64_t>(session_->logTime(log, t));
+    if (log != current && (ms < track->samples.front().timeMs || ms > track->samples.back().timeMs))
+      continue;  // that robot's log does not cover this moment
+    const TrackSample* s = track->at(ms);
+    const auto believedBall = s->ballKnown ? std::optional<core::Vec2>(s->ball) : std::nullopt;
+    if (log == current) {
+      robot = s->robot;
+      ball = believedBall;
+    } else {
+      others.push_back({logs[log].log.playerNumber, s->robot, believedBall});
+    }
   }
-  const int log = session_->events()[event].log;
-  const auto& track = session_->logs()[log].track;
-  const TrackSample* s =
-      track ? track->at(static_cast<std::int64_t>(session_->logTime(log, t))) : nullptr;
-  if (s == nullptr) {
-    fieldView_->setBelief(std::nullopt, std::nullopt);
-    return;
-  }
-  fieldView_->setBelief(s->robot, s->ballKnown ? std::optional<core::Vec2>(s->ball) : std::nullopt);
+  fieldView_->setBelief(robot, ball);
+  fieldView_->setOtherBeliefs(others);
 }
 
 void Workspace::prefetchAround(int event) {

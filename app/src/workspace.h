@@ -3,7 +3,8 @@
 // stack, the annotation and event models, the video controller — and the views, wired so that
 // the current event drives the cursor (event begin), the loop window (begin − 1 s … end + 3 s),
 // the field view's decision and the prefetch of the next events, and the cursor drives the video
-// (through the session's clocks) and the field view's belief.
+// (through the session's clocks) and the field view's beliefs (the event's robot, and optionally
+// every other robot of the game at the same video time).
 //
 // The views are created without a parent for the main window to place; the Workspace deletes
 // them before its models. GUI thread only.
@@ -61,6 +62,8 @@ class Workspace : public QObject {
  public slots:
   /// Seeks the cursor to the current event's begin (e.g. after a sync change).
   void seekToCurrentEvent();
+  /// Shows or hides the other robots' beliefs in the field view.
+  void setShowOtherRobots(bool on);
 
  signals:
   void problem(const QString& message);

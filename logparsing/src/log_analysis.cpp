@@ -107,4 +107,23 @@ LogAnalysis analyzeLog(const LogReader& reader, const KickRules& rules,
   return analysis;
 }
 
+std::vector<std::uint32_t> heardWhistles(const LogReader& reader) {
+  std::vector<std::uint32_t> out;
+  const LogIndex& index = reader.index();
+  const auto whistleId = index.nameId(WhistlePercept::kName);
+  if (!whistleId) return out;
+  bool inWhistle = false;
+  for (const FrameRef& frame : index.frames()) {
+    bool heard = false;
+    if (const EntryRef* e = index.findEntry(frame, *whistleId)) {
+      auto w = decodeWhistlePercept(reader.payload(*e));
+      heard = w && w->whistleDetected;
+    }
+    if (heard && !inWhistle)
+      if (auto info = reader.decode<FrameInfo>(frame)) out.push_back(info->timeMs);
+    inWhistle = heard;
+  }
+  return out;
+}
+
 }  // namespace kicklab::log

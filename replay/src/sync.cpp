@@ -49,24 +49,7 @@ core::Result<std::vector<LogMoment>> readLogMoments(const fs::path& path) {
   auto rules = log::KickRules::load(dataDir() / "kick_rules.json");
   if (!rules) return core::Error{rules.error()};
   std::vector<LogMoment> moments;
-  const auto& index = reader->index();
-  const auto whistleName = index.nameId(log::WhistlePercept::kName);
-  bool inWhistle = false;
-  if (whistleName) {
-    for (const auto& frame : index.frames()) {
-      const auto* entry = index.findEntry(frame, *whistleName);
-      bool heard = false;
-      if (entry != nullptr) {
-        auto w = log::decodeWhistlePercept(reader->payload(*entry));
-        heard = w && w->whistleDetected;
-      }
-      if (heard && !inWhistle) {
-        auto info = reader->decode<log::FrameInfo>(frame);
-        if (info) moments.push_back({info->timeMs / 1000.0, "whistle"});
-      }
-      inWhistle = heard;
-    }
-  }
+  for (std::uint32_t ms : log::heardWhistles(*reader)) moments.push_back({ms / 1000.0, "whistle"});
   const log::LogAnalysis analysis = log::analyzeLog(*reader, *rules);
   std::string state;
   for (const auto& s : analysis.states) {

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QApplication>
+#include <QMenu>
+#include <QMenuBar>
 #include <QTest>
 #include <memory>
 
@@ -22,6 +25,15 @@ bool waitFor(F done, int ms = 10000) {
   t.start();
   while (!done() && t.elapsed() < ms) QTest::qWait(5);
   return done();
+}
+
+/// The menu bar action whose text (without its '&' mnemonic) is `text`; a failure when none.
+inline QAction* menuAction(MainWindow& window, const QString& text) {
+  for (auto* menu : window.menuBar()->findChildren<QMenu*>())
+    for (auto* a : menu->actions())
+      if (a->text().remove(QLatin1Char('&')) == text) return a;
+  ADD_FAILURE() << "no menu action '" << text.toStdString() << "'";
+  return nullptr;
 }
 
 class WindowTest : public ::testing::Test {

@@ -20,15 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The menu bar action whose text (without its '&' mnemonic) is `text`.
-QAction* menuAction(MainWindow& window, const QString& text) {
-  for (auto* menu : window.menuBar()->findChildren<QMenu*>())
-    for (auto* a : menu->actions())
-      if (a->text().remove(QLatin1Char('&')) == text) return a;
-  ADD_FAILURE() << "no menu action '" << text.toStdString() << "'";
-  return nullptr;
-}
-
 // Answers the next modal dialog of type D (the one the action opens) with `answer`, from the
 // dialog's own event loop; gives up after 10 s.
 template <typename D, typename F>

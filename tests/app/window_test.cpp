@@ -3,15 +3,24 @@
 // field view's samples and manual sync (issue 8).
 #include <QAction>
 #include <QCheckBox>
+#include <QFile>
+#include <QGraphicsItem>
+#include <QGraphicsScene>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLineEdit>
 #include <QTableView>
+#include <map>
 
 #include "app_fixture.h"
 #include "field_view.h"
 #include "kicklab/replay/presets.h"
+#include "kicklab/replay/sync.h"
 #include "kicklab/video/frame_reader.h"
 #include "label_panel.h"
 #include "sync_panel.h"
+#include "timeline_view.h"
 #include "video_view.h"
 
 namespace kicklab::app::test {
@@ -252,6 +261,106 @@ TEST_F(WindowTest, FieldViewShowsOneItemPerSimulatedSample) {
     EXPECT_EQ(live.sampleCount(), d.sampleCount());
     EXPECT_EQ(live.chosen, d.chosen);
   }
+}
+
+// Issue 8, "whistles as ticks": each lane has one tick per whistle its robot heard (its log's
+// WhistlePercepts, on the lane's clock); once synced, the ruler has one per whistle of the video's
+// audio, where truth.json puts it.
+TEST_F(WindowTest, TimelineHasATickPerWhistle) {
+  const auto ticksOf = [this](int lane) {
+    std::vector<double> t;
+    for (const auto& k : w().timeline()->whistleTicks())
+      if (k.lane == lane) t.push_back(k.videoS);
+    return t;
+  };
+  const auto& logs = w().session().logs();
+  std::size_t heard = 0;
+  for (int li = 0; li < static_cast<int>(logs.size()); ++li) {
+    auto moments = replay::readLogMoments(logs[li].log.path);
+    ASSERT_TRUE(moments.ok()) << moments.error();
+    std::vector<double> want;
+    for (const auto& m : *moments)
+      if (m.kind == "whistle") want.push_back(logs[li].clock.toVideo(m.time * 1000.0));
+    const auto got = ticksOf(li);
+    ASSERT_EQ(got.size(), want.size()) << logs[li].log.path;
+    for (std::size_t i = 0; i < want.size(); ++i) EXPECT_NEAR(got[i], want[i], 1e-6);
+    heard += want.size();
+  }
+  EXPECT_GT(heard, 0u) << "no robot of the demo heard a whistle";
+  EXPECT_TRUE(ticksOf(-1).empty()) << "nothing is synced yet";
+
+  {
+    auto db = readBack();  // as `replay sync` does it, from its own connection
+    auto synced = replay::syncGames(db, {});
+    ASSERT_TRUE(synced.ok()) << synced.error();
+  }
+  ASSERT_TRUE(w().session().reloadSync().ok());
+  QFile file(
+      QString::fromStdString((demoGameFolder() / "RC15-demo-half1" / "truth.json").string()));
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  const QJsonArray truth = QJsonDocument::fromJson(file.readAll())["whistles_video_s"].toArray();
+  ASSERT_FALSE(truth.isEmpty());
+  const auto video = ticksOf(-1);
+  ASSERT_EQ(video.size(), static_cast<std::size_t>(truth.size()));
+  for (std::size_t i = 0; i < video.size(); ++i)
+    EXPECT_NEAR(video[i], truth[static_cast<int>(i)].toDouble(), 0.05);
+  // On the synced clocks every heard whistle sits just after a true one.
+  for (int li = 0; li < static_cast<int>(logs.size()); ++li)
+    for (double t : ticksOf(li)) {
+      double nearest = 1e9;
+      for (const auto& x : truth) nearest = std::min(nearest, std::abs(t - x.toDouble()));
+      EXPECT_LT(nearest, 0.3) << logs[li].log.path << " at " << t;
+    }
+}
+
+// Issue 8: "other robots' beliefs optionally" — View ▸ Other robots' beliefs draws every other
+// robot whose log covers the cursor's moment at its believed pose, with its believed ball.
+TEST_F(WindowTest, OtherRobotsBeliefsFollowTheViewToggle) {
+  FieldView* field = w().fieldView();
+  EXPECT_EQ(field->itemCount(FieldView::kOtherRobotTag), 0) << "off by default";
+  EXPECT_EQ(field->itemCount(FieldView::kOtherBallTag), 0);
+  QAction* toggle = menuAction(*window_, "Other robots' beliefs");
+  ASSERT_NE(toggle, nullptr);
+  ASSERT_FALSE(toggle->isChecked());
+  toggle->trigger();
+  const auto check = [&](double t) {
+    const auto& logs = w().session().logs();
+    const int current = w().session().events()[w().events().current()].log;
+    int robots = 0, balls = 0;
+    std::map<int, QPointF> robotAt, ballAt;
+    for (int li = 0; li < static_cast<int>(logs.size()); ++li) {
+      if (li == current) continue;
+      const auto& samples = logs[li].track->samples;
+      const auto ms = static_cast<std::int64_t>(w().session().logTime(li, t));
+      if (ms < samples.front().timeMs || ms > samples.back().timeMs) continue;
+      const TrackSample* s = logs[li].track->at(ms);
+      ++robots;
+      robotAt[logs[li].log.playerNumber] =
+          QPointF(s->robot.translation.x() * 100.0, -s->robot.translation.y() * 100.0);
+      if (s->ballKnown) {
+        ++balls;
+        ballAt[logs[li].log.playerNumber] = QPointF(s->ball.x() * 100.0, -s->ball.y() * 100.0);
+      }
+    }
+    EXPECT_GT(robots, 0) << "at " << t;
+    EXPECT_EQ(field->itemCount(FieldView::kOtherRobotTag), robots) << "at " << t;
+    EXPECT_EQ(field->itemCount(FieldView::kOtherBallTag), balls) << "at " << t;
+    for (const auto* item : field->scene()->items()) {
+      const int tag = item->data(0).toInt();
+      if (tag != FieldView::kOtherRobotTag && tag != FieldView::kOtherBallTag) continue;
+      const auto& where = tag == FieldView::kOtherRobotTag ? robotAt : ballAt;
+      const auto it = where.find(item->data(1).toInt());
+      ASSERT_NE(it, where.end()) << "player " << item->data(1).toInt();
+      EXPECT_NEAR(item->pos().x(), it->second.x(), 1e-6);
+      EXPECT_NEAR(item->pos().y(), it->second.y(), 1e-6);
+    }
+  };
+  check(w().cursor().time());
+  w().cursor().setTime(w().cursor().time() + 5.0);
+  check(w().cursor().time());
+  toggle->trigger();
+  EXPECT_EQ(field->itemCount(FieldView::kOtherRobotTag), 0);
+  EXPECT_EQ(field->itemCount(FieldView::kOtherBallTag), 0);
 }
 
 TEST_F(WindowTest, ManualSyncPointIsStoredAndMovesTheEvents) {

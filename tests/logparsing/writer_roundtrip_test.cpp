@@ -35,6 +35,22 @@ TEST(LogWriter, RawEntriesRoundTrip) {
   EXPECT_EQ(r.decode<FrameInfo>(r.index().frames()[1])->timeMs, 132u);
 }
 
+TEST(HeardWhistles, FirstFrameOfEachRunInRobotTime) {
+  std::string bytes;
+  LogWriter w(bytes);
+  // Frames 0..7: heard in 2–3 and 5; frame 6 carries a percept that does not decode.
+  const bool heard[] = {false, false, true, true, false, true, false, true};
+  for (std::uint32_t f = 0; f < 8; ++f) {
+    ASSERT_TRUE(w.appendRepresentation(f, FrameInfo{f, 1000 + 33 * f}).ok());
+    if (f == 6)
+      ASSERT_TRUE(w.append(f, WhistlePercept::kName, "\xff\xff").ok());
+    else
+      ASSERT_TRUE(w.appendRepresentation(f, WhistlePercept{f, heard[f]}).ok());
+  }
+  const auto r = LogReader::fromBuffer("mem", bytes);
+  EXPECT_EQ(heardWhistles(r), (std::vector<std::uint32_t>{1066, 1165, 1231}));
+}
+
 TEST(LogWriter, RejectsDecreasingFramesAndBadNames) {
   std::string bytes;
   LogWriter w(bytes);

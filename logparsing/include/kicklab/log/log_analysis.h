@@ -33,4 +33,9 @@ struct LogAnalysis {
 LogAnalysis analyzeLog(const LogReader& reader, const KickRules& rules,
                        const ProblemSink& onProblem = {});
 
+/// When the robot heard a whistle (robot clock, ms): the FrameInfo time of the first frame of
+/// each run of frames whose WhistlePercept reports whistleDetected, in log order. An entry that
+/// does not decode counts as "not heard"; a frame without a decodable FrameInfo gives no time.
+std::vector<std::uint32_t> heardWhistles(const LogReader& reader);
+
 }  // namespace kicklab::log
