@@ -82,7 +82,7 @@ FieldView::FieldView(const core::FieldGeometry& field, QWidget* parent)
   legend_ = new QLabel(this);
   legend_->setTextFormat(Qt::RichText);
   legend_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  legend_->setWordWrap(true);
+  legend_->setWordWrap(false);  // a table: wrapping it re-lays the rich text out several times
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(view_, 1);

@@ -1,10 +1,27 @@
 #include "video_controller.h"
 
+#include <QCoreApplication>
+#include <QEvent>
 #include <algorithm>
 
 #include "time_cursor.h"
 
 namespace kicklab::app {
+
+namespace {
+
+// A decoded frame posted from the worker thread to the controller.
+class FrameEvent : public QEvent {
+ public:
+  static QEvent::Type type() {
+    static const auto t = static_cast<QEvent::Type>(QEvent::registerEventType());
+    return t;
+  }
+  explicit FrameEvent(ShownFrame f) : QEvent(type()), frame(std::move(f)) {}
+  ShownFrame frame;
+};
+
+}  // namespace
 
 VideoController::VideoController(TimeCursor& cursor, QObject* parent)
     : QObject(parent), cursor_(cursor), worker_(new VideoWorker) {
@@ -20,7 +37,14 @@ VideoController::VideoController(TimeCursor& cursor, QObject* parent)
     emit sourceOpened();
     onCursor(cursor_.time());
   });
-  connect(worker_, &VideoWorker::frameReady, this, &VideoController::onFrame);
+  // Runs on the worker thread: it only posts (thread-safe), at a priority above the GUI's own
+  // queued work.
+  connect(
+      worker_, &VideoWorker::frameReady, this,
+      [this](const ShownFrame& frame) {
+        QCoreApplication::postEvent(this, new FrameEvent(frame), Qt::HighEventPriority);
+      },
+      Qt::DirectConnection);
   connect(worker_, &VideoWorker::failed, this, &VideoController::failed);
   connect(&cursor_, &TimeCursor::timeChanged, this, &VideoController::onCursor);
   timer_.setTimerType(Qt::PreciseTimer);
@@ -63,6 +87,10 @@ void VideoController::onCursor(double t) {
   requestClock_.restart();
   worker_->setNewestRequest(request_);
   emit requestFrame(source_.index.timeOf(n), request_);
+}
+
+void VideoController::customEvent(QEvent* event) {
+  if (event->type() == FrameEvent::type()) onFrame(static_cast<FrameEvent*>(event)->frame);
 }
 
 void VideoController::onFrame(const ShownFrame& frame) {

@@ -8,6 +8,10 @@
 // during playback (at speed ≤ 1 every frame should be shown) and the latency from a cursor
 // move to its frame being ready on the GUI thread.
 //
+// Frames come back from the worker as high-priority posted events, ahead of the repaints and
+// layout requests a jump queues on the GUI thread, so the window's next paint already has the
+// new frame (a prefetched frame is ready within a millisecond of the request).
+//
 // GUI thread only. Owns the worker thread; the destructor stops and joins it.
 
 #include <QElapsedTimer>
@@ -81,6 +85,7 @@ class VideoController : public QObject {
   void requestPrefetch(const QVector<double>& times);
 
  private:
+  void customEvent(QEvent* event) override;
   void onCursor(double t);
   void onFrame(const ShownFrame& frame);
   void tick();

@@ -13,9 +13,10 @@
 
 namespace kicklab::app {
 
-void FrameWidget::setFrame(const QImage& image, const QString& caption) {
+void FrameWidget::setFrame(const QImage& image, const QString& caption, qint64 number) {
   image_ = image;
   caption_ = caption;
+  number_ = image.isNull() ? -1 : number;
   update();
 }
 
@@ -25,6 +26,7 @@ void FrameWidget::paintEvent(QPaintEvent*) {
   if (image_.isNull()) {
     p.setPen(Qt::lightGray);
     p.drawText(rect(), Qt::AlignCenter, caption_.isEmpty() ? tr("no video") : caption_);
+    emit painted(number_);
     return;
   }
   const QSize size = image_.size().scaled(this->size(), Qt::KeepAspectRatio);
@@ -35,6 +37,7 @@ void FrameWidget::paintEvent(QPaintEvent*) {
   const QRect box = p.fontMetrics().boundingRect(caption_).adjusted(-4, -2, 4, 2);
   p.fillRect(box.translated(target.topLeft() + QPoint(8, 8 - box.top())), QColor(0, 0, 0, 160));
   p.drawText(target.topLeft() + QPoint(8, 8 - box.top() - 2), caption_);
+  emit painted(number_);
 }
 
 VideoView::VideoView(VideoController& controller, QWidget* parent)
@@ -94,7 +97,7 @@ void VideoView::setSyncNote(const QString& note) {
 void VideoView::onFrame(const ShownFrame& frame) {
   const QString caption = tr("frame %1  %2").arg(frame.number).arg(formatVideoTime(frame.time)) +
                           (syncNote_.isEmpty() ? QString() : QStringLiteral("  ") + syncNote_);
-  frame_->setFrame(frame.image, caption);
+  frame_->setFrame(frame.image, caption, frame.number);
   position_->setText(tr("frame %1 · %2 s · decode %3 ms")
                          .arg(frame.number)
                          .arg(frame.time, 0, 'f', 3)

@@ -15,12 +15,20 @@ namespace kicklab::app {
 class VideoController;
 struct ShownFrame;
 
+/// The frame on screen. Instrumented: painted() says which frame a paint put on screen.
 class FrameWidget : public QWidget {
+  Q_OBJECT
+
  public:
   using QWidget::QWidget;
-  void setFrame(const QImage& image, const QString& caption);
+  /// `number`: the frame's number (-1 for none), reported by painted().
+  void setFrame(const QImage& image, const QString& caption, qint64 number = -1);
   const QImage& image() const { return image_; }
   QSize sizeHint() const override { return {800, 450}; }
+
+ signals:
+  /// Emitted at the end of every paint with the number of the frame drawn.
+  void painted(qint64 number);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -28,6 +36,7 @@ class FrameWidget : public QWidget {
  private:
   QImage image_;
   QString caption_;
+  qint64 number_ = -1;
 };
 
 class VideoView : public QWidget {
@@ -37,6 +46,7 @@ class VideoView : public QWidget {
   explicit VideoView(VideoController& controller, QWidget* parent = nullptr);
   /// The image on screen (the last frame shown).
   const QImage& image() const;
+  FrameWidget* frameWidget() const { return frame_; }
   /// "unsynced" or the sync method of the current event's log, shown over the video.
   void setSyncNote(const QString& note);
 
