@@ -40,17 +40,36 @@ core::Result<db::LabelScheme> parseLabelScheme(const std::string& json, const st
   return scheme;
 }
 
+namespace {
+
+bool sameLabels(const db::LabelScheme& a, const db::LabelScheme& b) {
+  if (a.description != b.description || a.labels.size() != b.labels.size()) return false;
+  for (const auto& l : a.labels) {
+    const auto it = std::find_if(b.labels.begin(), b.labels.end(),
+                                 [&l](const db::LabelDef& m) { return m.key == l.key; });
+    if (it == b.labels.end() || it->group != l.group || it->text != l.text ||
+        it->hotkey != l.hotkey || it->order != l.order)
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 core::Result<db::LabelScheme> ensureLabelScheme(db::Database& db, const std::string& name) {
   auto stored = db.labelScheme(name);
   if (!stored) return core::Error{stored.error()};
-  if (stored->has_value()) return **stored;
   const auto file = replay::dataDir() / "label_schemes" / (name + ".json");
   std::ifstream in(file);
-  if (!in) return core::Error{file.string() + ": label scheme '" + name + "' not found"};
+  if (!in) {
+    if (stored->has_value()) return **stored;
+    return core::Error{file.string() + ": label scheme '" + name + "' not found"};
+  }
   std::stringstream text;
   text << in.rdbuf();
   auto scheme = parseLabelScheme(text.str(), file.string());
   if (!scheme) return scheme;
+  if (stored->has_value() && sameLabels(*scheme, **stored)) return **stored;
   if (auto id = db.upsertLabelScheme(*scheme); !id) return core::Error{id.error()};
   auto again = db.labelScheme(scheme->name);
   if (!again || !again->has_value())

@@ -42,6 +42,8 @@ Workspace::Workspace(std::unique_ptr<Session> session, const std::string& preset
     if (!video_.playing()) seekToCurrentEvent();
     prefetchAround(events_.current());
   });
+  // The beliefs at the cursor need the tracks, which come in after the first cursor move.
+  connect(session_.get(), &Session::tracksLoaded, this, [this] { onCursor(cursor_.time()); });
   connect(session_.get(), &Session::gameChanged, this, [this] {
     undo_.clear();
     if (!session_->videoPath().empty()) video_.open(QString::fromStdString(session_->videoPath()));

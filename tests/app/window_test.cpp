@@ -10,6 +10,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLineEdit>
+#include <QSettings>
 #include <QTableView>
 #include <map>
 
@@ -313,6 +314,20 @@ TEST_F(WindowTest, TimelineHasATickPerWhistle) {
     }
 }
 
+// The robots other than the current event's whose log covers video time t.
+int otherRobotsCovering(Workspace& w, double t) {
+  const auto& logs = w.session().logs();
+  const int current = w.session().events()[w.events().current()].log;
+  int n = 0;
+  for (int li = 0; li < static_cast<int>(logs.size()); ++li) {
+    if (li == current || !logs[li].track) continue;
+    const auto& samples = logs[li].track->samples;
+    const auto ms = static_cast<std::int64_t>(w.session().logTime(li, t));
+    n += !samples.empty() && ms >= samples.front().timeMs && ms <= samples.back().timeMs;
+  }
+  return n;
+}
+
 // Issue 8: "other robots' beliefs optionally" — View ▸ Other robots' beliefs draws every other
 // robot whose log covers the cursor's moment at its believed pose, with its believed ball.
 TEST_F(WindowTest, OtherRobotsBeliefsFollowTheViewToggle) {
@@ -343,6 +358,7 @@ TEST_F(WindowTest, OtherRobotsBeliefsFollowTheViewToggle) {
       }
     }
     EXPECT_GT(robots, 0) << "at " << t;
+    EXPECT_EQ(robots, otherRobotsCovering(w(), t));
     EXPECT_EQ(field->itemCount(FieldView::kOtherRobotTag), robots) << "at " << t;
     EXPECT_EQ(field->itemCount(FieldView::kOtherBallTag), balls) << "at " << t;
     for (const auto* item : field->scene()->items()) {
@@ -361,6 +377,21 @@ TEST_F(WindowTest, OtherRobotsBeliefsFollowTheViewToggle) {
   toggle->trigger();
   EXPECT_EQ(field->itemCount(FieldView::kOtherRobotTag), 0);
   EXPECT_EQ(field->itemCount(FieldView::kOtherBallTag), 0);
+
+  // Kept in QSettings: a window opened with it on draws them once the log tracks are in, before
+  // anything moves the cursor.
+  QSettings().setValue("view/otherRobots", true);
+  WindowOptions o;
+  o.annotator = "tester";
+  MainWindow again(o);
+  ASSERT_TRUE(again.openDatabase(QString::fromStdString(freshDemoCopy("other-robots-again"))));
+  ASSERT_TRUE(waitFor([&again] { return again.workspace()->session().hasTracks(); }));
+  EXPECT_TRUE(menuAction(again, "Other robots' beliefs")->isChecked());
+  const double t = again.workspace()->cursor().time();
+  const int covering = otherRobotsCovering(*again.workspace(), t);
+  EXPECT_GT(covering, 0);
+  EXPECT_EQ(again.workspace()->fieldView()->itemCount(FieldView::kOtherRobotTag), covering);
+  QSettings().setValue("view/otherRobots", false);
 }
 
 TEST_F(WindowTest, ManualSyncPointIsStoredAndMovesTheEvents) {
