@@ -219,9 +219,15 @@ void FieldView::setOtherBeliefs(const std::vector<OtherBelief>& others) {
   for (const auto& o : others) {
     auto* robot = makeRobot(o.robot, color);
     auto* number = new QGraphicsSimpleTextItem(QString::number(o.player), robot);
+    QFont font = number->font();
+    font.setPixelSize(22);  // scene units (cm): readable at the view's scale
+    font.setBold(true);
+    number->setFont(font);
     number->setBrush(Qt::black);
-    number->setRotation(o.robot.rotation * 180.0 / M_PI);  // upright against the group's turn
-    number->setPos(-5, -9);
+    // Centred on the body and upright against the group's rotation.
+    number->setTransformOriginPoint(number->boundingRect().center());
+    number->setPos(-number->boundingRect().center());
+    number->setRotation(o.robot.rotation * 180.0 / M_PI);
     robot->setData(0, kOtherRobotTag);
     robot->setData(1, o.player);
     robot->setOpacity(0.8);
