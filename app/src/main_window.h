@@ -1,7 +1,8 @@
 #pragma once
 // The main window: menus (File: open, recent, import a game folder, quit; Edit: undo/redo;
-// Game: which game of the database; Replay: run a preset; Settings: annotator), the window-wide
-// hotkeys, and the docks holding the Workspace's views. Remembers the window layout, recent
+// Game: which game of the database; Replay: run a preset, automatic sync, export the report;
+// View: the docks, other robots' beliefs; Settings: annotator), the window-wide hotkeys, and the
+// docks holding the Workspace's views. Remembers the window layout, recent
 // databases and the annotator name in QSettings. GUI thread only.
 
 #include <QMainWindow>

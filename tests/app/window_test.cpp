@@ -1,6 +1,7 @@
 // The real window on the demo game: events shown, hotkeys written through to the database,
 // undo/redo written through, navigation and the video frame it seeks to, frame steps, the
-// field view's samples and manual sync (issue 8).
+// field view's samples and other robots' beliefs, the timeline's whistle ticks and manual sync
+// (issue 8).
 #include <QAction>
 #include <QCheckBox>
 #include <QFile>
