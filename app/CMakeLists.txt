@@ -9,7 +9,6 @@ add_library(kicklab_app STATIC
   src/instrumented_run.cpp
   src/label_commands.cpp
   src/label_panel.cpp
-  src/label_scheme_file.cpp
   src/log_track.cpp
   src/main_window.cpp
   src/sample_decision.cpp

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
-#include "label_scheme_file.h"
+#include "kicklab/replay/labels_scheme.h"
 
 namespace kicklab::app {
 
@@ -29,7 +29,7 @@ core::Result<std::unique_ptr<Session>> Session::open(const std::string& dbPath,
                                                      const std::string& scheme) {
   auto db = db::Database::open(dbPath);
   if (!db) return core::Error{db.error()};
-  auto labels = ensureLabelScheme(*db, scheme);
+  auto labels = replay::ensureLabelScheme(*db, scheme);
   if (!labels) return core::Error{labels.error()};
   std::unique_ptr<Session> session(new Session(std::move(*db), std::move(*labels), annotator));
   if (auto s = session->reload(); !s) return core::Error{s.error()};

@@ -1,5 +1,6 @@
 #include "kicklab/replay/labels_scheme.h"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -38,17 +39,41 @@ core::Result<db::LabelScheme> parseLabelScheme(const std::string& text, const st
       ++index;
     }
     if (s.labels.empty()) return Error{source + ": labels: empty"};
+    std::stable_sort(
+        s.labels.begin(), s.labels.end(),
+        [](const db::LabelDef& a, const db::LabelDef& b) { return a.order < b.order; });
     return s;
   } catch (const json::exception& e) {
     return Error{source + ": " + e.what()};
   }
 }
 
+namespace {
+
+bool isPath(const std::string& nameOrPath) {
+  return nameOrPath.find('/') != std::string::npos || nameOrPath.ends_with(".json");
+}
+
+std::filesystem::path schemePath(const std::string& nameOrPath) {
+  return isPath(nameOrPath) ? std::filesystem::path(nameOrPath)
+                            : dataDir() / "label_schemes" / (nameOrPath + ".json");
+}
+
+// Every label of `file` is stored with the same group, text, hotkey and order.
+bool storedAgrees(const db::LabelScheme& file, const db::LabelScheme& stored) {
+  if (file.description != stored.description) return false;
+  return std::all_of(file.labels.begin(), file.labels.end(), [&stored](const db::LabelDef& l) {
+    return std::any_of(stored.labels.begin(), stored.labels.end(), [&l](const db::LabelDef& m) {
+      return m.key == l.key && m.group == l.group && m.text == l.text && m.hotkey == l.hotkey &&
+             m.order == l.order;
+    });
+  });
+}
+
+}  // namespace
+
 core::Result<db::LabelScheme> loadLabelScheme(const std::string& nameOrPath) {
-  const std::filesystem::path path =
-      nameOrPath.find('/') != std::string::npos || nameOrPath.ends_with(".json")
-          ? std::filesystem::path(nameOrPath)
-          : dataDir() / "label_schemes" / (nameOrPath + ".json");
+  const std::filesystem::path path = schemePath(nameOrPath);
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path.string() + ": cannot open label scheme"};
   std::ostringstream text;
@@ -56,15 +81,23 @@ core::Result<db::LabelScheme> loadLabelScheme(const std::string& nameOrPath) {
   return parseLabelScheme(text.str(), path.string());
 }
 
-core::Result<db::LabelScheme> ensureLabelScheme(db::Database& db, const std::string& name) {
-  auto stored = db.labelScheme(name);
+core::Result<db::LabelScheme> ensureLabelScheme(db::Database& db, const std::string& nameOrPath) {
+  std::error_code ec;
+  if (!isPath(nameOrPath) && !std::filesystem::exists(schemePath(nameOrPath), ec)) {
+    auto stored = db.labelScheme(nameOrPath);
+    if (!stored) return Error{stored.error()};
+    if (stored->has_value()) return std::move(**stored);  // the user's own scheme, as stored
+  }
+  auto file = loadLabelScheme(nameOrPath);
+  if (!file) return file;
+  auto stored = db.labelScheme(file->name);
   if (!stored) return Error{stored.error()};
-  if (stored->has_value()) return std::move(**stored);
-  auto loaded = loadLabelScheme(name);
-  if (!loaded) return loaded;
-  if (auto id = db.upsertLabelScheme(*loaded); !id) return Error{id.error()};
-  auto again = db.labelScheme(loaded->name);
-  if (!again || !again->has_value()) return Error{db.path() + ": label scheme " + name + " lost"};
+  if (stored->has_value() && storedAgrees(*file, **stored)) return std::move(**stored);
+  if (auto id = db.upsertLabelScheme(*file); !id) return Error{id.error()};
+  auto again = db.labelScheme(file->name);
+  if (!again || !again->has_value()) {
+    return Error{db.path() + ": label scheme " + file->name + " not readable after storing"};
+  }
   return std::move(**again);
 }
 

@@ -15,79 +15,12 @@
 #include "kicklab/replay/decision_report.h"
 #include "kicklab/replay/presets.h"
 #include "label_commands.h"
-#include "label_scheme_file.h"
 #include "main_window.h"
 #include "sample_decision.h"
 #include "session.h"
 
 namespace kicklab::app::test {
 namespace {
-
-TEST(LabelSchemeFile, ParsesTheDefaultSchemeInGroups) {
-  std::ifstream in(replay::dataDir() / "label_schemes" / "default15.json");
-  std::stringstream text;
-  text << in.rdbuf();
-  auto s = parseLabelScheme(text.str(), "default15.json");
-  ASSERT_TRUE(s.ok()) << s.error();
-  EXPECT_EQ(s->labels.size(), 15u);
-  int basis = 0;
-  for (const auto& l : s->labels) basis += l.group == db::LabelGroup::kBasis;
-  EXPECT_EQ(basis, 4);
-}
-
-TEST(LabelSchemeFile, RefusesBadFiles) {
-  EXPECT_FALSE(parseLabelScheme("", "x.json").ok());
-  EXPECT_FALSE(parseLabelScheme("[1]", "x.json").ok());
-  EXPECT_FALSE(parseLabelScheme(R"({"labels": []})", "x.json").ok());
-  auto e =
-      parseLabelScheme(R"({"name": "s", "labels": [{"key": "a", "group": "nope"}]})", "x.json");
-  ASSERT_FALSE(e.ok());
-  EXPECT_NE(e.error().find("x.json: labels[0]"), std::string::npos) << e.error();
-  EXPECT_FALSE(parseLabelScheme(R"({"name": "s", "labels": [{"group": "basis"}]})", "x.json").ok());
-}
-
-// Issue 8: a database that stored default15 while ballToOppGoal was on N gets the shipped M, so
-// N is "next event" there too; a scheme the data folder does not have stays as stored.
-TEST(LabelSchemeFile, ShippedSchemesBringStoredHotkeysUpToDate) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("kicklab-app-scheme-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / "old.db").string();
-  std::filesystem::remove(path);
-  {
-    auto db = db::Database::open(path);
-    ASSERT_TRUE(db.ok()) << db.error();
-    std::ifstream in(replay::dataDir() / "label_schemes" / "default15.json");
-    std::stringstream text;
-    text << in.rdbuf();
-    auto old = parseLabelScheme(text.str(), "default15.json");
-    ASSERT_TRUE(old.ok()) << old.error();
-    for (auto& l : old->labels)
-      if (l.key == "ballToOppGoal") l.hotkey = "n";
-    ASSERT_TRUE(db->upsertLabelScheme(*old).ok());
-    db::LabelScheme mine = *old;
-    mine.name = "mine";
-    ASSERT_TRUE(db->upsertLabelScheme(mine).ok());
-  }
-  const auto hotkeyOf = [](const db::LabelScheme& s, const std::string& key) {
-    for (const auto& l : s.labels)
-      if (l.key == key) return l.hotkey;
-    return std::string("(none)");
-  };
-  auto db = db::Database::open(path);
-  ASSERT_TRUE(db.ok()) << db.error();
-  auto fresh = ensureLabelScheme(*db, "default15");
-  ASSERT_TRUE(fresh.ok()) << fresh.error();
-  EXPECT_EQ(hotkeyOf(*fresh, "ballToOppGoal"), "m");
-  EXPECT_EQ(fresh->labels.size(), 15u);
-  auto stored = db->labelScheme("default15");
-  ASSERT_TRUE(stored.ok() && stored->has_value());
-  EXPECT_EQ(hotkeyOf(**stored, "ballToOppGoal"), "m");
-  auto mine = ensureLabelScheme(*db, "mine");
-  ASSERT_TRUE(mine.ok()) << mine.error();
-  EXPECT_EQ(hotkeyOf(*mine, "ballToOppGoal"), "n");
-  std::filesystem::remove_all(dir);
-}
 
 TEST(DecisionJson, RoundTripsDecisionToJsonWithSamples) {
   auto params = replay::loadPreset("rc15");

@@ -356,5 +356,53 @@ TEST(LabelScheme, ShippedSchemesLoad) {
       "x.json"));
 }
 
+TEST(LabelScheme, BadFilesNameThePlace) {
+  EXPECT_FALSE(parseLabelScheme("", "x.json"));
+  EXPECT_FALSE(parseLabelScheme("[1]", "x.json"));
+  EXPECT_FALSE(parseLabelScheme(R"({"labels": []})", "x.json"));
+  EXPECT_FALSE(parseLabelScheme(R"({"name": "s", "labels": []})", "x.json"));
+  auto e =
+      parseLabelScheme(R"({"name": "s", "labels": [{"key": "a", "group": "nope"}]})", "x.json");
+  ASSERT_FALSE(e);
+  EXPECT_NE(e.error().find("x.json: labels[0]"), std::string::npos) << e.error();
+  EXPECT_FALSE(parseLabelScheme(R"({"name": "s", "labels": [{"group": "basis"}]})", "x.json"));
+  auto sorted = parseLabelScheme(
+      R"({"name": "s", "labels": [{"key": "b", "group": "basis", "order": 2},
+                                  {"key": "a", "group": "basis", "order": 1}]})",
+      "x.json");
+  ASSERT_TRUE(sorted) << sorted.error();
+  EXPECT_EQ(sorted->labels.front().key, "a");
+}
+
+// Issue 8: a database that stored default15 while ballToOppGoal was on N gets the shipped M, so
+// N is "next event" in the app there too; a scheme the data folder does not have stays as stored.
+TEST(LabelScheme, ShippedSchemesBringStoredHotkeysUpToDate) {
+  db::Database db = memoryDb();
+  auto old = loadLabelScheme("default15");
+  ASSERT_TRUE(old) << old.error();
+  for (auto& l : old->labels)
+    if (l.key == "ballToOppGoal") l.hotkey = "n";
+  ASSERT_TRUE(db.upsertLabelScheme(*old));
+  db::LabelScheme mine = *old;
+  mine.name = "mine";
+  ASSERT_TRUE(db.upsertLabelScheme(mine));
+  const auto hotkeyOf = [](const db::LabelScheme& s, const std::string& key) {
+    for (const auto& l : s.labels)
+      if (l.key == key) return l.hotkey;
+    return std::string("(none)");
+  };
+  auto fresh = ensureLabelScheme(db, "default15");
+  ASSERT_TRUE(fresh) << fresh.error();
+  EXPECT_EQ(hotkeyOf(*fresh, "ballToOppGoal"), "m");
+  EXPECT_EQ(fresh->labels.size(), 15u);
+  auto stored = db.labelScheme("default15");
+  ASSERT_TRUE(stored && stored->has_value());
+  EXPECT_EQ(hotkeyOf(**stored, "ballToOppGoal"), "m");
+  auto own = ensureLabelScheme(db, "mine");
+  ASSERT_TRUE(own) << own.error();
+  EXPECT_EQ(hotkeyOf(*own, "ballToOppGoal"), "n");
+  EXPECT_FALSE(ensureLabelScheme(db, "nosuchscheme"));
+}
+
 }  // namespace
 }  // namespace kicklab::replay

@@ -12,12 +12,18 @@ namespace kicklab::replay {
 
 inline constexpr const char* kDefaultLabelScheme = "default15";
 
-/// Parses scheme JSON; `source` names it in errors. Keys must be unique and non-empty.
+/// Parses scheme JSON; `source` names it in errors ("<source>: labels[2]: key: empty"). Keys
+/// must be unique and non-empty; labels come out sorted by their order.
 core::Result<db::LabelScheme> parseLabelScheme(const std::string& json, const std::string& source);
 /// Loads a scheme by name (dataDir()/label_schemes/NAME.json) or by path (contains '/' or ends
 /// in ".json").
 core::Result<db::LabelScheme> loadLabelScheme(const std::string& nameOrPath);
-/// The scheme `name` as stored in `db`; when absent, loads it from the data folder and stores it.
-core::Result<db::LabelScheme> ensureLabelScheme(db::Database& db, const std::string& name);
+/// The scheme as `db` stores it, brought up to date with its file (by name: the shipped
+/// dataDir()/label_schemes/NAME.json; or a path): labels the file adds are stored, the group,
+/// text, hotkey and order of the others follow the file, none is removed (annotations keep their
+/// labels). Nothing is written when the database already agrees. A name without a shipped file
+/// is used as stored. Errors: neither has it; the file does not parse; the database cannot be
+/// written.
+core::Result<db::LabelScheme> ensureLabelScheme(db::Database& db, const std::string& nameOrPath);
 
 }  // namespace kicklab::replay
