@@ -1,5 +1,5 @@
 # kicklab_app: the labeling UI's models, views and undo commands (a library so tests link it);
-# kicklab: the thin executable. See docs/readme/app.md.
+# kicklab: the thin executable. See README.md, "The labeling app".
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets)
 
 add_library(kicklab_app STATIC

@@ -1,4 +1,4 @@
-// kicklab: the labeling app. `kicklab [DB]` opens a database; see docs/readme/app.md.
+// kicklab: the labeling app. `kicklab [DB]` opens a database; see README.md, "The labeling app".
 #include <QApplication>
 #include <QCommandLineParser>
 #include <cstdio>
