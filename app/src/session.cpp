@@ -1,24 +1,19 @@
 #include "session.h"
 
 #include <algorithm>
-#include <nlohmann/json.hpp>
 
 #include "kicklab/replay/labels_scheme.h"
+#include "kicklab/replay/sync.h"
 
 namespace kicklab::app {
 
 namespace {
 
-// The video times of a stored sync result's whistle anchors (replay::anchorsToJson); a result
-// whose anchors do not parse has none.
+// The video times of a stored sync result's whistle anchors.
 std::vector<double> whistleAnchors(const std::string& anchorsJson) {
   std::vector<double> out;
-  const auto anchors = nlohmann::json::parse(anchorsJson, nullptr, false);
-  if (!anchors.is_array()) return out;
-  for (const auto& a : anchors)
-    if (a.is_object() && a.value("kind", std::string()) == "whistle" && a.contains("video_s") &&
-        a["video_s"].is_number())
-      out.push_back(a["video_s"].get<double>());
+  for (const auto& a : replay::anchorsFromJson(anchorsJson))
+    if (a.kind == "whistle") out.push_back(a.videoTime);
   return out;
 }
 

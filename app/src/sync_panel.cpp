@@ -7,9 +7,8 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
-#include <nlohmann/json.hpp>
 
-#include "kicklab/replay/sync_model.h"
+#include "kicklab/replay/sync.h"
 #include "session.h"
 #include "time_cursor.h"
 
@@ -147,36 +146,16 @@ bool SyncPanel::storeManualSync() {
     status_->setText(tr("mark at least one point first"));
     return false;
   }
-  std::vector<replay::SyncAnchor> anchors;
-  for (const auto& [logS, videoS] : points_) anchors.push_back({logS, videoS, "manual", 1.0});
-  auto fit = replay::fitSync(anchors, 1e9);
+  // The same library call as `replay sync --log ID --point L=V`.
+  auto fit = replay::syncManually(session_.db(), session_.logs()[pointsLog_].log.id, points_);
   if (!fit) {
     status_->setText(QString::fromStdString(fit.error()));
     return false;
   }
-  nlohmann::json a = nlohmann::json::array();
-  for (const auto& x : fit->anchors)
-    a.push_back({{"kind", x.kind},
-                 {"log_s", x.logTime},
-                 {"video_s", x.videoTime},
-                 {"residual_ms", x.residual * 1000.0},
-                 {"weight", x.weight},
-                 {"used", x.used}});
-  db::SyncResult r;
-  r.robotLogId = session_.logs()[pointsLog_].log.id;
-  r.offsetMs = fit->offset * 1000.0;
-  r.drift = fit->drift;
-  r.method = "manual";
-  r.residualMs = fit->rms * 1000.0;
-  r.anchorsJson = a.dump();
-  if (auto id = session_.db().addSyncResult(r); !id) {
-    status_->setText(QString::fromStdString(id.error()));
-    return false;
-  }
   status_->setText(tr("stored manual sync for #%1: offset %2 ms, drift %3 ppm")
                        .arg(session_.logs()[pointsLog_].log.playerNumber)
-                       .arg(r.offsetMs, 0, 'f', 1)
-                       .arg(r.drift * 1e6, 0, 'f', 1));
+                       .arg(fit->offset * 1000.0, 0, 'f', 1)
+                       .arg(fit->drift * 1e6, 0, 'f', 1));
   points_.clear();
   if (auto s = session_.reloadSync(); !s) status_->setText(QString::fromStdString(s.error()));
   return true;

@@ -43,6 +43,26 @@ std::string anchorsToJson(const SyncResult& r) {
   return a.dump();
 }
 
+std::vector<SyncAnchor> anchorsFromJson(const std::string& text) {
+  std::vector<SyncAnchor> out;
+  const auto j = nlohmann::json::parse(text, nullptr, false);
+  if (!j.is_array()) return out;
+  for (const auto& a : j) {
+    if (!a.is_object() || !a.contains("kind") || !a["kind"].is_string() || !a.contains("log_s") ||
+        !a["log_s"].is_number() || !a.contains("video_s") || !a["video_s"].is_number())
+      continue;
+    SyncAnchor x;
+    x.kind = a["kind"].get<std::string>();
+    x.logTime = a["log_s"].get<double>();
+    x.videoTime = a["video_s"].get<double>();
+    x.residual = a.value("residual_ms", 0.0) / 1000.0;
+    x.weight = a.value("weight", 1.0);
+    x.used = a.value("used", true);
+    out.push_back(std::move(x));
+  }
+  return out;
+}
+
 core::Result<std::vector<LogMoment>> readLogMoments(const fs::path& path) {
   auto reader = log::LogReader::open(path);
   if (!reader) return core::Error{reader.error()};

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "kicklab/core/rng.h"
+#include "kicklab/replay/sync.h"
 
 namespace kicklab::replay {
 
@@ -33,6 +34,32 @@ TEST(FitSync, RejectsAnOutlierAndReportsItsResidual) {
   EXPECT_FALSE(r->anchors.back().used);
   EXPECT_NEAR(r->anchors.back().residual, 15.0, 1e-6);
   EXPECT_NEAR(r->rms, 0.0, 1e-9);
+}
+
+TEST(SyncAnchors, JsonRoundTripAndBadEntries) {
+  std::vector<SyncAnchor> a;
+  for (double t : {10.0, 100.0, 200.0}) a.push_back({t, t - 5.0, "whistle", 4.0});
+  a.push_back({150.0, 160.0, "gc:playing~state:playing", 1.0});
+  auto r = fitSync(a);
+  ASSERT_TRUE(r) << r.error();
+  const auto back = anchorsFromJson(anchorsToJson(*r));
+  ASSERT_EQ(back.size(), r->anchors.size());
+  for (size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(back[i].kind, r->anchors[i].kind);
+    EXPECT_DOUBLE_EQ(back[i].logTime, r->anchors[i].logTime);
+    EXPECT_DOUBLE_EQ(back[i].videoTime, r->anchors[i].videoTime);
+    EXPECT_NEAR(back[i].residual, r->anchors[i].residual, 1e-12);
+    EXPECT_DOUBLE_EQ(back[i].weight, r->anchors[i].weight);
+    EXPECT_EQ(back[i].used, r->anchors[i].used);
+  }
+  EXPECT_FALSE(back.back().used);
+  EXPECT_TRUE(anchorsFromJson("").empty());
+  EXPECT_TRUE(anchorsFromJson("{\"kind\": \"whistle\"}").empty());
+  const auto some = anchorsFromJson(
+      R"([{"kind": "whistle", "log_s": 1, "video_s": 2}, {"kind": "whistle", "log_s": "x"}, 7])");
+  ASSERT_EQ(some.size(), 1u);
+  EXPECT_DOUBLE_EQ(some[0].videoTime, 2.0);
+  EXPECT_TRUE(some[0].used);
 }
 
 TEST(FitSync, NoAnchorsIsAnError) {

@@ -52,5 +52,8 @@ core::Result<SyncResult> syncManually(db::Database& db, std::int64_t robotLogId,
 
 /// The JSON of a sync result's anchors (kind, log_s, video_s, residual_ms, used, weight).
 std::string anchorsToJson(const SyncResult& r);
+/// The anchors back from that JSON (as stored in db::SyncResult::anchorsJson); an entry without
+/// kind, log_s or video_s is skipped, text that is not a JSON array gives none.
+std::vector<SyncAnchor> anchorsFromJson(const std::string& json);
 
 }  // namespace kicklab::replay
