@@ -9,6 +9,8 @@
 #include <mutex>
 #include <sstream>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 namespace kicklab::video::testing {
@@ -61,12 +63,23 @@ bool runFfmpeg(const std::string& args) {
 
 std::string makeClip(const std::string& name, const std::string& ffmpegArgs) {
   // Clips are shared by every test process of this build (ctest runs each test on its own):
-  // named after a hash of their arguments, written under a temporary name and renamed.
+  // named after a hash of their arguments, written under a temporary name and renamed. One
+  // process at a time makes them (a lock file): x264 with threads is not bit-exact from run to
+  // run, so a second encode renamed over the first would change a clip under a running test.
   static std::mutex mutex;
   std::lock_guard lock(mutex);
   const std::filesystem::path dir = std::filesystem::path(KICKLAB_BINARY_DIR) / "tests/video/clips";
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
+  const int lockFd = ::open((dir / ".lock").c_str(), O_RDWR | O_CREAT, 0644);
+  if (lockFd < 0 || ::flock(lockFd, LOCK_EX) != 0) {
+    if (lockFd >= 0) ::close(lockFd);
+    return "";
+  }
+  struct Unlock {
+    int fd;
+    ~Unlock() { ::close(fd); }  // closing releases the lock
+  } unlock{lockFd};
   const auto tag = std::hash<std::string>{}(ffmpegArgs)&0xffffffffu;
   const std::string path = (dir / (std::to_string(tag) + "_" + name)).string();
   if (std::filesystem::exists(path, ec)) return path;
