@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "kick_rules_file.h"
 #include "kicklab/db/database.h"
 #include "kicklab/db/transaction.h"
 #include "kicklab/log/log_analysis.h"
@@ -279,7 +280,7 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
                                         const ImportOptions& options) {
   auto games = discoverGames(dir);
   if (!games) return core::Error{games.error()};
-  auto rules = log::KickRules::load(dataDir() / "kick_rules.json");
+  auto rules = loadKickRules();
   if (!rules) return core::Error{rules.error()};
 
   ImportSummary summary;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <thread>
 
+#include "kick_rules_file.h"
 #include "kicklab/db/database.h"
 #include "kicklab/db/transaction.h"
 #include "kicklab/log/log_analysis.h"
@@ -55,7 +56,7 @@ core::Result<std::vector<ReplayedState>> collectStates(db::Database& db, const R
         continue;
       }
       if (!rules) {
-        auto r = log::KickRules::load(dataDir() / "kick_rules.json");
+        auto r = loadKickRules();
         if (!r) return core::Error{r.error()};
         rules = std::move(*r);
       }

@@ -3,6 +3,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "kick_rules_file.h"
 #include "kicklab/db/database.h"
 #include "kicklab/log/log_analysis.h"
 #include "kicklab/replay/gc_events.h"
@@ -63,14 +64,14 @@ std::vector<SyncAnchor> anchorsFromJson(const std::string& text) {
   return out;
 }
 
-core::Result<std::vector<LogMoment>> readLogMoments(const fs::path& path) {
+namespace {
+
+core::Result<std::vector<LogMoment>> logMoments(const fs::path& path, const log::KickRules& rules) {
   auto reader = log::LogReader::open(path);
   if (!reader) return core::Error{reader.error()};
-  auto rules = log::KickRules::load(dataDir() / "kick_rules.json");
-  if (!rules) return core::Error{rules.error()};
   std::vector<LogMoment> moments;
   for (std::uint32_t ms : log::heardWhistles(*reader)) moments.push_back({ms / 1000.0, "whistle"});
-  const log::LogAnalysis analysis = log::analyzeLog(*reader, *rules);
+  const log::LogAnalysis analysis = log::analyzeLog(*reader, rules);
   std::string state;
   for (const auto& s : analysis.states) {
     if (!s.gameState.empty() && s.gameState != state) {
@@ -81,6 +82,14 @@ core::Result<std::vector<LogMoment>> readLogMoments(const fs::path& path) {
   std::sort(moments.begin(), moments.end(),
             [](const LogMoment& a, const LogMoment& b) { return a.time < b.time; });
   return moments;
+}
+
+}  // namespace
+
+core::Result<std::vector<LogMoment>> readLogMoments(const fs::path& path) {
+  auto rules = loadKickRules();
+  if (!rules) return core::Error{rules.error()};
+  return logMoments(path, *rules);
 }
 
 core::Result<std::vector<VideoMoment>> detectVideoWhistles(const fs::path& path) {
@@ -99,6 +108,8 @@ core::Result<std::vector<VideoMoment>> detectVideoWhistles(const fs::path& path)
 core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptions& options) {
   auto games = db.games();
   if (!games) return core::Error{games.error()};
+  const auto rules = loadKickRules();
+  if (!rules) return core::Error{rules.error()};
   std::vector<RobotSync> out;
   bool found = false;
   for (const auto& game : *games) {
@@ -141,7 +152,7 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
 
     for (const auto& l : *logs) {
       RobotSync rs{l.id, game.name, l.path, l.playerNumber, std::nullopt, ""};
-      auto moments = readLogMoments(l.path);
+      auto moments = logMoments(l.path, *rules);
       if (!moments) {
         rs.error = moments.error();
       } else {
