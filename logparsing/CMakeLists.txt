@@ -11,6 +11,7 @@ add_subdirectory(proto)
 add_library(kicklab_logparsing
   src/behavior.cpp
   src/behavior_writer.cpp
+  src/enum_names.cpp
   src/gc_log.cpp
   src/kick_events.cpp
   src/kick_rules.cpp
@@ -21,6 +22,7 @@ add_library(kicklab_logparsing
   src/log_reader.cpp
   src/log_summary.cpp
   src/log_writer.cpp
+  src/naoth_conventions.cpp
   src/representations.cpp
 )
 target_include_directories(kicklab_logparsing PUBLIC include)

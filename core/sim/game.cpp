@@ -79,6 +79,8 @@ struct Robot {
 struct GameSimulator::Impl {
   GameConfig cfg;
   Rng rng;
+  Rng gcRng;  // the operator and the network: their own stream, so the play stays the same
+  double packetPhase = 0.0;
   StrategicPotential potential;
   double dt;
   int cycle = 0;
@@ -101,7 +103,12 @@ struct GameSimulator::Impl {
   bool finishedReported = false;
 
   explicit Impl(GameConfig c)
-      : cfg(std::move(c)), rng(cfg.seed), potential(cfg.field), dt(1.0 / cfg.cyclesPerSecond) {
+      : cfg(std::move(c)),
+        rng(cfg.seed),
+        gcRng(Rng::deriveSeed(cfg.seed, 0x6C)),
+        potential(cfg.field),
+        dt(1.0 / cfg.cyclesPerSecond) {
+    packetPhase = gcRng.uniform(0.0, cfg.gameController.packetInterval);
     for (Team t : {Team::Home, Team::Away})
       for (int n = 1; n <= 5; ++n) {
         Robot r;
@@ -112,7 +119,19 @@ struct GameSimulator::Impl {
         r.believedPose = r.pose;
         robots.push_back(r);
       }
-    changes.push_back({0.0, GameState::Initial});
+    changes.push_back({0.0, GameState::Initial, 0.0});
+  }
+
+  // When a robot receives a state entered at `gcTime`: with the first broadcast after it.
+  double packetArrival(double gcTime) {
+    const auto& gc = cfg.gameController;
+    const double k = std::ceil((gcTime - packetPhase) / gc.packetInterval);
+    return packetPhase + k * gc.packetInterval + gcRng.uniform(0.0, gc.networkDelayMax);
+  }
+
+  double operatorDelay() {
+    const auto& gc = cfg.gameController;
+    return gcRng.uniform(gc.operatorDelayMin, gc.operatorDelayMax);
   }
 
   double now() const { return cycle * dt; }
@@ -136,23 +155,25 @@ struct GameSimulator::Impl {
   void changeState(GameState s) {
     state = s;
     stateSince = now();
-    changes.push_back({now(), s});
     const bool whistle = s == GameState::Playing;
+    const double gcTime = whistle ? now() + operatorDelay() : now();
+    changes.push_back({now(), s, gcTime});
     if (whistle) whistles.push_back({now(), WhistleKind::Playing});
+    const bool hearing = cfg.gameController.robotsHearWhistles;
     if (s == GameState::Finished) {
       whistles.push_back({now(), WhistleKind::EndOfHalf});  // the referee ends the half
       for (Robot& r : robots)
-        if (rng.uniform() < cfg.perception.whistleHearing)
+        if (rng.uniform() < cfg.perception.whistleHearing && hearing)
           r.whistleDetections.push_back(now() + whistleLatency());
     }
     for (Robot& r : robots) {
-      if (whistle) {
+      if (whistle && hearing) {
         if (rng.uniform() < cfg.perception.whistleHearing)
           r.pending.push_back({now() + whistleLatency(), s, true});
         else
-          r.pending.push_back({now() + cfg.gameControllerDelay, s, false});
+          r.pending.push_back({packetArrival(gcTime + cfg.gameControllerDelay), s, false});
       } else {
-        r.pending.push_back({now() + rng.uniform(0.05, 0.25), s, false});
+        r.pending.push_back({packetArrival(gcTime), s, false});
       }
     }
     if (s == GameState::Set) {
@@ -167,10 +188,10 @@ struct GameSimulator::Impl {
   }
 
   void goalWhistle(Team scorer) {
-    goals.push_back({now(), scorer});
+    goals.push_back({now(), scorer, now() + operatorDelay()});
     whistles.push_back({now(), WhistleKind::Goal});
     for (Robot& r : robots)
-      if (rng.uniform() < cfg.perception.whistleHearing)
+      if (rng.uniform() < cfg.perception.whistleHearing && cfg.gameController.robotsHearWhistles)
         r.whistleDetections.push_back(now() + whistleLatency());
   }
 

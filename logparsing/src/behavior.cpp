@@ -1,5 +1,7 @@
 #include "kicklab/log/behavior.h"
 
+#include "kicklab/log/enum_names.h"
+
 #include "behavior.pb.h"
 
 namespace kicklab::log {
@@ -112,6 +114,13 @@ std::optional<std::string_view> BehaviorModel::elementName(std::int32_t enumerat
     if (el.value == value) return std::string_view(el.name);
   }
   return std::nullopt;
+}
+
+std::optional<std::string> BehaviorModel::elementKey(std::int32_t enumeration,
+                                                     std::int32_t value) const {
+  const auto name = elementName(enumeration, value);
+  if (!name) return std::nullopt;
+  return enumElementKey(definition_.enumerations[enumeration].name, *name);
 }
 
 std::optional<std::int32_t> BehaviorModel::findOption(std::string_view name) const {

@@ -85,6 +85,11 @@ LogSummary summarizeLog(const LogReader& reader, const KickRules& rules) {
     s.agents = analysis.model->definition().agents;
     s.options = analysis.model->definition().options;
   }
+  for (const LoggedState& st : analysis.states)
+    if (!st.gameState.empty() &&
+        (s.gameStates.empty() || s.gameStates.back().state != st.gameState))
+      s.gameStates.push_back({st.frame, st.timeMs, st.gameState});
+  s.whistlesMs = heardWhistles(reader);
   s.events = std::move(analysis.events);
   s.problems = std::move(analysis.problems);
   return s;
@@ -127,6 +132,10 @@ std::string formatLogSummary(const LogSummary& s, std::size_t maxGaps) {
     for (const auto& o : s.options) out << " " << o.name;
     out << "\n";
   }
+  out << "game states: " << s.gameStates.size() << "\n";
+  for (const auto& g : s.gameStates)
+    out << "  " << g.state << "  frame " << g.frame << "  t " << g.timeMs << " ms\n";
+  out << "whistles heard: " << s.whistlesMs.size() << "\n";
   out << "kick events: " << s.events.size() << "\n";
   for (const auto& e : s.events) {
     out << "  " << core::actionName(e.action) << "  frames " << e.beginFrame << ".." << e.endFrame
@@ -200,6 +209,11 @@ std::string logSummaryJson(const LogSummary& s) {
           e.loggedBestAction ? json(core::actionName(*e.loggedBestAction)) : json(nullptr)}});
   }
   j["kick_events"] = events;
+  json states = json::array();
+  for (const auto& g : s.gameStates)
+    states.push_back({{"frame", g.frame}, {"time_ms", g.timeMs}, {"state", g.state}});
+  j["game_states"] = states;
+  j["whistles_ms"] = s.whistlesMs;
   json problems = json::array();
   for (const auto& p : s.problems) problems.push_back(p.message);
   j["problems"] = problems;

@@ -50,13 +50,13 @@ LoggedState LoggedStateExtractor::extract(const BehaviorFrame& frame, const Ball
   s.ballKnown = ballKnown_ ? frame.boolean(*ballKnown_) : (ball != nullptr && ball->knows);
   if (ballAge_) s.ballAge = frame.decimal(*ballAge_) * 0.001;
   if (gameState_) {
-    const auto name = frame.model->elementName(frame.model->enumerationOf(*gameState_),
-                                               frame.enumValue(*gameState_));
+    const auto name = frame.model->elementKey(frame.model->enumerationOf(*gameState_),
+                                              frame.enumValue(*gameState_));
     if (name) s.gameState = *name;
   }
   if (bestAction_) {
-    const auto name = frame.model->elementName(frame.model->enumerationOf(*bestAction_),
-                                               frame.enumValue(*bestAction_));
+    const auto name = frame.model->elementKey(frame.model->enumerationOf(*bestAction_),
+                                              frame.enumValue(*bestAction_));
     if (name) s.bestAction = core::parseActionType(*name);
   }
   return s;

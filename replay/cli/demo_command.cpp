@@ -19,6 +19,7 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
     std::string size = "1280x720";
     std::string home, away = "legacy";
     std::string x264Preset = "ultrafast";
+    std::string logStyle = "2015";
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -35,6 +36,11 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
                   "legacy as 'old' and rc15 as 'new')");
   cmd->add_option("--away", opt->away, "Opponent preset for --home")->capture_default_str();
   cmd->add_option("--x264-preset", opt->x264Preset, "x264 speed preset")->capture_default_str();
+  cmd->add_option("--log-style", opt->logStyle,
+                  "Robot logging conventions: 2015 (GO15/RC15 code: no whistle percepts, states "
+                  "from GameController packets) or 2019 (robots hear and log whistles)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"2015", "2019"}));
   cmd->callback([opt, &exitCode] {
     DemoVideoSettings video;
     if (std::sscanf(opt->size.c_str(), "%dx%d", &video.width, &video.height) != 2 ||
@@ -46,7 +52,7 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
     video.x264Preset = opt->x264Preset;
     std::vector<DemoGameSpec> games;
     if (opt->home.empty()) {
-      auto d = defaultDemoGames(opt->seed, opt->minutes);
+      auto d = defaultDemoGames(opt->seed, opt->minutes, opt->logStyle);
       if (!d) {
         std::cerr << "replay demo: " << d.error() << "\n";
         exitCode = 1;
@@ -61,8 +67,8 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
         exitCode = 1;
         return;
       }
-      games.push_back(
-          {home->name + "-demo-half1", home->name, *home, *away, opt->seed, opt->minutes});
+      games.push_back({home->name + "-demo-half1", home->name, *home, *away, opt->seed,
+                       opt->minutes, opt->logStyle});
     }
     ensureOffscreenGui();  // rendering needs Qt's fonts, not a display
     for (const auto& g : games) {

@@ -25,14 +25,16 @@ nlohmann::json toJson(const RobotSync& r) {
   j["drift_ppm"] = s.drift * 1e6;
   j["method"] = s.method;
   j["residual_ms"] = s.rms * 1000.0;
+  j["uncertainty_ms"] = s.uncertainty * 1000.0;
+  j["basis"] = s.basis;
   j["anchors_used"] = used;
   j["anchors"] = nlohmann::json::parse(anchorsToJson(s));
   return j;
 }
 
 void printTable(const std::vector<RobotSync>& rows) {
-  std::printf("%-22s %5s %14s %10s %8s %12s %s\n", "game", "robot", "offset s", "drift ppm",
-              "anchors", "residual ms", "method");
+  std::printf("%-22s %5s %14s %10s %8s %12s %8s %s\n", "game", "robot", "offset s", "drift ppm",
+              "anchors", "residual ms", "± ms", "method: basis");
   for (const auto& r : rows) {
     if (!r.result) {
       std::printf("%-22s %5d  failed: %s\n", r.gameName.c_str(), r.playerNumber, r.error.c_str());
@@ -43,8 +45,10 @@ void printTable(const std::vector<RobotSync>& rows) {
     for (const auto& a : s.anchors) used += a.used;
     char anchors[32];
     std::snprintf(anchors, sizeof anchors, "%d/%zu", used, s.anchors.size());
-    std::printf("%-22s %5d %14.3f %10.1f %8s %12.1f %s\n", r.gameName.c_str(), r.playerNumber,
-                s.offset, s.drift * 1e6, anchors, s.rms * 1000.0, s.method.c_str());
+    std::printf("%-22s %5d %14.3f %10.1f %8s %12.1f %8.0f %s%s%s\n", r.gameName.c_str(),
+                r.playerNumber, s.offset, s.drift * 1e6, anchors, s.rms * 1000.0,
+                s.uncertainty * 1000.0, s.method.c_str(), s.basis.empty() ? "" : ": ",
+                s.basis.c_str());
   }
 }
 
@@ -55,6 +59,7 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
     std::string db, game;
     bool json = false;
     double latency = 0.067;
+    double operatorDelay = 0.65;
     std::int64_t log = 0;
     std::vector<std::string> points;
   };
@@ -65,7 +70,13 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--json", opt->json, "Print JSON (with every anchor and its residual)");
   cmd->add_option("--whistle-latency", opt->latency,
                   "s from a whistle's start to the robot's detection frame")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--operator-delay", opt->operatorDelay,
+                  "s from a whistle to the operator's PLAYING/goal entry in the GameController, "
+                  "on average")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 3.0));
   auto* log = cmd->add_option("--log", opt->log, "Manual sync: the robot log id (see --json)");
   cmd->add_option("--point", opt->points,
                   "Manual sync point LOG_SECONDS=VIDEO_SECONDS (repeat: 1 fixes the offset, 2+ "
@@ -96,6 +107,7 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
       SyncOptions o;
       o.game = opt->game;
       o.whistleLatency = opt->latency;
+      o.operatorDelay = opt->operatorDelay;
       if (!opt->json) o.report = [](const std::string& line) { std::cerr << line << "\n"; };
       auto r = syncGames(*db, o);
       if (!r) return fail(r.error());

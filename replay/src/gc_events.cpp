@@ -5,8 +5,9 @@
 
 namespace kicklab::replay {
 
-core::Result<std::vector<VideoMoment>> mapGcEvents(const std::vector<GcEvent>& events,
-                                                   const std::vector<VideoMoment>& whistles) {
+core::Result<GcPlacement> mapGcEvents(const std::vector<GcEvent>& events,
+                                      const std::vector<VideoMoment>& whistles,
+                                      double operatorDelay) {
   if (events.empty()) return core::Error{"GameController log: no events"};
   const auto whistled = [](const GcEvent& e) { return e.kind == "playing" || e.kind == "goal"; };
   constexpr double kTolerance = 1.0;  // s: the referee whistles, then the operator clicks
@@ -37,6 +38,7 @@ core::Result<std::vector<VideoMoment>> mapGcEvents(const std::vector<GcEvent>& e
       }
     }
   }
+  GcPlacement placement;
   if (bestCount < 2) {
     // Too few whistles to trust: the video starts at the first READY.
     const auto ready = std::find_if(events.begin(), events.end(),
@@ -44,25 +46,42 @@ core::Result<std::vector<VideoMoment>> mapGcEvents(const std::vector<GcEvent>& e
     if (ready == events.end() && bestCount == 0)
       return core::Error{
           "GameController log: neither whistles nor a READY to place it on the video"};
-    if (ready != events.end() && bestCount == 0) bestOffset = -ready->time;
+    if (ready != events.end() && bestCount == 0) {
+      bestOffset = -ready->time;
+      placement.basis = "video starts at the first READY";
+    } else {
+      bestOffset += operatorDelay;
+      placement.whistlesPaired = bestCount;
+      placement.uncertainty = 0.3;  // one reaction time, unknown within ±0.35 s
+      placement.basis = "1 whistle";
+    }
   } else {
-    // Refine: the mean difference of the paired whistles.
-    double sum = 0.0;
-    int n = 0;
+    // Refine: the mean difference of the paired whistles, plus the mean reaction time.
+    std::vector<double> diffs;
     for (const auto& e : events) {
       if (!whistled(e)) continue;
       for (const auto& w : whistles)
         if (std::abs(w.time - e.time - bestOffset) < kTolerance) {
-          sum += w.time - e.time;
-          ++n;
+          diffs.push_back(w.time - e.time);
           break;
         }
     }
-    if (n > 0) bestOffset = sum / n;
+    double sum = 0.0;
+    for (double d : diffs) sum += d;
+    const double mean = sum / static_cast<double>(diffs.size());
+    double s2 = 0.0;
+    for (double d : diffs) s2 += (d - mean) * (d - mean);
+    const double n = static_cast<double>(diffs.size());
+    // The reaction's spread from the pairs themselves; never below that of a 0.3–1.0 s range.
+    const double spread = std::max(std::sqrt(s2 / std::max(1.0, n - 1.0)), 0.2);
+    bestOffset = mean + operatorDelay;
+    placement.whistlesPaired = static_cast<int>(diffs.size());
+    placement.uncertainty = spread / std::sqrt(n);
+    placement.basis = std::to_string(diffs.size()) + " whistles paired with PLAYING/goal entries";
   }
-  std::vector<VideoMoment> out;
-  for (const auto& e : events) out.push_back({e.time + bestOffset, "gc:" + e.kind, 1.0});
-  return out;
+  for (const auto& e : events)
+    placement.moments.push_back({e.time + bestOffset, "gc:" + e.kind, 1.0});
+  return placement;
 }
 
 }  // namespace kicklab::replay
@@ -73,8 +92,9 @@ core::Result<std::vector<VideoMoment>> mapGcEvents(const std::vector<GcEvent>& e
 
 namespace kicklab::replay {
 
-core::Result<std::vector<VideoMoment>> gameControllerMoments(
-    const std::filesystem::path& gcLog, const std::vector<VideoMoment>& whistles) {
+core::Result<GcPlacement> gameControllerMoments(const std::filesystem::path& gcLog,
+                                                const std::vector<VideoMoment>& whistles,
+                                                double operatorDelay) {
   auto parsed = log::readGcLog(gcLog);
   if (!parsed) return core::Error{parsed.error()};
   std::vector<GcEvent> events;
@@ -87,7 +107,7 @@ core::Result<std::vector<VideoMoment>> gameControllerMoments(
       events.push_back({e.time, "goal"});
     }
   }
-  auto mapped = mapGcEvents(events, whistles);
+  auto mapped = mapGcEvents(events, whistles, operatorDelay);
   if (!mapped) return core::Error{gcLog.string() + ": " + mapped.error()};
   return mapped;
 }

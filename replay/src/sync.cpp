@@ -1,7 +1,9 @@
 #include "kicklab/replay/sync.h"
 
+#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "kick_rules_file.h"
 #include "kicklab/db/database.h"
@@ -137,17 +139,20 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
     }
     auto files = db.gameFiles(game.id);
     if (!files) return core::Error{files.error()};
+    std::optional<GcPlacement> gcPlacement;
     for (const auto& f : *files) {
       if (f.kind != "gc_log") continue;
-      auto gc = gameControllerMoments(f.path, videoMoments);
+      auto gc = gameControllerMoments(f.path, videoMoments, options.operatorDelay);
       if (!gc) {
         if (options.report) options.report(gc.error());
         continue;
       }
       if (options.report)
-        options.report("game " + game.name + ": " + std::to_string(gc->size()) +
-                       " GameController events on the video clock from " + f.path);
-      videoMoments.insert(videoMoments.end(), gc->begin(), gc->end());
+        options.report("game " + game.name + ": " + std::to_string(gc->moments.size()) +
+                       " GameController events on the video clock from " + f.path + " (" +
+                       gc->basis + ")");
+      videoMoments.insert(videoMoments.end(), gc->moments.begin(), gc->moments.end());
+      if (!gcPlacement) gcPlacement = std::move(*gc);
     }
 
     for (const auto& l : *logs) {
@@ -157,6 +162,12 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
         rs.error = moments.error();
       } else {
         auto fit = autoSync(*moments, videoMoments, options.whistleLatency);
+        if (fit && gcPlacement && fit->basis.find("game-state") != std::string::npos) {
+          // The states are placed through the GameController log: its own placement on the
+          // video adds to the packet range.
+          fit->uncertainty = std::hypot(fit->uncertainty, gcPlacement->uncertainty);
+          fit->basis += "; GameController on the video: " + gcPlacement->basis;
+        }
         if (!fit) {
           rs.error = l.path + ": " + fit.error();
         } else if (auto s = store(db, l.id, *fit); !s) {

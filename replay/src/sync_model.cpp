@@ -100,23 +100,70 @@ core::Result<SyncResult> fitSync(std::vector<SyncAnchor> anchors, double rejectS
   return r;
 }
 
+core::Result<SyncResult> fitPacketDelayed(std::vector<SyncAnchor> anchors, double packetInterval) {
+  if (anchors.empty()) return core::Error{"sync: no anchors to fit"};
+  const double half = packetInterval / 2.0;
+  for (auto& a : anchors) a.videoTime += half;
+  auto fit = fitSync(std::move(anchors), half + 0.15);
+  if (!fit) return fit;
+  // Each used anchor allows offsets b with 0 <= (1+d)·log + b − gc <= interval.
+  const double a = 1.0 + fit->drift;
+  double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
+  int used = 0;
+  for (const auto& x : fit->anchors)
+    if (x.used) {
+      const double u = (x.videoTime - half) - a * x.logTime;
+      lo = std::max(lo, u);
+      hi = std::min(hi, u + packetInterval);
+      ++used;
+    }
+  if (lo <= hi) {
+    fit->offset = (lo + hi) / 2.0;
+    fit->uncertainty = (hi - lo) / 2.0;
+  } else {
+    fit->uncertainty = half;  // the changes disagree with one interval: keep least squares
+  }
+  double sw = 0, s2 = 0;
+  for (auto& x : fit->anchors) {
+    x.residual = x.videoTime - fit->toVideo(x.logTime);
+    if (x.used) {
+      sw += x.weight;
+      s2 += x.weight * x.residual * x.residual;
+    }
+  }
+  fit->rms = sw > 0 ? std::sqrt(s2 / sw) : 0.0;
+  fit->basis = std::to_string(used) + " game-state changes (GameController packets every " +
+               std::to_string(static_cast<int>(std::lround(packetInterval * 1000))) + " ms)";
+  return fit;
+}
+
 core::Result<SyncResult> autoSync(const std::vector<LogMoment>& log,
                                   const std::vector<VideoMoment>& video, double whistleLatency,
-                                  double tolerance) {
+                                  double tolerance, double packetInterval) {
+  // A state reaches the robot 0..interval after its GameController entry, and is logged at the
+  // robot's next cycle.
+  const double interval = packetInterval + 1.0 / 30.0;
+  const double stateTolerance = interval + 0.6;
   const auto logTime = [&](const LogMoment& l) {
     return l.kind == "whistle" ? l.time - whistleLatency : l.time;
+  };
+  const auto expected = [&](const LogMoment& l, const VideoMoment& v) {
+    return l.kind == "whistle" ? v.time : v.time + interval / 2.0;
+  };
+  const auto within = [&](const LogMoment& l) {
+    return l.kind == "whistle" ? tolerance : stateTolerance;
   };
   // Vote: every compatible pair proposes an offset; count how many log moments it explains.
   double bestOffset = 0.0, bestScore = 0.0;
   for (const auto& l : log)
     for (const auto& v : video) {
       if (!compatible(l, v)) continue;
-      const double offset = v.time - logTime(l);
+      const double offset = expected(l, v) - logTime(l);
       double score = 0.0;
       for (const auto& l2 : log) {
         double w = 0.0;
         for (const auto& v2 : video)
-          if (compatible(l2, v2) && std::abs(v2.time - logTime(l2) - offset) < tolerance)
+          if (compatible(l2, v2) && std::abs(expected(l2, v2) - logTime(l2) - offset) < within(l2))
             w = std::max(w, pairWeight(l2, v2));
         score += w;
       }
@@ -129,9 +176,9 @@ core::Result<SyncResult> autoSync(const std::vector<LogMoment>& log,
   std::vector<SyncAnchor> anchors;
   for (const auto& l : log) {
     const VideoMoment* match = nullptr;
-    double nearest = tolerance;
+    double nearest = within(l);
     for (const auto& v : video) {
-      const double d = std::abs(v.time - logTime(l) - bestOffset);
+      const double d = std::abs(expected(l, v) - logTime(l) - bestOffset);
       if (compatible(l, v) && d < nearest) {
         nearest = d;
         match = &v;
@@ -141,7 +188,6 @@ core::Result<SyncResult> autoSync(const std::vector<LogMoment>& log,
       anchors.push_back({logTime(l), match->time, l.kind == "whistle" ? "whistle" : match->kind,
                          pairWeight(l, *match)});
   }
-  std::string method = "auto";
   if (anchors.empty()) {
     // Weakest anchor: recordings start at READY.
     const auto ready = std::find_if(log.begin(), log.end(),
@@ -150,19 +196,33 @@ core::Result<SyncResult> autoSync(const std::vector<LogMoment>& log,
       return core::Error{
           "sync: too little to sync: no whistle or game-state change in the log "
           "matches the video, and the log never enters READY"};
-    anchors.push_back({ready->time, 0.0, "video-start", 0.05});
-    method = "video-start";
+    auto fit = fitSync({{ready->time, 0.0, "video-start", 0.05}});
+    if (!fit) return fit;
+    fit->method = "video-start";
+    fit->basis = "video starts at the robot's first READY";
+    fit->uncertainty = 5.0;  // a camera started by hand around READY
+    return fit;
+  }
+  const bool haveWhistles = std::any_of(anchors.begin(), anchors.end(),
+                                        [](const SyncAnchor& a) { return a.kind == "whistle"; });
+  if (!haveWhistles) {
+    auto fit = fitPacketDelayed(std::move(anchors), interval);
+    if (fit) fit->method = "auto";
+    return fit;
   }
   // Whistles are precise to a frame, GameController-driven state changes only to ~0.5 s: when
   // whistles exist they alone make the fit, and the weaker anchors are kept for their residuals.
-  const bool haveWhistles = std::any_of(anchors.begin(), anchors.end(),
-                                        [](const SyncAnchor& a) { return a.kind == "whistle"; });
   std::vector<SyncAnchor> strong, weak;
-  for (auto& a : anchors) (!haveWhistles || a.kind == "whistle" ? strong : weak).push_back(a);
+  for (auto& a : anchors) (a.kind == "whistle" ? strong : weak).push_back(a);
   auto fit = fitSync(std::move(strong));
   if (!fit) return fit;
-  fit->method = method;
+  fit->method = "auto";
+  int used = 0;
+  for (const auto& a : fit->anchors) used += a.used;
+  fit->basis = std::to_string(used) + " whistles heard by the robot";
+  fit->uncertainty = used > 0 ? std::max(fit->rms, 1.0 / 60.0) / std::sqrt(double(used)) : 0.0;
   for (auto& a : weak) {
+    a.videoTime += interval / 2.0;
     a.residual = a.videoTime - fit->toVideo(a.logTime);
     a.used = false;
     fit->anchors.push_back(a);

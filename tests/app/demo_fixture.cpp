@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 namespace kicklab::app::test {
 
 fs::path demoGameFolder() {
-  const fs::path dir = fs::path(KICKLAB_BINARY_DIR) / "tests" / "app" / "demo-s7-0.5min";
+  const fs::path dir = fs::path(KICKLAB_BINARY_DIR) / "tests" / "app" / "demo-s7-0.5min-2019";
   const fs::path done = dir / "complete";
   if (fs::exists(done)) return dir;
   fs::remove_all(dir);
@@ -34,6 +34,7 @@ fs::path demoGameFolder() {
   spec.away = *away;
   spec.seed = 7;
   spec.minutes = 0.5;
+  spec.logStyle = "2019";  // robots log whistles: the timeline tests count their ticks
   replay::DemoVideoSettings video;
   video.width = 640;
   video.height = 360;

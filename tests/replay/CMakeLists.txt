@@ -12,7 +12,7 @@ set(KICKLAB_REPLAY_TEST_SOURCES
 )
 kicklab_add_test(kicklab_replay_tests
   SOURCES ${KICKLAB_REPLAY_TEST_SOURCES}
-  LIBS kicklab_replay kicklab_db kicklab_video Qt5::Gui)
+  LIBS kicklab_replay kicklab_logparsing kicklab_db kicklab_video Qt5::Gui)
 
 # Label import/export, statistics and the Table 4.1 report.
 kicklab_add_test(kicklab_report_tests

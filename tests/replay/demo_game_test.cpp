@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "kicklab/db/database.h"
+#include "kicklab/log/log_analysis.h"
+#include "kicklab/log/log_reader.h"
 #include "kicklab/replay/demo_game.h"
 #include "kicklab/replay/import.h"
 #include "kicklab/replay/offscreen_gui.h"
@@ -24,33 +26,39 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// One short game for the whole suite (generation takes a few seconds).
+// One short game per log style (generation takes a few seconds). ctest runs every test in its
+// own process: the game is generated once into the build tree (in a private folder, then
+// renamed into place) and reused by the others. Bump the "-v2" when the generator changes what
+// it writes. Returns the folder that holds RC15-test-half1/, or "" when generation failed.
+fs::path sharedDemoGame(const std::string& style) {
+  ensureOffscreenGui();  // rendering needs Qt's fonts
+  const fs::path shared =
+      fs::path(KICKLAB_BINARY_DIR) / "test-data" / ("demo-rc15-seed5-v2-" + style);
+  if (!fs::exists(shared / "RC15-test-half1" / "truth.json")) {
+    const fs::path mine = shared.string() + ".tmp" + std::to_string(getpid());
+    fs::remove_all(mine);
+    auto rc15 = loadPreset("rc15");
+    auto legacy = loadPreset("legacy");
+    if (!rc15 || !legacy) return {};
+    DemoGameSpec spec{"RC15-test-half1", "new", *rc15, *legacy, 5, 1.5, style};
+    DemoVideoSettings video;
+    video.width = 320;
+    video.height = 180;
+    if (!generateDemoGame(spec, video, mine, {})) return {};
+    std::error_code ec;
+    fs::rename(mine, shared, ec);  // fails harmlessly when another process was first
+    if (ec) fs::remove_all(mine);
+  }
+  return fs::exists(shared / "RC15-test-half1" / "truth.json") ? shared : fs::path();
+}
+
+// The 2019 style: robots hear whistles and log WhistlePercepts.
 class DemoGame : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    ensureOffscreenGui();  // rendering needs Qt's fonts
-    // ctest runs every test in its own process: the game is generated once into the build tree
-    // (in a private folder, then renamed into place) and reused by the others. Bump the "-v1"
-    // when the generator changes what it writes.
-    const fs::path shared = fs::path(KICKLAB_BINARY_DIR) / "test-data" / "demo-rc15-seed5-v1";
-    if (!fs::exists(shared / "RC15-test-half1" / "truth.json")) {
-      const fs::path mine = shared.string() + ".tmp" + std::to_string(getpid());
-      fs::remove_all(mine);
-      auto rc15 = loadPreset("rc15");
-      auto legacy = loadPreset("legacy");
-      ASSERT_TRUE(rc15 && legacy);
-      DemoGameSpec spec{"RC15-test-half1", "new", *rc15, *legacy, 5, 1.5};
-      DemoVideoSettings video;
-      video.width = 320;
-      video.height = 180;
-      const auto s = generateDemoGame(spec, video, mine, {});
-      ASSERT_TRUE(s) << s.error();
-      std::error_code ec;
-      fs::rename(mine, shared, ec);  // fails harmlessly when another process was first
-      if (ec) fs::remove_all(mine);
-    }
-    dir_ = shared;
-    status_ = fs::exists(game() / "truth.json") ? "" : "generation failed";
+    dir_ = sharedDemoGame("2019");
+    status_ = dir_.empty() ? "generation failed" : "";
+    if (!status_.empty()) return;
     std::ifstream in(game() / "truth.json");
     truth_ = nlohmann::json::parse(in);
   }
@@ -75,11 +83,11 @@ TEST_F(DemoGame, WritesTheArchiveLayout) {
   EXPECT_FALSE(truth_["kicks"].empty());
 }
 
-TEST_F(DemoGame, ImportedEventsMatchTheTruthKicks) {
-  ASSERT_EQ(status_, "");
+// Every truth kick is an imported event with the same action (both log styles).
+void expectImportedEventsMatchTheTruthKicks(const fs::path& game, const nlohmann::json& truth) {
   auto db = db::Database::open(":memory:");
   ASSERT_TRUE(db) << db.error();
-  auto summary = importGames(game(), *db, {"new", "", {}});
+  auto summary = importGames(game, *db, {"new", "", {}});
   ASSERT_TRUE(summary) << summary.error();
   EXPECT_EQ(summary->robotLogs, 5);
   EXPECT_EQ(summary->skipped, 0);
@@ -94,19 +102,19 @@ TEST_F(DemoGame, ImportedEventsMatchTheTruthKicks) {
     for (const auto& e : *events)
       if (e.action != "turn") extracted[{l.playerNumber, e.beginFrame}] = e.action;
   }
-  EXPECT_EQ(extracted.size(), truth_["kicks"].size());
-  for (const auto& k : truth_["kicks"]) {
+  EXPECT_EQ(extracted.size(), truth["kicks"].size());
+  for (const auto& k : truth["kicks"]) {
     const auto it = extracted.find({k["robot"].get<int>(), k["begin_frame"].get<std::int64_t>()});
     ASSERT_NE(it, extracted.end()) << "kick at frame " << k["begin_frame"];
     EXPECT_EQ(it->second, k["action"].get<std::string>());
   }
 }
 
-TEST_F(DemoGame, ReplayWithTheTeamsPresetAgreesWithTheLoggedDecisions) {
-  ASSERT_EQ(status_, "");
+// Replaying with the team's own preset agrees with the logged attack.best_action (both styles).
+void expectReplayAgreesWithTheLoggedDecisions(const fs::path& game) {
   auto db = db::Database::open(":memory:");
   ASSERT_TRUE(db);
-  ASSERT_TRUE(importGames(game(), *db, {"new", "", {}}));
+  ASSERT_TRUE(importGames(game, *db, {"new", "", {}}));
   RunOptions o;
   o.params = *loadPreset("rc15");
   RunSummary same, other;
@@ -116,6 +124,16 @@ TEST_F(DemoGame, ReplayWithTheTeamsPresetAgreesWithTheLoggedDecisions) {
   o.params = *loadPreset("legacy");
   ASSERT_TRUE(replayRun(*db, o, other));
   EXPECT_LT(other.agreements, same.agreements);
+}
+
+TEST_F(DemoGame, ImportedEventsMatchTheTruthKicks) {
+  ASSERT_EQ(status_, "");
+  expectImportedEventsMatchTheTruthKicks(game(), truth_);
+}
+
+TEST_F(DemoGame, ReplayWithTheTeamsPresetAgreesWithTheLoggedDecisions) {
+  ASSERT_EQ(status_, "");
+  expectReplayAgreesWithTheLoggedDecisions(game());
 }
 
 TEST_F(DemoGame, ResultsDoNotDependOnTheThreadCount) {
@@ -222,6 +240,89 @@ TEST_F(DemoGame, SyncRecoversTheTrueClocksFromAutomaticAnchors) {
     EXPECT_NEAR((*stored)->offsetMs, r.result->offset * 1000.0, 1e-6);
   }
   EXPECT_GE(driftChecked, 3);
+}
+
+// The 2015 style, as on the thesis' games: no WhistlePercept, states from GameController packets.
+class DemoGame2015 : public DemoGame {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = sharedDemoGame("2015");
+    status_ = dir_.empty() ? "generation failed" : "";
+    if (!status_.empty()) return;
+    std::ifstream in(game() / "truth.json");
+    truth_ = nlohmann::json::parse(in);
+  }
+};
+
+// Issue 12: the robots' game-state changes against the GameController log, placed on the video
+// by its whistles, recover every robot's clock within 3 video frames over the logged span, and
+// the reported uncertainty covers the error.
+TEST_F(DemoGame2015, SyncRecoversTheTrueClocksFromGameControllerStates) {
+  ASSERT_EQ(status_, "");
+  EXPECT_EQ(truth_["log_style"], "2015");
+  auto db = db::Database::open(":memory:");
+  ASSERT_TRUE(db);
+  ASSERT_TRUE(importGames(game(), *db, {"new", "", {}}));
+  auto synced = syncGames(*db, {});
+  ASSERT_TRUE(synced) << synced.error();
+  ASSERT_EQ(synced->size(), 5u);
+  auto logs = db->robotLogs(db->games()->front().id);
+  ASSERT_TRUE(logs);
+  for (const auto& r : *synced) {
+    ASSERT_TRUE(r.result) << r.error;
+    const nlohmann::json* truth = nullptr;
+    for (const auto& t : truth_["robots"])
+      if (t["number"] == r.playerNumber) truth = &t;
+    ASSERT_NE(truth, nullptr);
+    const double offset = (*truth)["offset_s"], drift = (*truth)["drift"];
+    int states = 0;
+    for (const auto& a : r.result->anchors) {
+      EXPECT_NE(a.kind, "whistle");
+      states += a.used && a.kind.rfind("gc:", 0) == 0;
+    }
+    EXPECT_GE(states, 3) << "robot " << r.playerNumber;
+    EXPECT_EQ(r.result->method, "auto");
+    EXPECT_NE(r.result->basis.find("game-state changes"), std::string::npos) << r.result->basis;
+    EXPECT_NE(r.result->basis.find("whistles paired"), std::string::npos) << r.result->basis;
+    EXPECT_GT(r.result->uncertainty, 0.0);
+    EXPECT_LT(r.result->uncertainty, 0.3);
+    for (const auto& l : *logs) {
+      if (l.id != r.robotLogId) continue;
+      for (double t : {l.beginMs / 1000.0, l.endMs / 1000.0}) {
+        const double error = r.result->toVideo(t) - ((1 + drift) * t + offset);
+        EXPECT_LT(std::abs(error), 0.1) << "robot " << r.playerNumber << " at log time " << t;
+        EXPECT_LT(std::abs(error), 3 * r.result->uncertainty + 0.034)
+            << "robot " << r.playerNumber << ": the reported uncertainty must cover the error";
+      }
+    }
+  }
+}
+
+// Issue 12: the 2015 logs carry what the robot code wrote: qualified names, best_action as an
+// input symbol, no WhistlePercept, no RobotPose; and import finds every truth kick in them.
+TEST_F(DemoGame2015, LogsAreWrittenAsThe2015RobotCodeDid) {
+  ASSERT_EQ(status_, "");
+  for (const auto& r : truth_["robots"]) {
+    auto reader = log::LogReader::open(game() / r["log"].get<std::string>());
+    ASSERT_TRUE(reader) << reader.error();
+    EXPECT_FALSE(reader->index().nameId("WhistlePercept"));
+    EXPECT_FALSE(reader->index().nameId("RobotPose"));
+    EXPECT_FALSE(reader->index().nameId("BallModel"));
+    const auto a = log::analyzeLog(*reader, log::KickRules::naoth2015());
+    ASSERT_TRUE(a.model);
+    bool qualified = false;
+    for (const auto& e : a.model->definition().enumerations)
+      for (const auto& el : e.elements) qualified |= el.name == "game.state._initial_";
+    EXPECT_TRUE(qualified);
+    const auto best = a.model->findSymbol("attack.best_action");
+    ASSERT_TRUE(best);
+    EXPECT_FALSE(best->output);
+    bool sawPlaying = false;
+    for (const auto& st : a.states) sawPlaying |= st.gameState == "playing";
+    EXPECT_TRUE(sawPlaying);
+  }
+  expectImportedEventsMatchTheTruthKicks(game(), truth_);
+  expectReplayAgreesWithTheLoggedDecisions(game());
 }
 
 }  // namespace kicklab::replay

@@ -46,6 +46,7 @@ core::sim::GameConfig gameConfig(const DemoGameSpec& spec) {
   c.away = spec.away;
   c.playSeconds = spec.minutes * 60.0;
   c.seed = spec.seed;
+  c.gameController.robotsHearWhistles = spec.logStyle != "2015";
   return c;
 }
 
@@ -66,6 +67,8 @@ struct RobotFolder {
 
 core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings& videoSettings,
                               const fs::path& outDir, const DemoProgress& progress) {
+  const auto style = log::parseLogStyle(spec.logStyle);
+  if (!style) return core::Error{"log style '" + spec.logStyle + "': expected 2015 or 2019"};
   const fs::path dir = outDir / spec.name;
   std::error_code ec;
   fs::remove_all(dir, ec);
@@ -99,7 +102,7 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
     r.clock.phase = clockRng.uniform(0.0, 1.0 / config.cyclesPerSecond);
     r.clock.frameBase =
         static_cast<std::uint32_t>(std::lround(-r.clock.bootTime * config.cyclesPerSecond));
-    auto log = demo::RobotLog::create(dir / r.folder / "game.log", r.clock);
+    auto log = demo::RobotLog::create(dir / r.folder / "game.log", r.clock, *style);
     if (!log) return core::Error{log.error()};
     logs.push_back(std::move(*log));
     robots.push_back(r);
@@ -158,6 +161,7 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
   truth["away_preset"] = spec.away.name;
   truth["seed"] = spec.seed;
   truth["minutes"] = spec.minutes;
+  truth["log_style"] = spec.logStyle;
   truth["note"] = "synthetic ground truth of a simulated game; labels by annotator 'truth'";
   truth["video"] = {{"path", "videos/" + spec.name + ".mp4"},
                     {"fps", config.cyclesPerSecond},
@@ -227,14 +231,15 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
   return writeJson(dir / "truth.json", truth);
 }
 
-core::Result<std::vector<DemoGameSpec>> defaultDemoGames(std::uint64_t seed, double minutes) {
+core::Result<std::vector<DemoGameSpec>> defaultDemoGames(std::uint64_t seed, double minutes,
+                                                         const std::string& style) {
   auto legacy = loadPreset("legacy");
   if (!legacy) return core::Error{legacy.error()};
   auto rc15 = loadPreset("rc15");
   if (!rc15) return core::Error{rc15.error()};
   std::vector<DemoGameSpec> games;
-  games.push_back({"GO15-demo-half1", "old", *legacy, *legacy, seed, minutes});
-  games.push_back({"RC15-demo-half1", "new", *rc15, *legacy, seed + 1, minutes});
+  games.push_back({"GO15-demo-half1", "old", *legacy, *legacy, seed, minutes, style});
+  games.push_back({"RC15-demo-half1", "new", *rc15, *legacy, seed + 1, minutes, style});
   return games;
 }
 

@@ -71,17 +71,19 @@ core::Status writeGcLog(const std::filesystem::path& path, const core::sim::Game
       << "home" << YAML::Value << homeTeam << YAML::Key << "away" << YAML::Value << awayTeam
       << YAML::EndMap << YAML::EndMap << YAML::EndMap;
 
+  // The log has what the operator entered, when it was entered: a whistled PLAYING or goal a
+  // reaction time after the whistle (StateChange::gcTime, Goal::gcTime).
   const auto& goals = game.goals();
   size_t nextGoal = 0;
   int home = 0, away = 0;
   for (const auto& change : game.stateChanges()) {
-    while (nextGoal < goals.size() && goals[nextGoal].time <= change.time + 1e-9) {
+    while (nextGoal < goals.size() && goals[nextGoal].gcTime <= change.gcTime + 1e-9) {
       const auto& g = goals[nextGoal++];
-      action(out, g.time - clock.startTime, "goal",
+      action(out, g.gcTime - clock.startTime, "goal",
              g.scorer == core::sim::Team::Home ? "home" : "away");
       (g.scorer == core::sim::Team::Home ? home : away) += 1;
     }
-    const double t = change.time - clock.startTime;
+    const double t = change.gcTime - clock.startTime;
     action(out, t, actionFor(change.state));
     gameState(out, t, change.state, home, away);
   }

@@ -10,29 +10,8 @@ using core::sim::Activity;
 using log::ActiveOptionRecord;
 using log::EnumElementName;
 
-log::EnumerationDefinition enumeration(std::string name, std::vector<std::string> elements) {
-  log::EnumerationDefinition e{std::move(name), {}};
-  for (size_t i = 0; i < elements.size(); ++i)
-    e.elements.push_back({elements[i], static_cast<std::int32_t>(i)});
-  return e;
-}
-
 std::string gameStateElement(core::sim::GameState s) {
   return std::string(core::sim::gameStateName(s));
-}
-
-// The active kick option and state for a kick (DESIGN.md §3's rule table, read backwards).
-ActiveOptionRecord kickOption(ActionType kick) {
-  switch (kick) {
-    case ActionType::SidekickLeft:
-      return {"sidekick", "sidekick_right_foot", {}};
-    case ActionType::SidekickRight:
-      return {"sidekick", "sidekick_left_foot", {}};
-    case ActionType::KickLong:
-      return {"kick_with_foot", "kick", {}};
-    default:
-      return {"fast_forward_kick", "kick", {}};
-  }
 }
 
 }  // namespace
@@ -41,7 +20,7 @@ std::uint32_t RobotClock::logMs(double trueTime) const {
   return static_cast<std::uint32_t>(std::llround(logSeconds(trueTime) * 1000.0));
 }
 
-log::BehaviorDefinition demoBehavior() {
+log::BehaviorDefinition demoBehavior(log::LogStyle style) {
   log::BehaviorDefinition d;
   d.agents = {{"soccer", "play_soccer"}};
   d.options = {
@@ -50,19 +29,9 @@ log::BehaviorDefinition demoBehavior() {
       {"positioning", {"walk", "stand"}},
       {"goalie", {"guard"}},
       {"stand_up", {"get_up"}},
-      {"new_selection_attack", {"approach", "turn", "kick"}},
-      {"go_to_ball", {"walk"}},
-      {"turn_to_attack_direction", {"turn"}},
-      {"sidekick", {"sidekick_left_foot", "sidekick_right_foot"}},
-      {"fast_forward_kick", {"kick"}},
-      {"kick_with_foot", {"kick"}},
   };
-  d.enumerations = {
-      enumeration("game.state_type",
-                  {"initial", "ready", "set", "playing", "finished", "penalized"}),
-      enumeration("attack.action_type",
-                  {"none", "kick_short", "kick_long", "sidekick_left", "sidekick_right"}),
-  };
+  for (auto& o : log::rc15AttackOptions()) d.options.push_back(std::move(o));
+  d.enumerations = {log::gameStateEnumeration(style), log::actionTypeEnumeration(style)};
   d.inputSymbols = {
       {"robot_pose.x", 0.0, ""},
       {"robot_pose.y", 0.0, ""},
@@ -72,33 +41,37 @@ log::BehaviorDefinition demoBehavior() {
       {"ball.position.field.y", 0.0, ""},
       {"ball.know_where_itis", false, ""},
       {"ball.time_since_last_seen", 0.0, ""},
-      {"game.state", EnumElementName{"initial"}, "game.state_type"},
-  };
-  d.outputSymbols = {
-      {"attack.best_action", EnumElementName{"none"}, "attack.action_type"},
+      {"game.state", EnumElementName{log::gameStateElement("initial")}, "game.state"},
+      {"attack.best_action", EnumElementName{log::actionTypeElement(style, ActionType::None)},
+       "attack.action_type"},
   };
   return d;
 }
 
-core::Result<RobotLog> RobotLog::create(const std::filesystem::path& path, RobotClock clock) {
+core::Result<RobotLog> RobotLog::create(const std::filesystem::path& path, RobotClock clock,
+                                        log::LogStyle style) {
   std::error_code ec;
   std::filesystem::create_directories(path.parent_path(), ec);
   auto out = log::LogWriter::create(path);
   if (!out) return core::Error{out.error()};
-  RobotLog r(std::make_unique<log::LogWriter>(std::move(*out)), clock);
-  auto behavior = log::BehaviorLogWriter::create(*r.out_, demoBehavior());
+  RobotLog r(std::make_unique<log::LogWriter>(std::move(*out)), clock, style);
+  auto behavior = log::BehaviorLogWriter::create(*r.out_, demoBehavior(style));
   if (!behavior) return core::Error{path.string() + ": " + behavior.error()};
   r.behavior_ = std::make_unique<log::BehaviorLogWriter>(std::move(*behavior));
   return r;
 }
 
-RobotLog::RobotLog(std::unique_ptr<log::LogWriter> out, RobotClock clock)
-    : out_(std::move(out)), clock_(clock) {}
+RobotLog::RobotLog(std::unique_ptr<log::LogWriter> out, RobotClock clock, log::LogStyle style)
+    : out_(std::move(out)), clock_(clock), style_(style) {}
 RobotLog::RobotLog(RobotLog&&) noexcept = default;
 RobotLog& RobotLog::operator=(RobotLog&&) noexcept = default;
 RobotLog::~RobotLog() = default;
 
 core::Status RobotLog::write(int cycle, double time, const core::sim::RobotSnapshot& r) {
+  // GameLogger.cpp (2015): in INITIAL only the first frame is recorded.
+  const bool initial = r.believedState == core::sim::GameState::Initial;
+  if (style_ == log::LogStyle::Naoth2015 && initial && wasInitial_) return core::Ok{};
+  wasInitial_ = initial;
   log::FrameRecord f;
   f.frameNumber = clock_.frameBase + static_cast<std::uint32_t>(cycle);
   f.timeMs = clock_.logMs(time);
@@ -114,20 +87,14 @@ core::Status RobotLog::write(int cycle, double time, const core::sim::RobotSnaps
     root.children.push_back({"ready_positioning", "walk", {}});
   } else if (r.believedState == GameState::Playing) {
     switch (r.activity) {
-      case Activity::Kicking: {
-        ActiveOptionRecord k = kickOption(r.kick);
-        k.optionTimeMs = k.stateTimeMs = inActivity;
-        root.children.push_back({"new_selection_attack", "kick", {k}});
+      case Activity::Kicking:
+        root.children.push_back(log::rc15AttackTree(r.kick, false, inActivity));
         break;
-      }
       case Activity::Turning:
-        root.children.push_back(
-            {"new_selection_attack",
-             "turn",
-             {{"turn_to_attack_direction", "turn", {}, inActivity, inActivity}}});
+        root.children.push_back(log::rc15AttackTree(r.kick, true, inActivity));
         break;
       case Activity::Approaching:
-        root.children.push_back({"new_selection_attack", "approach", {{"go_to_ball", "walk", {}}}});
+        root.children.push_back(log::rc15ApproachTree());
         break;
       case Activity::Fallen:
         root.children.push_back({"stand_up", "get_up", {}});
@@ -154,22 +121,22 @@ core::Status RobotLog::write(int cycle, double time, const core::sim::RobotSnaps
   f.symbols["ball.position.field.y"] = r.believedBall.y() * 1000.0;
   f.symbols["ball.know_where_itis"] = r.ballKnown;
   f.symbols["ball.time_since_last_seen"] = std::round(r.ballAge * 1000.0);
-  f.symbols["game.state"] = EnumElementName{gameStateElement(r.believedState)};
+  f.symbols["game.state"] =
+      EnumElementName{log::gameStateElement(gameStateElement(r.believedState))};
   const ActionType best = r.attacking ? r.bestAction : ActionType::None;
-  f.symbols["attack.best_action"] = EnumElementName{std::string(core::actionName(best))};
+  f.symbols["attack.best_action"] = EnumElementName{log::actionTypeElement(style_, best)};
 
-  const core::Vec2 rel = p.toLocal(r.believedBall);
-  log::BallModel ball;
-  ball.valid = ball.knows = r.ballKnown;
-  ball.position = {rel.x() * 1000.0, rel.y() * 1000.0};
-  ball.positionPreview = ball.position;
-  f.ball = ball;
-  log::RobotPose pose;
-  pose.translation = {p.translation.x() * 1000.0, p.translation.y() * 1000.0};
-  pose.rotation = p.rotation;
-  pose.valid = r.poseValid;
-  f.pose = pose;
-  if (r.heardWhistle) f.whistle = log::WhistlePercept{f.frameNumber, true};
+  // GameLogger.cpp logs no RobotPose in any year; BallModel and WhistlePercept from 2016/2018.
+  if (log::logsBallModel(style_)) {
+    const core::Vec2 rel = p.toLocal(r.believedBall);
+    log::BallModel ball;
+    ball.valid = ball.knows = r.ballKnown;
+    ball.position = {rel.x() * 1000.0, rel.y() * 1000.0};
+    ball.positionPreview = ball.position;
+    f.ball = ball;
+  }
+  if (r.heardWhistle && log::logsWhistlePercept(style_))
+    f.whistle = log::WhistlePercept{f.frameNumber, true};
   return behavior_->writeFrame(f);
 }
 

@@ -9,6 +9,7 @@
 #include "kicklab/core/result.h"
 #include "kicklab/core/sim/game.h"
 #include "kicklab/log/behavior_writer.h"
+#include "kicklab/log/naoth_conventions.h"
 
 namespace kicklab::replay::demo {
 
@@ -26,12 +27,14 @@ struct RobotClock {
   double videoOffset(double videoStart) const { return bootTime - videoStart; }
 };
 
-/// The option tree, enumerations and symbols the demo behavior logs.
-log::BehaviorDefinition demoBehavior();
+/// The option tree, enumerations and symbols the demo behavior logs, named and numbered as the
+/// robot code of `style` did (naoth_conventions.h).
+log::BehaviorDefinition demoBehavior(log::LogStyle style);
 
 class RobotLog {
  public:
-  static core::Result<RobotLog> create(const std::filesystem::path& path, RobotClock clock);
+  static core::Result<RobotLog> create(const std::filesystem::path& path, RobotClock clock,
+                                       log::LogStyle style);
   RobotLog(RobotLog&&) noexcept;
   RobotLog& operator=(RobotLog&&) noexcept;
   ~RobotLog();
@@ -42,10 +45,12 @@ class RobotLog {
   const RobotClock& clock() const { return clock_; }
 
  private:
-  RobotLog(std::unique_ptr<log::LogWriter> out, RobotClock clock);
+  RobotLog(std::unique_ptr<log::LogWriter> out, RobotClock clock, log::LogStyle style);
   std::unique_ptr<log::LogWriter> out_;
   std::unique_ptr<log::BehaviorLogWriter> behavior_;
   RobotClock clock_;
+  log::LogStyle style_;
+  bool wasInitial_ = false;
   core::sim::Activity lastActivity_ = core::sim::Activity::Standing;
   std::int64_t activitySinceMs_ = 0;
 };

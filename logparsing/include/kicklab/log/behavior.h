@@ -50,6 +50,8 @@ class BehaviorModel {
   std::int32_t enumerationOf(SymbolRef ref) const;
   /// The name of element `value` of enumeration `enumeration`, or nullopt.
   std::optional<std::string_view> elementName(std::int32_t enumeration, std::int32_t value) const;
+  /// KickLab's name for that element (enum_names.h: "game.state._initial_" → "initial").
+  std::optional<std::string> elementKey(std::int32_t enumeration, std::int32_t value) const;
   std::optional<std::int32_t> findOption(std::string_view name) const;
   std::optional<std::int32_t> findState(std::int32_t option, std::string_view state) const;
 

@@ -28,6 +28,13 @@ struct FrameGap {
   std::optional<std::int64_t> durationMs;  ///< FrameInfo time difference, when both decode
 };
 
+/// A change of the logged game.state (KickLab's element name, enum_names.h).
+struct GameStateChange {
+  std::uint32_t frame = 0;
+  std::uint32_t timeMs = 0;  ///< robot clock
+  std::string state;
+};
+
 struct LogSummary {
   std::string file;
   std::uint64_t fileSize = 0;
@@ -42,6 +49,8 @@ struct LogSummary {
   std::size_t behaviorCompletes = 0;    ///< BehaviorStateComplete entries
   std::vector<AgentDefinition> agents;  ///< of the last BehaviorStateComplete
   std::vector<OptionDefinition> options;
+  std::vector<GameStateChange> gameStates;  ///< the first logged state, then every change
+  std::vector<std::uint32_t> whistlesMs;    ///< heardWhistles(): robot clock, ms
   std::vector<KickEvent> events;
   std::vector<LogProblem> problems;
 };

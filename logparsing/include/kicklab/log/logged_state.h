@@ -28,7 +28,8 @@ struct LoggedState {
                                                  ///< else from ballField and robotPose)
   double ballAge = 0.0;  ///< s since the ball was last seen (ball.time_since_last_seen)
 
-  std::string gameState;  ///< element name of game.state ("playing"...), "" when absent
+  std::string gameState;  ///< game.state element by its KickLab name ("initial", "playing"...;
+                          ///< enum_names.h), "" when absent
   std::optional<core::ActionType> bestAction;  ///< attack.best_action, when logged and known
 };
 

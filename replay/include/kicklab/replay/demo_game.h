@@ -34,6 +34,10 @@ struct DemoGameSpec {
   core::DecisionParams home, away;  ///< decision presets of the logged team and the opponent
   std::uint64_t seed = 1;
   double minutes = 3.0;  ///< PLAYING time of the half
+  /// Whose logging conventions the robots follow. 2015 (the thesis' GO15/RC15 games): no
+  /// WhistlePercept, robots learn every state from GameController packets; 2019: robots hear
+  /// whistles and log them, as NaoTH does from 2018 on.
+  std::string logStyle = "2015";  ///< "2015" or "2019"
 };
 
 /// Called with (game name, fraction done in [0, 1]).
@@ -46,6 +50,7 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
 /// The default demo: the same opponent (legacy) against a home team deciding with `legacy`
 /// (group "old", game "GO15-demo-half1") and with `rc15` (group "new", game "RC15-demo-half1").
 /// Presets come from dataDir(). Returns the games written.
-core::Result<std::vector<DemoGameSpec>> defaultDemoGames(std::uint64_t seed, double minutes);
+core::Result<std::vector<DemoGameSpec>> defaultDemoGames(std::uint64_t seed, double minutes,
+                                                         const std::string& logStyle = "2015");
 
 }  // namespace kicklab::replay

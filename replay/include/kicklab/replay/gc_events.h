@@ -19,13 +19,31 @@ struct GcEvent {
   std::string kind;   ///< "ready", "set", "playing", "finished", "initial", "standby", "goal"
 };
 
-/// Maps `events` onto the video clock as moments "gc:<kind>". `whistles` are the video's
-/// whistle moments. Error when there is no GameController event at all.
-core::Result<std::vector<VideoMoment>> mapGcEvents(const std::vector<GcEvent>& events,
-                                                   const std::vector<VideoMoment>& whistles);
+/// A GameController log placed on the video clock.
+struct GcPlacement {
+  /// Every event as "gc:<kind>" at the video time the operator entered it.
+  std::vector<VideoMoment> moments;
+  int whistlesPaired = 0;  ///< whistled events (PLAYING, goal) paired with a video whistle
+  /// s, 1-sigma uncertainty of the GameController → video offset: the spread of the operator's
+  /// reaction over the paired whistles / sqrt(n); 0 when the placement rests on READY only.
+  double uncertainty = 0.0;
+  std::string basis;  ///< one line: what the placement rests on
+};
+
+/// The operator's mean reaction from a whistle to the click on PLAYING or goal (s).
+inline constexpr double kDefaultOperatorDelay = 0.65;
+
+/// Maps `events` onto the video clock. `whistles` are the video's whistle moments; a whistled
+/// event is entered `operatorDelay` s (on average) after its whistle. Without two paired
+/// whistles the video is taken to start at the first READY. Error when there is no
+/// GameController event at all.
+core::Result<GcPlacement> mapGcEvents(const std::vector<GcEvent>& events,
+                                      const std::vector<VideoMoment>& whistles,
+                                      double operatorDelay = kDefaultOperatorDelay);
 
 /// Reads a GameController log (GameController 3 YAML or the older text log) and maps it.
-core::Result<std::vector<VideoMoment>> gameControllerMoments(
-    const std::filesystem::path& gcLog, const std::vector<VideoMoment>& whistles);
+core::Result<GcPlacement> gameControllerMoments(const std::filesystem::path& gcLog,
+                                                const std::vector<VideoMoment>& whistles,
+                                                double operatorDelay = kDefaultOperatorDelay);
 
 }  // namespace kicklab::replay

@@ -29,6 +29,8 @@ struct SyncOptions {
   std::string game;  ///< only this game (name); "" = all games
   double whistleLatency =
       0.067;  ///< s from a whistle's start to the robot's detection frame (2 cycles)
+  /// s from a whistle to the operator's GameController entry (PLAYING, goal), on average
+  double operatorDelay = 0.65;
   std::function<void(const std::string&)> report;  ///< progress and problems, one line each
 };
 

@@ -38,6 +38,11 @@ struct SyncResult {
   double drift = 0.0;   ///< dimensionless (1e-6 = 1 ppm)
   std::string method;   ///< "auto", "manual", "video-start"
   double rms = 0.0;     ///< s, weighted RMS residual of the used anchors
+  /// s, how far the mapping may be off (1 sigma, or half the feasible range): whistle pairs
+  /// from their residuals; GameController states from the packet interval and the
+  /// GameController's own placement on the video.
+  double uncertainty = 0.0;
+  std::string basis;  ///< one line: what the fit rests on ("4 whistles", "9 game-state changes")
   std::vector<SyncAnchor> anchors;
 
   double toVideo(double logTime) const { return (1.0 + drift) * logTime + offset; }
@@ -51,13 +56,25 @@ core::Result<SyncResult> fitSync(std::vector<SyncAnchor> anchors, double rejectS
 
 /// Automatic anchors for one robot log: whistles heard by the robot are paired with whistles in
 /// the video, game-state changes with GameController events (on the video clock) of the same
-/// state. The pairing uses the offset that most pairs agree on (voting within `tolerance` s).
-/// `whistleLatency` (s) is subtracted from robot whistle detections. Video start is the weakest
-/// anchor: it pairs the robot's first READY with video time 0 when nothing else matches. When
-/// whistles pair, they alone are fitted (game-state changes reach robots up to ~0.5 s late) and
-/// the other anchors are returned unused with their residuals.
+/// state. The pairing uses the offset that most pairs agree on (voting within `tolerance` s for
+/// whistles, `packetInterval` + 0.6 s for states). `whistleLatency` (s) is subtracted from
+/// robot whistle detections. Video start is the weakest anchor: it pairs the robot's first
+/// READY with video time 0 when nothing else matches. When whistles pair, they alone are
+/// fitted and the other anchors are returned unused with their residuals.
+///
+/// Without whistles (2015 logs) the game-state changes make the fit. A robot learns a state
+/// from the first GameController packet after the entry, so each change comes 0 to
+/// `packetInterval` s after its GameController moment: the drift comes from a least-squares
+/// fit, the offset from the middle of the range every change allows (fitPacketDelayed).
 core::Result<SyncResult> autoSync(const std::vector<LogMoment>& log,
                                   const std::vector<VideoMoment>& video,
-                                  double whistleLatency = 0.05, double tolerance = 0.4);
+                                  double whistleLatency = 0.05, double tolerance = 0.4,
+                                  double packetInterval = 0.5);
+
+/// Fit for anchors whose log moment comes 0..`packetInterval` s (video clock) after the anchor's
+/// videoTime: drift by least squares, offset in the middle of the range all used anchors allow;
+/// uncertainty = half that range. Anchors outside the range by more than 0.15 s are rejected.
+/// The anchors' videoTime is returned moved by packetInterval/2 (the expected arrival).
+core::Result<SyncResult> fitPacketDelayed(std::vector<SyncAnchor> anchors, double packetInterval);
 
 }  // namespace kicklab::replay

@@ -39,6 +39,17 @@ struct PerceptionParams {
   double whistleJitter = 0.01;       ///< s, uniform extra detection latency
 };
 
+/// The GameController, its operator and how robots learn the game state (DESIGN.md §4, §7).
+struct GameControllerParams {
+  /// Robots detect whistles themselves (NaoTH from 2018: WhistlePercept); false as in 2015,
+  /// when every state, PLAYING too, came from GameController packets.
+  bool robotsHearWhistles = true;
+  double packetInterval = 0.5;    ///< s between GameController broadcasts (2 Hz)
+  double networkDelayMax = 0.01;  ///< s, uniform extra delay of a packet on the way
+  /// s from the referee's whistle to the operator's click on PLAYING or goal (uniform).
+  double operatorDelayMin = 0.3, operatorDelayMax = 1.0;
+};
+
 /// How often kicks fail, and how.
 struct KickFailureParams {
   double missRate = 0.10;          ///< the foot misses the ball
@@ -61,6 +72,8 @@ struct GameConfig {
   double initialSeconds = 3.0, readySeconds = 10.0, setSeconds = 4.0;
   double finishedSeconds = 3.0;       ///< the logs and the video go on this long after FINISHED
   double gameControllerDelay = 15.0;  ///< s: robots that miss the whistle learn PLAYING this late
+                                      ///< (only when robots hear whistles: the delay rule)
+  GameControllerParams gameController;
   PerceptionParams perception;
   KickFailureParams failures;
 };
@@ -116,12 +129,14 @@ struct Whistle {
   WhistleKind kind = WhistleKind::Playing;
 };
 struct StateChange {
-  double time = 0.0;
+  double time = 0.0;  ///< s, the referee's moment (the whistle for PLAYING)
   GameState state = GameState::Initial;
+  double gcTime = 0.0;  ///< s, when the operator entered it in the GameController
 };
 struct Goal {
-  double time = 0.0;
+  double time = 0.0;  ///< s, the referee's goal whistle
   Team scorer = Team::Home;
+  double gcTime = 0.0;  ///< s, when the operator entered the goal
 };
 
 class GameSimulator {

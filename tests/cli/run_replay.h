@@ -1,0 +1,43 @@
+#pragma once
+// Runs the built `replay` binary as a child process and captures what a user would see.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace kicklab::cli_test {
+
+struct Run {
+  int exitCode = -1;  ///< the process's exit status; 128 + signal when it was killed
+  std::string out, err;
+};
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// `args` is appended to the binary's path as shell words (quote them yourself).
+inline Run replay(const std::string& args, const std::filesystem::path& scratch) {
+  std::filesystem::create_directories(scratch);
+  const auto outPath = scratch / "stdout.txt", errPath = scratch / "stderr.txt";
+  const std::string cmd = std::string("'") + KICKLAB_REPLAY + "' " + args + " > '" +
+                          outPath.string() + "' 2> '" + errPath.string() + "' < /dev/null";
+  const int status = std::system(cmd.c_str());
+  Run r;
+  if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) r.exitCode = 128 + WTERMSIG(status);
+  r.out = slurp(outPath);
+  r.err = slurp(errPath);
+  return r;
+}
+
+}  // namespace kicklab::cli_test
