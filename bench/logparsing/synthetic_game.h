@@ -1,8 +1,10 @@
 #pragma once
-// A synthetic NaoTH-like game log for benchmarks: a kick behavior cycling through approach,
+// A synthetic NaoTH game log for benchmarks: the RC15 striker's attack cycling through approach,
 // sidekick, fast forward kick, turn and long kick, with moving robot and ball, plus opaque
 // representations of realistic sizes (filler) so entry counts and frame sizes resemble a robot's
-// game.log (~12 entries per frame).
+// game.log (~12 entries per frame). Names, numbering and representations follow the 2019 robot
+// code (naoth_conventions.h): qualified enum elements, best_action an input symbol, BallModel
+// each frame, WhistlePercept when heard, no RobotPose.
 
 #include <cmath>
 #include <cstdint>
@@ -10,6 +12,7 @@
 #include <string>
 
 #include "kicklab/log/behavior_writer.h"
+#include "kicklab/log/naoth_conventions.h"
 
 namespace kicklab::log::bench {
 
@@ -18,28 +21,11 @@ inline BehaviorDefinition syntheticBehavior() {
   d.agents = {{"soccer", "play_soccer"}};
   d.options = {
       {"play_soccer", {"initial", "playing"}},
-      {"attack", {"approach", "kick"}},
-      {"sidekick", {"sidekick_left_foot", "sidekick_right_foot"}},
-      {"fast_forward_kick", {"kick"}},
-      {"kick_with_foot", {"kick"}},
-      {"turn_to_attack_direction", {"turn"}},
       {"head_control", {"look_at_ball", "search"}},
   };
-  d.enumerations = {
-      {"game.state_type",
-       {{"initial", 0},
-        {"ready", 1},
-        {"set", 2},
-        {"playing", 3},
-        {"finished", 4},
-        {"penalized", 5}}},
-      {"attack.action_type",
-       {{"none", 0},
-        {"kick_short", 1},
-        {"kick_long", 2},
-        {"sidekick_left", 3},
-        {"sidekick_right", 4}}},
-  };
+  for (auto& o : rc15AttackOptions()) d.options.push_back(std::move(o));
+  d.enumerations = {gameStateEnumeration(LogStyle::Naoth2019),
+                    actionTypeEnumeration(LogStyle::Naoth2019)};
   d.inputSymbols = {
       {"robot_pose.x", 0.0, ""},
       {"robot_pose.y", 0.0, ""},
@@ -49,12 +35,14 @@ inline BehaviorDefinition syntheticBehavior() {
       {"ball.position.field.y", 0.0, ""},
       {"ball.know_where_itis", false, ""},
       {"ball.time_since_last_seen", 0.0, ""},
-      {"game.state", EnumElementName{"initial"}, "game.state_type"},
+      {"game.state", EnumElementName{gameStateElement("initial")}, "game.state"},
+      {"attack.best_action",
+       EnumElementName{actionTypeElement(LogStyle::Naoth2019, core::ActionType::None)},
+       "attack.action_type"},
       {"motion.walk.speed.x", 0.0, ""},
       {"motion.walk.speed.y", 0.0, ""},
   };
   d.outputSymbols = {
-      {"attack.best_action", EnumElementName{"none"}, "attack.action_type"},
       {"head.look_at_ball", false, ""},
   };
   return d;
@@ -80,7 +68,7 @@ inline core::Status writeSyntheticGame(LogWriter& out, std::uint32_t frames,
     f.bytes.resize(static_cast<std::size_t>(f.share * fillerBytes));
     for (auto& c : f.bytes) c = static_cast<char>(rng());
   }
-  const ActiveOptionRecord approach{"attack", "approach", {}, 0, 0};
+  const ActiveOptionRecord approach = rc15ApproachTree();
   for (std::uint32_t n = 1; n <= frames; ++n) {
     FrameRecord r;
     r.frameNumber = n;
@@ -96,34 +84,30 @@ inline core::Status writeSyntheticGame(LogWriter& out, std::uint32_t frames,
     r.symbols["ball.position.field.y"] = y - 50.0;
     r.symbols["ball.know_where_itis"] = n % 13 != 0;
     r.symbols["ball.time_since_last_seen"] = n % 13 == 0 ? 400.0 : 0.0;
-    r.symbols["game.state"] = EnumElementName{n < 300 ? "ready" : "playing"};
+    r.symbols["game.state"] = EnumElementName{gameStateElement(n < 300 ? "ready" : "playing")};
     r.symbols["motion.walk.speed.x"] = 100.0 * std::sin(t);
     r.symbols["head.look_at_ball"] = n % 5 != 0;
     // Every 120 frames: approach 40, sidekick 20, approach 10, fast kick 15, turn 15, long 20.
     const std::uint32_t phase = n % 120;
+    using core::ActionType;
     ActiveOptionRecord attack = approach;
-    const char* best = "none";
+    ActionType best = ActionType::None;
     if (phase >= 40 && phase < 60) {
-      attack = {"attack",
-                "kick",
-                {{"sidekick", phase < 50 ? "sidekick_left_foot" : "sidekick_right_foot", {}, 0, 0}},
-                0,
-                0};
-      best = phase < 50 ? "sidekick_right" : "sidekick_left";
+      best = phase < 50 ? ActionType::SidekickRight : ActionType::SidekickLeft;
+      attack = rc15AttackTree(best, false, 33 * (phase - 40));
     } else if (phase >= 70 && phase < 85) {
-      attack = {"attack", "kick", {{"fast_forward_kick", "kick", {}, 0, 0}}, 0, 0};
-      best = "kick_short";
+      best = ActionType::KickShort;
+      attack = rc15AttackTree(best, false, 33 * (phase - 70));
     } else if (phase >= 85 && phase < 100) {
-      attack = {"attack", "kick", {{"turn_to_attack_direction", "turn", {}, 0, 0}}, 0, 0};
+      attack = rc15AttackTree(ActionType::None, true, 33 * (phase - 85));
     } else if (phase >= 100) {
-      attack = {"attack", "kick", {{"kick_with_foot", "kick", {}, 0, 0}}, 0, 0};
-      best = "kick_long";
+      best = ActionType::KickLong;
+      attack = rc15AttackTree(best, false, 33 * (phase - 100));
     }
-    r.symbols["attack.best_action"] = EnumElementName{best};
+    r.symbols["attack.best_action"] = EnumElementName{actionTypeElement(LogStyle::Naoth2019, best)};
     r.activeOptions = {{"play_soccer", "playing", {attack}, static_cast<std::int64_t>(33 * n), 0},
                        {"head_control", "look_at_ball", {}, 0, 0}};
     r.ball = BallModel{true, n % 13 != 0, {200.0, -50.0}, {0.0, 0.0}, {200.0, -50.0}};
-    r.pose = RobotPose{{x, y}, rot * 3.14159265358979 / 180.0, n % 97 != 0};
     if (n % 900 == 0) r.whistle = WhistlePercept{n, true};
     if (fillerBytes > 0) {
       for (const auto& f : fillers) r.extra.emplace_back(f.name, f.bytes);

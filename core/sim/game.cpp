@@ -156,7 +156,9 @@ struct GameSimulator::Impl {
     state = s;
     stateSince = now();
     const bool whistle = s == GameState::Playing;
-    const double gcTime = whistle ? now() + operatorDelay() : now();
+    // The operator enters what the referee whistles (PLAYING, the end of the half) after it.
+    const bool whistled = whistle || s == GameState::Finished;
+    const double gcTime = whistled ? now() + operatorDelay() : now();
     changes.push_back({now(), s, gcTime});
     if (whistle) whistles.push_back({now(), WhistleKind::Playing});
     const bool hearing = cfg.gameController.robotsHearWhistles;

@@ -9,7 +9,10 @@ core::Result<GcPlacement> mapGcEvents(const std::vector<GcEvent>& events,
                                       const std::vector<VideoMoment>& whistles,
                                       double operatorDelay) {
   if (events.empty()) return core::Error{"GameController log: no events"};
-  const auto whistled = [](const GcEvent& e) { return e.kind == "playing" || e.kind == "goal"; };
+  // What the referee whistles and the operator then enters: PLAYING, goals, the end of a half.
+  const auto whistled = [](const GcEvent& e) {
+    return e.kind == "playing" || e.kind == "goal" || e.kind == "finished";
+  };
   constexpr double kTolerance = 1.0;  // s: the referee whistles, then the operator clicks
   // Vote for the GameController → video offset that pairs the most whistled events.
   double bestOffset = 0.0;
@@ -77,7 +80,7 @@ core::Result<GcPlacement> mapGcEvents(const std::vector<GcEvent>& events,
     bestOffset = mean + operatorDelay;
     placement.whistlesPaired = static_cast<int>(diffs.size());
     placement.uncertainty = spread / std::sqrt(n);
-    placement.basis = std::to_string(diffs.size()) + " whistles paired with PLAYING/goal entries";
+    placement.basis = std::to_string(diffs.size()) + " whistles paired with PLAYING/goal/FINISHED entries";
   }
   for (const auto& e : events)
     placement.moments.push_back({e.time + bestOffset, "gc:" + e.kind, 1.0});

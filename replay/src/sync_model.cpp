@@ -9,6 +9,7 @@ namespace {
 
 constexpr double kMinDriftSpan = 60.0;       // s of log time needed before drift is estimated
 constexpr double kMaxPlausibleDrift = 5e-4;  // robot clocks drift tens of ppm, never 500
+constexpr int kMaxStateDriftPpm = 100;       // searched when only game-state changes fit
 
 // Weighted least squares of v = a·l + b over the used anchors; false when degenerate.
 bool fitLine(const std::vector<SyncAnchor>& anchors, double& a, double& b) {
@@ -104,25 +105,46 @@ core::Result<SyncResult> fitPacketDelayed(std::vector<SyncAnchor> anchors, doubl
   if (anchors.empty()) return core::Error{"sync: no anchors to fit"};
   const double half = packetInterval / 2.0;
   for (auto& a : anchors) a.videoTime += half;
+  // Least squares only to find the anchors that do not fit at all.
   auto fit = fitSync(std::move(anchors), half + 0.15);
   if (!fit) return fit;
-  // Each used anchor allows offsets b with 0 <= (1+d)·log + b − gc <= interval.
-  const double a = 1.0 + fit->drift;
-  double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
-  int used = 0;
+  // Each lag (1+d)·log + b − gc lies in [0, interval]. Lags uniform in that range make the
+  // line with the smallest range of lags the most likely one (a minimax fit); its offset is
+  // the middle of what every anchor allows.
+  std::vector<std::pair<double, double>> used;  // (log, gc entry on the video)
   for (const auto& x : fit->anchors)
-    if (x.used) {
-      const double u = (x.videoTime - half) - a * x.logTime;
+    if (x.used) used.emplace_back(x.logTime, x.videoTime - half);
+  const auto bounds = [&](double drift) {
+    double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& [l, g] : used) {
+      const double u = g - (1.0 + drift) * l;
       lo = std::max(lo, u);
-      hi = std::min(hi, u + packetInterval);
-      ++used;
+      hi = std::min(hi, u);
     }
-  if (lo <= hi) {
-    fit->offset = (lo + hi) / 2.0;
-    fit->uncertainty = (hi - lo) / 2.0;
-  } else {
-    fit->uncertainty = half;  // the changes disagree with one interval: keep least squares
+    return std::pair{lo, hi};  // max and min of u
+  };
+  double lo = used.front().first, hi = lo;
+  for (const auto& [l, g] : used) {
+    lo = std::min(lo, l);
+    hi = std::max(hi, l);
   }
+  double drift = 0.0;
+  auto [maxU, minU] = bounds(0.0);
+  if (hi - lo >= kMinDriftSpan) {
+    for (int ppm = -kMaxStateDriftPpm; ppm <= kMaxStateDriftPpm; ++ppm) {
+      const auto [mx, mn] = bounds(ppm * 1e-6);
+      if (mx - mn < maxU - minU - 1e-9 ||
+          (std::abs(mx - mn - (maxU - minU)) <= 1e-9 && std::abs(ppm) < std::abs(drift) * 1e6)) {
+        drift = ppm * 1e-6;
+        maxU = mx;
+        minU = mn;
+      }
+    }
+  }
+  fit->drift = drift;
+  fit->offset = (maxU + minU + packetInterval) / 2.0;
+  fit->uncertainty = std::max(packetInterval - (maxU - minU), 0.0) / 2.0;
+  if (maxU - minU > packetInterval) fit->uncertainty = half;  // more spread than one interval
   double sw = 0, s2 = 0;
   for (auto& x : fit->anchors) {
     x.residual = x.videoTime - fit->toVideo(x.logTime);
@@ -132,8 +154,9 @@ core::Result<SyncResult> fitPacketDelayed(std::vector<SyncAnchor> anchors, doubl
     }
   }
   fit->rms = sw > 0 ? std::sqrt(s2 / sw) : 0.0;
-  fit->basis = std::to_string(used) + " game-state changes (GameController packets every " +
-               std::to_string(static_cast<int>(std::lround(packetInterval * 1000))) + " ms)";
+  fit->basis = std::to_string(used.size()) + " game-state changes (each 0–" +
+               std::to_string(static_cast<int>(std::lround(packetInterval * 1000))) +
+               " ms after its GameController entry)";
   return fit;
 }
 

@@ -167,6 +167,13 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
                     {"fps", config.cyclesPerSecond},
                     {"start_true_time_s", videoStart}};
   truth["whistles_video_s"] = whistleVideoTimes;
+  // t_video = t_gc + offset for the GameController log's own clock; and each whistled entry's
+  // delay after its whistle (the operator's reaction), for judging sync from 2015 logs.
+  json reactions = json::array();
+  for (const auto& c : truthRun.stateChanges())
+    if (c.gcTime > c.time) reactions.push_back(c.gcTime - c.time);
+  for (const auto& g : truthRun.goals()) reactions.push_back(g.gcTime - g.time);
+  truth["gc_log"] = {{"video_offset_s", gcStart - videoStart}, {"operator_delays_s", reactions}};
   json goals = json::array();
   for (const auto& g : truthRun.goals())
     goals.push_back(

@@ -23,14 +23,14 @@ struct GcEvent {
 struct GcPlacement {
   /// Every event as "gc:<kind>" at the video time the operator entered it.
   std::vector<VideoMoment> moments;
-  int whistlesPaired = 0;  ///< whistled events (PLAYING, goal) paired with a video whistle
+  int whistlesPaired = 0;  ///< whistled events (PLAYING, goal, FINISHED) paired with a whistle
   /// s, 1-sigma uncertainty of the GameController → video offset: the spread of the operator's
   /// reaction over the paired whistles / sqrt(n); 0 when the placement rests on READY only.
   double uncertainty = 0.0;
   std::string basis;  ///< one line: what the placement rests on
 };
 
-/// The operator's mean reaction from a whistle to the click on PLAYING or goal (s).
+/// The operator's mean reaction from a whistle to the click on PLAYING, goal or FINISHED (s).
 inline constexpr double kDefaultOperatorDelay = 0.65;
 
 /// Maps `events` onto the video clock. `whistles` are the video's whistle moments; a whistled
