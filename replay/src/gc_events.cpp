@@ -80,7 +80,8 @@ core::Result<GcPlacement> mapGcEvents(const std::vector<GcEvent>& events,
     bestOffset = mean + operatorDelay;
     placement.whistlesPaired = static_cast<int>(diffs.size());
     placement.uncertainty = spread / std::sqrt(n);
-    placement.basis = std::to_string(diffs.size()) + " whistles paired with PLAYING/goal/FINISHED entries";
+    placement.basis =
+        std::to_string(diffs.size()) + " whistles paired with PLAYING/goal/FINISHED entries";
   }
   for (const auto& e : events)
     placement.moments.push_back({e.time + bestOffset, "gc:" + e.kind, 1.0});
