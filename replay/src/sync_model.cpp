@@ -9,7 +9,7 @@ namespace {
 
 constexpr double kMinDriftSpan = 60.0;       // s of log time needed before drift is estimated
 constexpr double kMaxPlausibleDrift = 5e-4;  // robot clocks drift tens of ppm, never 500
-constexpr int kMaxStateDriftPpm = 100;       // searched when only game-state changes fit
+constexpr double kTypicalDrift = 40e-6;      // robot clocks, for the uncertainty of state fits
 
 // Weighted least squares of v = a·l + b over the used anchors; false when degenerate.
 bool fitLine(const std::vector<SyncAnchor>& anchors, double& a, double& b) {
@@ -105,46 +105,30 @@ core::Result<SyncResult> fitPacketDelayed(std::vector<SyncAnchor> anchors, doubl
   if (anchors.empty()) return core::Error{"sync: no anchors to fit"};
   const double half = packetInterval / 2.0;
   for (auto& a : anchors) a.videoTime += half;
-  // Least squares only to find the anchors that do not fit at all.
+  // Least squares only to find the anchors that do not fit at all; then each lag
+  // log + b − gc lies in [0, interval], and the offset is the middle of what every anchor allows
+  // (for lags uniform in that range the most likely value).
   auto fit = fitSync(std::move(anchors), half + 0.15);
   if (!fit) return fit;
-  // Each lag (1+d)·log + b − gc lies in [0, interval]. Lags uniform in that range make the
-  // line with the smallest range of lags the most likely one (a minimax fit); its offset is
-  // the middle of what every anchor allows.
   std::vector<std::pair<double, double>> used;  // (log, gc entry on the video)
   for (const auto& x : fit->anchors)
     if (x.used) used.emplace_back(x.logTime, x.videoTime - half);
-  const auto bounds = [&](double drift) {
-    double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const auto& [l, g] : used) {
-      const double u = g - (1.0 + drift) * l;
-      lo = std::max(lo, u);
-      hi = std::min(hi, u);
-    }
-    return std::pair{lo, hi};  // max and min of u
-  };
-  double lo = used.front().first, hi = lo;
+  // The drift is left at 0: robot clocks drift tens of ppm, which moves a change by at most
+  // ~25 ms over a half, well inside the packet interval, so the changes cannot measure it; its
+  // possible effect over the span is added to the uncertainty instead.
+  double maxU = -std::numeric_limits<double>::infinity(), minU = -maxU;
+  double first = used.front().first, last = first;
   for (const auto& [l, g] : used) {
-    lo = std::min(lo, l);
-    hi = std::max(hi, l);
+    maxU = std::max(maxU, g - l);
+    minU = std::min(minU, g - l);
+    first = std::min(first, l);
+    last = std::max(last, l);
   }
-  double drift = 0.0;
-  auto [maxU, minU] = bounds(0.0);
-  if (hi - lo >= kMinDriftSpan) {
-    for (int ppm = -kMaxStateDriftPpm; ppm <= kMaxStateDriftPpm; ++ppm) {
-      const auto [mx, mn] = bounds(ppm * 1e-6);
-      if (mx - mn < maxU - minU - 1e-9 ||
-          (std::abs(mx - mn - (maxU - minU)) <= 1e-9 && std::abs(ppm) < std::abs(drift) * 1e6)) {
-        drift = ppm * 1e-6;
-        maxU = mx;
-        minU = mn;
-      }
-    }
-  }
-  fit->drift = drift;
+  fit->drift = 0.0;
   fit->offset = (maxU + minU + packetInterval) / 2.0;
-  fit->uncertainty = std::max(packetInterval - (maxU - minU), 0.0) / 2.0;
-  if (maxU - minU > packetInterval) fit->uncertainty = half;  // more spread than one interval
+  const double range = maxU - minU;
+  const double packets = range <= packetInterval ? (packetInterval - range) / 2.0 : half;
+  fit->uncertainty = std::hypot(packets, kTypicalDrift * (last - first) / 2.0);
   double sw = 0, s2 = 0;
   for (auto& x : fit->anchors) {
     x.residual = x.videoTime - fit->toVideo(x.logTime);

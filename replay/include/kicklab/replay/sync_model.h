@@ -64,17 +64,19 @@ core::Result<SyncResult> fitSync(std::vector<SyncAnchor> anchors, double rejectS
 ///
 /// Without whistles (2015 logs) the game-state changes make the fit. A robot learns a state
 /// from the first GameController packet after the entry, so each change comes 0 to
-/// `packetInterval` s after its GameController moment: the drift comes from a least-squares
-/// fit, the offset from the middle of the range every change allows (fitPacketDelayed).
+/// `packetInterval` s after its GameController moment: the offset is the middle of the range
+/// every change allows (fitPacketDelayed).
 core::Result<SyncResult> autoSync(const std::vector<LogMoment>& log,
                                   const std::vector<VideoMoment>& video,
                                   double whistleLatency = 0.05, double tolerance = 0.4,
                                   double packetInterval = 0.5);
 
 /// Fit for anchors whose log moment comes 0..`packetInterval` s (video clock) after the anchor's
-/// videoTime: drift by least squares, offset in the middle of the range all used anchors allow;
-/// uncertainty = half that range. Anchors outside the range by more than 0.15 s are rejected.
-/// The anchors' videoTime is returned moved by packetInterval/2 (the expected arrival).
+/// videoTime: drift 0 (a robot clock's tens of ppm stay inside the interval over a half), offset
+/// in the middle of the range all used anchors allow; uncertainty = half that range, with the
+/// effect of a 40 ppm drift over the anchors' span added. Anchors more than 0.15 s outside the
+/// range are rejected. The anchors' videoTime is returned moved by packetInterval/2 (the
+/// expected arrival).
 core::Result<SyncResult> fitPacketDelayed(std::vector<SyncAnchor> anchors, double packetInterval);
 
 }  // namespace kicklab::replay
