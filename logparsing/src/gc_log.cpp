@@ -274,6 +274,14 @@ core::Result<GcLog> parseJavaGcLog(const std::string& text, const std::string& s
 }
 
 core::Result<GcLog> readGcLog(const std::filesystem::path& path) {
+  // A named pipe would block the open, a device never end: only regular files are read.
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec) return Error{path.string() + ": cannot open file: " + ec.message()};
+  if (!std::filesystem::is_regular_file(st)) return Error{path.string() + ": not a regular file"};
+  constexpr std::uintmax_t kMaxGcLogBytes = 256u << 20;
+  if (std::filesystem::file_size(path, ec) > kMaxGcLogBytes)
+    return Error{path.string() + ": larger than 256 MiB; not a GameController log"};
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path.string() + ": cannot open file"};
   std::ostringstream text;

@@ -14,8 +14,9 @@ void KickEventBuilder::add(const LoggedState& state, std::optional<core::ActionT
   e.action = *action;
   e.beginFrame = e.endFrame = state.frame;
   e.beginTimeMs = e.endTimeMs = state.timeMs;
+  e.hasPose = state.hasPose;
   e.robotPose = state.robotPose;
-  e.poseValid = state.poseValid;
+  e.poseValid = state.hasPose && state.poseValid;
   e.ballField = state.ballField;
   e.ballRelative = state.ballRelative;
   e.loggedBestAction = state.bestAction;

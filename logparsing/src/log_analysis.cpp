@@ -9,7 +9,31 @@ std::size_t forEachBehaviorFrame(const LogReader& reader, const BehaviorVisitor&
   const auto sparseId = index.nameId(kBehaviorStateSparseName);
   const auto frameInfoId = index.nameId(FrameInfo::kName);
   if (!sparseId) return 0;
+  // The same cause frame after frame (a damaged Complete leaves every Sparse without a model)
+  // is reported once, then summarised when it stops.
+  struct Repeat {
+    std::string cause;
+    std::uint32_t first = 0, last = 0;
+    std::size_t count = 0;
+    std::uint64_t offset = 0;
+  } repeat;
+  const auto flushRepeat = [&] {
+    if (repeat.count > 1 && onProblem)
+      onProblem(LogProblem{repeat.offset, repeat.last,
+                           reader.file() + ": frames " + std::to_string(repeat.first) + " to " +
+                               std::to_string(repeat.last) + ": " +
+                               std::to_string(repeat.count - 1) +
+                               " more frames skipped for the same reason (" + repeat.cause + ")"});
+    repeat = Repeat{};
+  };
   const auto report = [&](const EntryRef& e, const FrameRef& f, const std::string& cause) {
+    if (cause == repeat.cause) {
+      ++repeat.count;
+      repeat.last = f.number;
+      return;
+    }
+    flushRepeat();
+    repeat = Repeat{cause, f.number, f.number, 1, e.offset()};
     if (onProblem) onProblem(LogProblem{e.offset(), f.number, reader.describe(e, f, cause)});
   };
   BehaviorReconstructor reconstructor;
@@ -45,9 +69,11 @@ std::size_t forEachBehaviorFrame(const LogReader& reader, const BehaviorVisitor&
     }
     behavior.frameNumber = frame.number;
     behavior.timeMs = frameInfo->timeMs;
+    flushRepeat();
     visit(frame, behavior);
     ++visited;
   }
+  flushRepeat();
   return visited;
 }
 
@@ -75,6 +101,16 @@ LogAnalysis analyzeLog(const LogReader& reader, const KickRules& rules,
           extractor.emplace(*boundModel);
           classifier.emplace(rules, *boundModel);
           analysis.model = behavior.model;
+          if (const auto missing = extractor->missingSymbols(); !missing.empty()) {
+            std::string list;
+            for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
+            const auto entries = index.entries(frame);
+            const EntryRef& at = entries.front();
+            collect(LogProblem{at.offset(), frame.number,
+                               reader.describe(at, frame,
+                                               "the behavior has no symbol " + list +
+                                                   "; what depends on it is unknown")});
+          }
         }
         // A skipped frame in between breaks "consecutive".
         if (previous != nullptr && &frame != previous + 1) events.interrupt();

@@ -2,8 +2,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <optional>
 #include <unordered_map>
 
 #include "kicklab/log/log_index.h"
@@ -102,7 +104,6 @@ class LogIndexBuilder {
     size_ = n;
     std::uint64_t pos = 0;
     std::uint16_t previousName = kNoName;
-    constexpr std::size_t kMaxHeader = 4 + kMaxNameLength + 1 + 4;
     while (pos < n) {
       const std::uint64_t start = pos;
       const std::string_view w = source.window(pos, kMaxHeader);
@@ -114,54 +115,75 @@ class LogIndexBuilder {
       const std::uint32_t frame = load32(base);
       if (haveFrame_ && frame < current_.number) {
         const std::uint32_t previous = current_.number;
-        closeFrame();  // the previous frame ended cleanly; the bad entry is not part of it
-        return stop(start, frame,
-                    "frame number " + std::to_string(frame) + " is smaller than the previous " +
-                        std::to_string(previous));
-      }
-      const std::size_t window = std::min<std::size_t>(w.size() - 4, kMaxNameLength + 1);
-      const void* zero = std::memchr(base + 4, '\0', window);
-      if (zero == nullptr) {
-        if (window < kMaxNameLength + 1) return truncated(start, frame);
-        return stop(
-            start, frame,
-            "representation name has no '\\0' within " + std::to_string(kMaxNameLength) + " bytes");
-      }
-      const std::string_view name(base + 4, static_cast<const char*>(zero) - (base + 4));
-      if (name.empty()) return stop(start, frame, "empty representation name");
-      for (const char c : name) {
-        if (c < 0x20 || c > 0x7e) {
-          return stop(start, frame,
-                      "representation name is not printable (byte " +
-                          std::to_string(static_cast<unsigned char>(c)) + ")");
+        if (!index_.frames_.empty() && frame >= index_.frames_.back().number &&
+            nextFrameBelow(source, start, n, previous)) {
+          // The frame before this entry is the odd one out (a flipped bit raised its number):
+          // drop it and go on from here; an equal number continues the frame before it.
+          report(current_.begin, previous,
+                 "frame number " + std::to_string(previous) + " is out of sequence (between " +
+                     std::to_string(index_.frames_.back().number) + " and " +
+                     std::to_string(frame) + "); frame " + std::to_string(previous) + " dropped");
+          dropCurrentFrame();
+          if (index_.frames_.back().number == frame) reopenLastFrame();
+        } else {
+          closeFrame();  // the previous frame ended cleanly; the bad entry is not part of it
+          if (const auto next =
+                  resync(source, start, frame,
+                         "frame number " + std::to_string(frame) +
+                             " is smaller than the previous " + std::to_string(previous))) {
+            pos = *next;
+            previousName = kNoName;
+            continue;
+          }
+          return finish();
         }
       }
-      const std::size_t sizeAt = 4 + name.size() + 1;
-      if (w.size() - sizeAt < 4) return truncated(start, frame);
-      const std::uint32_t size = load32(base + sizeAt);
-      pos += sizeAt + 4;
-      if (size > kMaxPayloadSize) {
-        return stop(start, frame,
-                    "corrupt size " + std::to_string(size) + " of '" + std::string(name) +
-                        "' (limit " + std::to_string(kMaxPayloadSize) + ")");
+      std::string_view name;
+      std::uint32_t size = 0;
+      const Header h = parseHeader(w, n - pos, name, size);
+      if (h == Header::Truncated) return truncated(start, frame);
+      if (h != Header::Ok) {
+        std::string cause = describe(h, name, size);
+        if (haveFrame_ && frame != current_.number) closeFrame();  // that one ended cleanly
+        if (const auto next = resync(source, start, frame, cause)) {
+          pos = *next;
+          previousName = kNoName;
+          continue;
+        }
+        return finish();
       }
+      pos += 4 + name.size() + 1 + 4;
       if (n - pos < size) return truncated(start, frame);
       const auto id = intern(name, previousName);
       if (!id) return stop(start, frame, "more than 65535 representation names");
       previousName = *id;
       if (!haveFrame_ || frame != current_.number) {
+        // A frame without FrameInfo is reported once the next one has begun cleanly (an
+        // out-of-sequence frame between them may still give it back its FrameInfo).
+        flushSuspect();
+        if (haveFrame_ && !currentHasFrameInfo_ && sawFrameInfo_) suspect_ = current_;
         closeFrame();
         current_ = FrameRef{frame, start, 0, static_cast<std::uint32_t>(index_.entries_.size()), 0};
         haveFrame_ = true;
         currentHasFrameInfo_ = false;
+        reportedOrder_ = false;
+      }
+      if (currentHasFrameInfo_ && !reportedOrder_) {
+        // FrameInfo is written last: a later entry of the same number belongs elsewhere.
+        report(start, frame,
+               "'" + std::string(name) + "' after the FrameInfo of frame " + std::to_string(frame) +
+                   " (a frame number may be damaged)");
+        reportedOrder_ = true;
       }
       if (index_.entries_.size() == index_.entries_.capacity()) reserveFor(pos, n);
       index_.entries_.push_back(EntryRef{pos, size, *id, static_cast<std::uint16_t>(pos - start)});
       ++current_.entryCount;
       current_.end = pos + size;
       currentHasFrameInfo_ = currentHasFrameInfo_ || *id == frameInfoName_;
+      sawFrameInfo_ = sawFrameInfo_ || currentHasFrameInfo_;
       pos += size;
     }
+    flushSuspect();
     if (haveFrame_ && !currentHasFrameInfo_ && previousHadFrameInfo_) {
       report(n, current_.number,
              "truncated at byte " + std::to_string(n) + ": last frame " +
@@ -174,6 +196,137 @@ class LogIndexBuilder {
 
  private:
   static constexpr std::uint16_t kNoName = 0xffff;
+  static constexpr std::size_t kMaxHeader = 4 + kMaxNameLength + 1 + 4;
+  // A later entry is taken for the next good one only within this many frames (an hour).
+  static constexpr std::uint32_t kMaxResyncJump = 30 * 3600;
+
+  enum class Header { Ok, Truncated, NoTerminator, EmptyName, Unprintable, BadSize };
+
+  // The entry header at the start of `w` (`left` bytes remain in the file): its name and size.
+  static Header parseHeader(std::string_view w, std::uint64_t left, std::string_view& name,
+                            std::uint32_t& size) {
+    const char* base = w.data();
+    const std::size_t window = std::min<std::size_t>(w.size() - 4, kMaxNameLength + 1);
+    const void* zero = std::memchr(base + 4, '\0', window);
+    if (zero == nullptr)
+      return window < kMaxNameLength + 1 ? Header::Truncated : Header::NoTerminator;
+    name = std::string_view(base + 4, static_cast<const char*>(zero) - (base + 4));
+    if (name.empty()) return Header::EmptyName;
+    for (const char c : name)
+      if (c < 0x20 || c > 0x7e) return Header::Unprintable;
+    const std::size_t sizeAt = 4 + name.size() + 1;
+    if (w.size() - sizeAt < 4) return Header::Truncated;
+    size = load32(base + sizeAt);
+    if (size > kMaxPayloadSize) return Header::BadSize;
+    if (left - (sizeAt + 4) < size) return Header::Truncated;
+    return Header::Ok;
+  }
+
+  static std::string describe(Header h, std::string_view name, std::uint32_t size) {
+    switch (h) {
+      case Header::NoTerminator:
+        return "representation name has no '\\0' within " + std::to_string(kMaxNameLength) +
+               " bytes";
+      case Header::EmptyName:
+        return "empty representation name";
+      case Header::Unprintable:
+        for (const char c : name)
+          if (c < 0x20 || c > 0x7e)
+            return "representation name is not printable (byte " +
+                   std::to_string(static_cast<unsigned char>(c)) + ")";
+        return "representation name is not printable";
+      case Header::BadSize:
+        return "corrupt size " + std::to_string(size) + " of '" + std::string(name) + "' (limit " +
+               std::to_string(kMaxPayloadSize) + ")";
+      default:
+        return "bad entry header";
+    }
+  }
+
+  bool knownName(std::string_view name) const { return ids_.find(std::string(name)) != ids_.end(); }
+
+  // Representation names are C++ identifiers.
+  static bool identifier(std::string_view name) {
+    if (name.size() < 2) return false;
+    for (const char c : name)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+    return true;
+  }
+
+  // A plausible entry at `at`: frame in [floor, floor + kMaxResyncJump], a size that fits and a
+  // name seen before in this log, with the entry after it (or the end of the file) plausible
+  // too; a name not seen before must be an identifier, with two plausible entries after it.
+  template <typename Source>
+  bool plausibleAt(Source& source, std::uint64_t at, std::uint32_t floor, int needed) {
+    const std::uint64_t n = source.size();
+    if (at == n) return true;
+    if (n - at < 4 + 2 + 4) return false;
+    const std::string_view w = source.window(at, kMaxHeader);
+    if (w.size() < 4 + 2 + 4) return false;
+    const std::uint32_t frame = load32(w.data());
+    if (frame < floor || frame - floor > kMaxResyncJump) return false;
+    std::string_view name;
+    std::uint32_t size = 0;
+    if (parseHeader(w, n - at, name, size) != Header::Ok) return false;
+    if (!knownName(name)) {
+      if (!identifier(name)) return false;
+      needed = std::max(needed, 2);
+    }
+    if (needed == 0) return true;
+    return plausibleAt(source, at + 4 + name.size() + 1 + 4 + size, frame, needed - 1);
+  }
+
+  // After a damaged entry at `start`: drops the frame being read, reports the cause and scans
+  // forward for the next plausible entry of a later frame. Returns its offset, or nullopt
+  // (reported too) when there is none.
+  template <typename Source>
+  std::optional<std::uint64_t> resync(Source& source, std::uint64_t start,
+                                      std::optional<std::uint32_t> frame,
+                                      const std::string& cause) {
+    flushSuspect();
+    std::uint32_t floor = index_.frames_.empty() ? 0 : index_.frames_.back().number + 1;
+    std::string dropped;
+    if (haveFrame_) {
+      floor = std::max(floor, current_.number + 1);
+      dropped = ", frame " + std::to_string(current_.number) + " dropped";
+      dropCurrentFrame();
+    }
+    for (std::uint64_t at = start + 1; at < source.size(); ++at) {
+      if (!plausibleAt(source, at, floor, 1)) continue;
+      report(start, frame,
+             cause + dropped + "; skipped " + std::to_string(at - start) +
+                 " bytes to the next good entry at byte " + std::to_string(at));
+      return at;
+    }
+    report(start, frame, cause + "; reading stopped (no good entry after it)" + dropped);
+    return std::nullopt;
+  }
+
+  // Whether the entry after the one at `at` exists and has a frame number below `limit`: then
+  // the frame being read (numbered `limit`) is out of sequence, not the entry at `at`.
+  template <typename Source>
+  bool nextFrameBelow(Source& source, std::uint64_t at, std::uint64_t n, std::uint32_t limit) {
+    std::string_view name;
+    std::uint32_t size = 0;
+    const std::string_view w = source.window(at, kMaxHeader);
+    if (w.size() < 4 + 2 + 4 || parseHeader(w, n - at, name, size) != Header::Ok) return false;
+    const std::uint64_t next = at + 4 + name.size() + 1 + 4 + size;
+    if (n - next < 4) return false;
+    const std::string_view v = source.window(next, kMaxHeader);
+    return v.size() >= 4 && load32(v.data()) < limit;
+  }
+
+  // The last closed frame goes on (a dropped out-of-sequence frame interrupted it); its
+  // entries are the last ones of the index.
+  void reopenLastFrame() {
+    suspect_.reset();
+    current_ = index_.frames_.back();
+    index_.frames_.pop_back();
+    haveFrame_ = true;
+    currentHasFrameInfo_ = false;
+    for (const EntryRef& e : index_.entries(current_))
+      currentHasFrameInfo_ = currentHasFrameInfo_ || e.name == frameInfoName_;
+  }
 
   static std::uint32_t load32(const char* p) {
     // The format is little-endian; so is every machine KickLab targets.
@@ -240,6 +393,13 @@ class LogIndexBuilder {
     haveFrame_ = false;
   }
 
+  void flushSuspect() {
+    if (!suspect_) return;
+    const FrameRef f = *suspect_;
+    suspect_.reset();
+    report(f.begin, f.number, "frame " + std::to_string(f.number) + " has no FrameInfo");
+  }
+
   void report(std::uint64_t offset, std::optional<std::uint32_t> frame, const std::string& cause) {
     LogProblem p{offset, frame, formatProblem(file_, offset, frame, cause)};
     if (onProblem_) onProblem_(p);
@@ -271,6 +431,7 @@ class LogIndexBuilder {
   }
 
   LogIndex finish() {
+    flushSuspect();
     dropCurrentFrame();
     return std::move(index_);
   }
@@ -283,6 +444,9 @@ class LogIndexBuilder {
   bool haveFrame_ = false;
   bool currentHasFrameInfo_ = false;
   bool previousHadFrameInfo_ = false;
+  bool sawFrameInfo_ = false;        // some frame so far had a FrameInfo
+  std::optional<FrameRef> suspect_;  // closed without FrameInfo, not yet reported
+  bool reportedOrder_ = false;       // an entry after the FrameInfo was reported for this frame
   std::uint16_t frameInfoName_ = kNoName;
   std::unordered_map<std::string, std::uint16_t> ids_;
   std::vector<std::uint16_t> next_;

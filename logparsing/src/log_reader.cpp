@@ -58,12 +58,19 @@ LogReader::~LogReader() = default;
 core::Result<LogReader> LogReader::open(const std::filesystem::path& path,
                                         const ProblemSink& onProblem) {
   const std::string file = path.string();
-  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: opening a named pipe must not wait for a writer (it is refused below).
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) return Error{file + ": cannot open: " + std::strerror(errno)};
   const std::unique_ptr<const int, Mapping::FdCloser> fdOwner(new int(fd));
   struct stat st {};
   if (::fstat(fd, &st) != 0) return Error{file + ": cannot stat: " + std::strerror(errno)};
-  if (!S_ISREG(st.st_mode)) return Error{file + ": not a regular file"};
+  if (!S_ISREG(st.st_mode))
+    return Error{file + ": not a regular file (" +
+                 (S_ISDIR(st.st_mode)    ? "a directory"
+                  : S_ISFIFO(st.st_mode) ? "a named pipe"
+                  : S_ISCHR(st.st_mode)  ? "a character device"
+                                         : "not a file") +
+                 ")"};
   std::unique_ptr<Mapping> mapping;
   if (st.st_size > 0) {
     mapping = std::make_unique<Mapping>();

@@ -25,15 +25,33 @@ LoggedStateExtractor::LoggedStateExtractor(const BehaviorModel& model)
       gameState_(find(model, "game.state", SymbolType::Enum)),
       bestAction_(find(model, "attack.best_action", SymbolType::Enum)) {}
 
+std::vector<std::string> LoggedStateExtractor::missingSymbols() const {
+  std::vector<std::string> out;
+  const auto need = [&](const std::optional<SymbolRef>& ref, const char* name, const char* type) {
+    if (!ref) out.push_back(std::string(name) + " (" + type + ")");
+  };
+  need(poseX_, "robot_pose.x", "decimal");
+  need(poseY_, "robot_pose.y", "decimal");
+  need(poseRotation_, "robot_pose.rotation", "decimal");
+  need(poseValid_, "robot_pose.is_valid", "boolean");
+  need(ballX_, "ball.position.field.x", "decimal");
+  need(ballY_, "ball.position.field.y", "decimal");
+  need(ballKnown_, "ball.know_where_itis", "boolean");
+  need(ballAge_, "ball.time_since_last_seen", "decimal");
+  need(gameState_, "game.state", "enum");
+  need(bestAction_, "attack.best_action", "enum");
+  return out;
+}
+
 LoggedState LoggedStateExtractor::extract(const BehaviorFrame& frame, const BallModel* ball,
                                           const RobotPose* pose) const {
   LoggedState s;
   s.frame = frame.frameNumber;
   s.timeMs = frame.timeMs;
-  if (poseX_ && poseY_) {
+  if (poseX_ && poseY_ && poseRotation_) {
     s.hasPose = true;
     s.robotPose.translation = core::Vec2(frame.decimal(*poseX_), frame.decimal(*poseY_)) * kMmToM;
-    s.robotPose.rotation = poseRotation_ ? core::degToRad(frame.decimal(*poseRotation_)) : 0.0;
+    s.robotPose.rotation = core::degToRad(frame.decimal(*poseRotation_));
     s.poseValid = poseValid_ && frame.boolean(*poseValid_);
   } else if (pose != nullptr) {
     s.hasPose = true;

@@ -168,7 +168,11 @@ TEST(BehaviorFixture, FramesHonourAbsentMeansCompleteValue) {
 TEST(BehaviorFixture, LoggedStatesAreInSiFieldUnits) {
   const auto reader = LogReader::fromBuffer("fixture.log", fixtureLog());
   const auto a = analyzeLog(reader, KickRules::naoth2015());
-  EXPECT_TRUE(a.problems.empty());
+  // Issue 14: a symbol the extraction needs is missing: reported once, at the Complete.
+  ASSERT_EQ(a.problems.size(), 1u);
+  EXPECT_EQ(a.problems[0].message,
+            "fixture.log: byte 0, frame 100: the behavior has no symbol ball.know_where_itis "
+            "(boolean), ball.time_since_last_seen (decimal); what depends on it is unknown");
   ASSERT_EQ(a.states.size(), 4u);
   const LoggedState& s = a.states[0];
   EXPECT_EQ(s.frame, 100u);
@@ -228,8 +232,9 @@ TEST(BehaviorFixture, BadSparseIdsAreReportedAndTheFrameSkipped) {
   log += entry(108, "BehaviorStateSparse", sparse("", "", ""));
   log += entry(108, "FrameInfo", frameInfo(108, 5266));
   const auto reader = LogReader::fromBuffer("bad.log", log);
-  const auto a = analyzeLog(reader, KickRules::naoth2015());
-  ASSERT_EQ(a.problems.size(), 4u);
+  auto a = analyzeLog(reader, KickRules::naoth2015());
+  ASSERT_EQ(a.problems.size(), 5u);
+  a.problems.erase(a.problems.begin());  // the fixture's missing ball symbols (tested above)
   EXPECT_EQ(a.problems[0].message,
             "bad.log: byte " + std::to_string(at1) +
                 ", frame 104: active option id 9 out of range (3 options); frame skipped");
@@ -245,6 +250,21 @@ TEST(BehaviorFixture, BadSparseIdsAreReportedAndTheFrameSkipped) {
                 ", frame 107: cannot decode BehaviorStateSparse payload (2 bytes); frame skipped");
   ASSERT_EQ(a.states.size(), 5u);
   EXPECT_EQ(a.states.back().frame, 108u);
+}
+
+// Issue 14: a damaged BehaviorStateComplete leaves every later frame without a model; that is
+// one problem and one summary, not one line per frame.
+TEST(BehaviorFixture, ARepeatedCauseIsSummarised) {
+  std::string log;
+  for (std::uint32_t n = 1; n <= 50; ++n)
+    log += entry(n, "BehaviorStateSparse", sparse("", "", "")) +
+           entry(n, "FrameInfo", frameInfo(n, 10 * n));
+  const auto reader = LogReader::fromBuffer("many.log", log);
+  const auto a = analyzeLog(reader, KickRules::naoth2015());
+  ASSERT_EQ(a.problems.size(), 2u);
+  EXPECT_EQ(a.problems[1].message,
+            "many.log: frames 1 to 50: 49 more frames skipped for the same reason "
+            "(BehaviorStateSparse before any BehaviorStateComplete; frame skipped)");
 }
 
 TEST(BehaviorFixture, SparseBeforeAnyCompleteIsReported) {

@@ -98,7 +98,7 @@ TEST(Corruption, RandomByteFlipsNeverCrashAndKeepWhatCameBefore) {
       EXPECT_EQ(got[i].begin, frames[i].begin) << "seed " << seed;
       EXPECT_EQ(got[i].end, frames[i].end) << "seed " << seed;
     }
-    EXPECT_LE(r.index().problems().size(), 1u);
+    EXPECT_LE(r.index().problems().size(), 2u * static_cast<std::size_t>(flips));
     EXPECT_EQ(sunk.size(), r.index().problems().size());
     for (const auto& p : r.index().problems()) {
       EXPECT_EQ(p.message.rfind("flip.log: byte " + std::to_string(p.offset), 0), 0u) << p.message;
@@ -108,7 +108,41 @@ TEST(Corruption, RandomByteFlipsNeverCrashAndKeepWhatCameBefore) {
     for (std::size_t i = 1; i < got.size(); ++i) EXPECT_GT(got[i].number, got[i - 1].number);
     const auto a = analyzeLog(r, KickRules::naoth2015());
     EXPECT_LE(a.states.size(), got.size());
-    for (const auto& p : a.problems) EXPECT_EQ(p.message.rfind("flip.log: byte ", 0), 0u);
+    for (const auto& p : a.problems) EXPECT_EQ(p.message.rfind("flip.log: ", 0), 0u);
+  }
+}
+
+// Issue 14: one flipped bit in any frame-number field of a long log loses at most two frames
+// (it lost the rest of the log: 6 of 6842 frames kept).
+TEST(Corruption, FlippedFrameNumberBitLosesAtMostTwoFrames) {
+  std::string bytes;
+  LogWriter out(bytes);
+  auto writer = BehaviorLogWriter::create(out, testing::kickBehavior());
+  for (std::uint32_t n = 1; n <= 200; ++n) {
+    FrameRecord r;
+    r.frameNumber = 1000 + n;
+    r.timeMs = 33 * n;
+    r.activeOptions = {{"play_soccer", "playing", {}, 0, 0}};
+    r.symbols["robot_pose.x"] = 10.0 * n;
+    r.ball = BallModel{true, true, {10, 20}, {}, {}};
+    ASSERT_TRUE(writer->writeFrame(r).ok());
+  }
+  const auto whole = LogReader::fromBuffer("full.log", bytes);
+  ASSERT_EQ(whole.index().frames().size(), 200u);
+  std::vector<std::uint64_t> frameFields;  // offsets of every entry's frame number
+  for (const auto& f : whole.index().frames())
+    for (const auto& e : whole.index().entries(f))
+      frameFields.push_back(e.payloadOffset - e.headerSize);
+  std::mt19937 rng(3);
+  for (int round = 0; round < 200; ++round) {
+    std::string flipped = bytes;
+    const std::uint64_t at = frameFields[rng() % frameFields.size()] + rng() % 4;
+    flipped[at] = static_cast<char>(flipped[at] ^ (1 << (rng() % 8)));
+    const auto r = LogReader::fromBuffer("flip.log", flipped);
+    EXPECT_GE(r.index().frames().size(), 198u) << "byte " << at;
+    EXPECT_FALSE(r.index().problems().empty()) << "byte " << at;
+    for (std::size_t i = 1; i < r.index().frames().size(); ++i)
+      EXPECT_GT(r.index().frames()[i].number, r.index().frames()[i - 1].number);
   }
 }
 

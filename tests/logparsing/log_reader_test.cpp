@@ -109,39 +109,60 @@ TEST(LogReader, TruncatedLastEntryKeepsCompleteFramesAndReportsOnce) {
                 std::to_string(bytes.size() - 3) + "); frame 13 dropped");
 }
 
-TEST(LogReader, ReportsStructuralProblemsAndKeepsWhatCameBefore) {
+// Issue 14: a damaged entry no longer ends the reading; the next good entry of a later frame
+// is found and reading goes on from there.
+TEST(LogReader, ReportsStructuralProblemsAndResynchronises) {
   using namespace wire;
   const std::string good =
       entry(1, "FrameInfo", frameInfo(1, 10)) + entry(2, "FrameInfo", frameInfo(2, 20));
   const std::string off = std::to_string(good.size());
   struct Case {
     std::string tail;
-    std::string expected;
+    std::string cause;
   };
   const std::vector<Case> cases = {
       {entry(1, "FrameInfo", frameInfo(1, 30)),
-       "x.log: byte " + off +
-           ", frame 1: frame number 1 is smaller than the previous 2; reading stopped"},
+       "frame 1: frame number 1 is smaller than the previous 2"},
       {u32(3) + "Frame\x01Info" + '\0' + u32(0),
-       "x.log: byte " + off +
-           ", frame 3: representation name is not printable (byte 1); reading stopped"},
+       "frame 3: representation name is not printable (byte 1)"},
       {u32(3) + std::string(300, 'A') + '\0' + u32(0),
-       "x.log: byte " + off +
-           ", frame 3: representation name has no '\\0' within 255 bytes; reading stopped"},
-      {u32(3) + '\0' + u32(0),
-       "x.log: byte " + off + ", frame 3: empty representation name; reading stopped"},
+       "frame 3: representation name has no '\\0' within 255 bytes"},
+      {u32(3) + '\0' + u32(0), "frame 3: empty representation name"},
       {u32(3) + "FrameInfo" + '\0' + u32(0xfffffff0u) + "abcd",
-       "x.log: byte " + off +
-           ", frame 3: corrupt size 4294967280 of 'FrameInfo' (limit 268435456); reading stopped"},
+       "frame 3: corrupt size 4294967280 of 'FrameInfo' (limit 268435456)"},
   };
+  const std::string after = entry(9, "FrameInfo", frameInfo(9, 90));
   for (const auto& c : cases) {
-    const auto r =
-        LogReader::fromBuffer("x.log", good + c.tail + entry(9, "FrameInfo", frameInfo(9, 90)));
-    ASSERT_EQ(r.index().frames().size(), 2u) << c.expected;
+    const auto r = LogReader::fromBuffer("x.log", good + c.tail + after);
+    ASSERT_EQ(r.index().frames().size(), 3u) << c.cause;
     EXPECT_EQ(r.index().frames()[1].number, 2u);
+    EXPECT_EQ(r.index().frames()[2].number, 9u);
     ASSERT_EQ(messages(r.index()).size(), 1u);
-    EXPECT_EQ(messages(r.index())[0], c.expected);
+    EXPECT_EQ(messages(r.index())[0], "x.log: byte " + off + ", " + c.cause + "; skipped " +
+                                          std::to_string(c.tail.size()) +
+                                          " bytes to the next good entry at byte " +
+                                          std::to_string(good.size() + c.tail.size()))
+        << c.cause;
   }
+}
+
+// A flipped bit that raises one frame's number drops that frame only.
+TEST(LogReader, OutOfSequenceFrameIsDroppedAlone) {
+  using namespace wire;
+  const std::string bytes = entry(1, "FrameInfo", frameInfo(1, 10)) + entry(2, "BallModel", "") +
+                            entry(2 | (1u << 20), "FrameInfo", "") +
+                            entry(2, "FrameInfo", frameInfo(2, 20)) +
+                            entry(3, "FrameInfo", frameInfo(3, 30));
+  const auto r = LogReader::fromBuffer("o.log", bytes);
+  ASSERT_EQ(r.index().frames().size(), 3u);
+  EXPECT_EQ(r.index().frames()[1].number, 2u);
+  EXPECT_EQ(r.index().frames()[1].entryCount, 2u);  // BallModel and the real FrameInfo
+  EXPECT_EQ(r.index().frames()[2].number, 3u);
+  ASSERT_EQ(messages(r.index()).size(), 1u);
+  EXPECT_NE(
+      messages(r.index())[0].find("frame number 1048578 is out of sequence (between 2 and 2)"),
+      std::string::npos)
+      << messages(r.index())[0];
 }
 
 TEST(LogReader, ProblemInsideAFrameDropsThatFrame) {
@@ -159,7 +180,7 @@ TEST(LogReader, ProblemInsideAFrameDropsThatFrame) {
                                  std::to_string(entry(1, "FrameInfo", frameInfo(1, 10)).size() +
                                                 entry(2, "BallModel", "").size()) +
                                  ", frame 2: representation name is not printable (byte 127); "
-                                 "reading stopped, frame 2 dropped");
+                                 "reading stopped (no good entry after it), frame 2 dropped");
 }
 
 TEST(LogReader, LastFrameWithoutFrameInfoCountsAsCutOff) {

@@ -33,6 +33,26 @@ class NaothConformance : public ::testing::TestWithParam<int> {
   }
 };
 
+// Issue 14: a flipped bit that renames robot_pose.rotation makes every pose unknown, reported
+// once; it no longer reads as rotation 0 with a valid pose.
+TEST(NaothNames, MissingRotationMakesThePoseUnknownAndIsReported) {
+  std::string bytes = naothGameLog(Naoth2015{});
+  const auto at = bytes.find("robot_pose.rotation");
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 11] = 'R';  // "robot_pose.Rotation"
+  const auto reader = LogReader::fromBuffer("game.log", bytes);
+  const auto a = analyzeLog(reader, KickRules::naoth2015());
+  ASSERT_EQ(a.problems.size(), 1u);
+  EXPECT_NE(a.problems[0].message.find("no symbol robot_pose.rotation (decimal)"),
+            std::string::npos)
+      << a.problems[0].message;
+  ASSERT_EQ(a.events.size(), 3u);
+  for (const auto& e : a.events) {
+    EXPECT_FALSE(e.hasPose);
+    EXPECT_FALSE(e.poseValid);
+  }
+}
+
 TEST(EnumElementKey, StripsTheTypePrefixAndReservedWordUnderscores) {
   EXPECT_EQ(enumElementKey("game.state", "game.state._initial_"), "initial");
   EXPECT_EQ(enumElementKey("game.state", "game.state.playing"), "playing");

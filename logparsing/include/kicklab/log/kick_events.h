@@ -15,8 +15,9 @@ struct KickEvent {
   core::ActionType action = core::ActionType::None;  ///< from the rule table (turn included)
   std::uint32_t beginFrame = 0, endFrame = 0;        ///< both inclusive
   std::uint32_t beginTimeMs = 0, endTimeMs = 0;      ///< robot clock, ms
-  core::Pose2D robotPose;                            ///< at beginFrame: field, m, rad
-  bool poseValid = false;
+  bool hasPose = false;    ///< the log tells the pose (false: robotPose is meaningless)
+  core::Pose2D robotPose;  ///< at beginFrame: field, m, rad
+  bool poseValid = false;  ///< robot_pose.is_valid (false when the pose is unknown)
   core::Vec2 ballField = core::Vec2::Zero();         ///< at beginFrame, field, m
   core::Vec2 ballRelative = core::Vec2::Zero();      ///< at beginFrame, robot-relative, m
   std::optional<core::ActionType> loggedBestAction;  ///< attack.best_action at beginFrame

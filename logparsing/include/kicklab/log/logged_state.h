@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "kicklab/core/action.h"
 #include "kicklab/core/geometry.h"
@@ -40,6 +41,9 @@ class LoggedStateExtractor {
   /// `ball` and `pose`: the frame's BallModel / RobotPose entries, when present and decoded.
   LoggedState extract(const BehaviorFrame& frame, const BallModel* ball,
                       const RobotPose* pose) const;
+  /// The symbols a kick needs that the model lacks (or has with another type), each as
+  /// "name (type)": without robot_pose.rotation, for one, every pose is unknown, not 0.
+  std::vector<std::string> missingSymbols() const;
 
  private:
   std::optional<SymbolRef> poseX_, poseY_, poseRotation_, poseValid_;
