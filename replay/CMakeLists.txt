@@ -28,6 +28,7 @@ add_library(kicklab_replay
   src/labels_export.cpp
   src/labels_import.cpp
   src/labels_json.cpp
+  src/labels_runs.cpp
   src/labels_scheme.cpp
   src/report_format.cpp
   src/report_html.cpp

@@ -1,9 +1,12 @@
 // Label import/export as CSV (RFC 4180): one row per event × annotator, one 0/1 column per label.
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <map>
 #include <set>
 
+#include "kicklab/core/action.h"
 #include "kicklab/db/transaction.h"
 #include "kicklab/replay/labels_io.h"
 #include "kicklab/replay/labels_scheme.h"
@@ -98,6 +101,55 @@ bool parseNumber(const std::string& s, T& out) {
   return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
+// The numbers of one row, each checked: integers for frames and times (u32 of a robot log,
+// begin <= end), finite positions (|x| <= 1 km) and rotations (|r| <= 2 pi), known actions.
+core::Status parseRow(const std::vector<std::string>& row, db::Game& g, db::RobotLog& log,
+                      db::KickEvent& e, const std::string& at) {
+  const auto column = [&](std::size_t k) { return kLeading[k] + " '" + row[k] + "'"; };
+  const auto integer = [&](std::size_t k, auto& out) -> core::Status {
+    if (!parseNumber(row[k], out)) return Error{at + ": " + column(k) + " is not an integer"};
+    return core::Ok{};
+  };
+  for (const auto& s : {integer(1, g.half), integer(8, log.playerNumber), integer(10, e.beginFrame),
+                        integer(11, e.endFrame), integer(12, e.beginMs), integer(13, e.endMs)}) {
+    if (!s) return s;
+  }
+  constexpr std::int64_t kMaxU32 = 4294967295;
+  const std::pair<std::size_t, std::pair<std::int64_t, std::int64_t>> ranges[] = {
+      {10, {0, kMaxU32}},
+      {11, {e.beginFrame, kMaxU32}},
+      {12, {0, kMaxU32}},
+      {13, {e.beginMs, kMaxU32}}};
+  const std::int64_t values[] = {e.beginFrame, e.endFrame, e.beginMs, e.endMs};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto& [col, range] = ranges[k];
+    if (values[k] < range.first || values[k] > range.second) {
+      return Error{
+          at + ": " + column(col) +
+          (k % 2 == 1 && values[k] < range.first ? " is before the begin" : " is out of range")};
+    }
+  }
+  double* const reals[] = {&e.poseX, &e.poseY, &e.poseRot, &e.ballX, &e.ballY};
+  for (std::size_t k = 0; k < 5; ++k) {
+    const std::size_t col = 16 + k;
+    const double limit = col == 18 ? 2.0 * 3.141592653589793 : 1000.0;
+    if (!parseNumber(row[col], *reals[k]) || !std::isfinite(*reals[k]) ||
+        std::abs(*reals[k]) > limit) {
+      return Error{at + ": " + column(col) + " is not a number in range"};
+    }
+  }
+  static const std::set<std::string> kActions = {"turn", "kick_short", "kick_long", "sidekick_left",
+                                                 "sidekick_right"};
+  if (kActions.count(row[14]) == 0) {
+    return Error{at + ": unknown action '" + row[14] +
+                 "' (turn, kick_short, kick_long, sidekick_left, sidekick_right)"};
+  }
+  if (!row[15].empty() && !core::parseActionType(row[15])) {
+    return Error{at + ": unknown logged_best_action '" + row[15] + "'"};
+  }
+  return core::Ok{};
+}
+
 }  // namespace
 
 core::Result<std::string> exportCsv(db::Database& db) {
@@ -187,13 +239,7 @@ core::Result<LabelImportSummary> importCsv(db::Database& db, const std::string& 
     db::Game g;
     db::RobotLog log;
     db::KickEvent e;
-    bool numbersOk = parseNumber(row[1], g.half) && parseNumber(row[8], log.playerNumber) &&
-                     parseNumber(row[10], e.beginFrame) && parseNumber(row[11], e.endFrame) &&
-                     parseNumber(row[12], e.beginMs) && parseNumber(row[13], e.endMs) &&
-                     parseNumber(row[16], e.poseX) && parseNumber(row[17], e.poseY) &&
-                     parseNumber(row[18], e.poseRot) && parseNumber(row[19], e.ballX) &&
-                     parseNumber(row[20], e.ballY);
-    if (!numbersOk) return Error{at + ": a numeric field does not parse"};
+    if (auto s = parseRow(row, g, log, e, at); !s) return Error{s.error()};
     g.name = row[0];
     g.event = row[2];
     g.date = row[3];
@@ -249,7 +295,13 @@ core::Result<LabelImportSummary> importCsv(db::Database& db, const std::string& 
       it = schemes.emplace(schemeName, std::move(*s)).first;
     }
     std::set<std::string> known;
-    for (const auto& l : it->second.labels) known.insert(l.key);
+    for (const auto& l : it->second.labels) {
+      known.insert(l.key);
+      if (std::find(keys.begin(), keys.end(), l.key) == keys.end()) {
+        return Error{at + ": the header has no column for label '" + l.key + "' of scheme " +
+                     schemeName + " (its value would be lost)"};
+      }
+    }
     std::vector<std::string> labels;
     for (std::size_t k = 0; k < keys.size(); ++k) {
       const std::string& v = row[kLeading.size() + k];

@@ -1,5 +1,6 @@
-// Label export in the labeling tool's merged-archive JSON.
+// Label export in the labeling tool's merged-archive JSON, runs and times as the tool writes them.
 
+#include <filesystem>
 #include <map>
 
 #include "kicklab/replay/labels_io.h"
@@ -30,6 +31,58 @@ class SchemeGroups {
   std::map<std::string, std::map<std::string, db::LabelGroup>> cache_;
 };
 
+// The intervals of one robot log before labels: its runs from the game.log when that still has
+// the stored events, else the stored events; `index` maps an event's first frame to its interval.
+core::Result<std::vector<LabeledInterval>> baseIntervals(
+    db::Database& db, const db::RobotLog& log, std::map<std::int64_t, std::size_t>& index) {
+  auto events = db.kickEvents(log.id);
+  if (!events) return Error{events.error()};
+  index.clear();
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(log.path, ec)) {
+    if (auto runs = logRuns(log.path)) {
+      std::vector<LabeledInterval> out;
+      for (const LogRun& r : *runs) {
+        if (r.interval.type != "none") index[r.firstFrame] = out.size();
+        out.push_back(r.interval);
+      }
+      bool same = true;
+      for (const db::KickEvent& e : *events) {
+        const auto it = index.find(e.beginFrame);
+        same = same && it != index.end() && out[it->second].type == toolTypeOfAction(e.action);
+      }
+      if (same) return out;
+      index.clear();
+    }
+  }
+  bool timed = false;
+  for (const db::KickEvent& e : *events) timed = timed || e.beginMs != 0 || e.endMs != 0;
+  if (!timed) {
+    return Error{log.path +
+                 ": the robot log has no log times (created from a frame-number label "
+                 "archive); the labeling tool's format needs them: import the game's logs, or "
+                 "export --format csv"};
+  }
+  std::vector<LabeledInterval> out;
+  for (const db::KickEvent& e : *events) {
+    LabeledInterval i;
+    i.type = toolTypeOfAction(e.action);
+    if (i.type.empty())
+      return Error{log.path + ": event at frame " + std::to_string(e.beginFrame) +
+                   ": unknown action '" + e.action + "'"};
+    i.begin = toolSeconds(e.beginMs);
+    i.end = toolSeconds(e.endMs);
+    i.poseX = e.poseX * 1000.0;
+    i.poseY = e.poseY * 1000.0;
+    i.poseR = e.poseRot;
+    i.ballX = e.ballX * 1000.0;
+    i.ballY = e.ballY * 1000.0;
+    index[e.beginFrame] = out.size();
+    out.push_back(std::move(i));
+  }
+  return out;
+}
+
 }  // namespace
 
 core::Result<std::string> exportLabels(db::Database& db, LabelExportFormat format) {
@@ -37,43 +90,55 @@ core::Result<std::string> exportLabels(db::Database& db, LabelExportFormat forma
   auto rows = db.eventAnnotations();
   if (!rows) return Error{rows.error()};
   SchemeGroups schemes(db);
-  LabelArchive archive;
-  std::map<std::int64_t, std::map<std::int64_t, std::size_t>> logIndex;  // game → log → index
+  // game → its robot logs; robot log → annotator → its annotations.
+  std::map<std::int64_t, std::vector<db::RobotLog>> logsOf;
+  std::map<std::int64_t, std::map<std::string, std::vector<const db::EventAnnotation*>>> rowsOf;
+  std::map<std::int64_t, db::Game> games;
   for (const db::EventAnnotation& row : *rows) {
-    const std::string key = gameKey(row.game.name, row.game.half);
-    auto& index = logIndex[row.game.id];
-    if (index.empty()) {
+    if (!logsOf.count(row.game.id)) {
       auto logs = db.robotLogs(row.game.id);
       if (!logs) return Error{logs.error()};
-      for (std::size_t k = 0; k < logs->size(); ++k) index[(*logs)[k].id] = k;
-      archive[key].resize(logs->size());
+      logsOf[row.game.id] = std::move(*logs);
+      games[row.game.id] = row.game;
     }
-    auto groups = schemes.of(row.annotation.scheme);
-    if (!groups) return Error{groups.error()};
-    LabeledInterval i;
-    i.type = row.event.action;
-    i.begin = row.event.beginFrame;
-    i.end = row.event.endFrame;
-    i.poseX = row.event.poseX * 1000.0;
-    i.poseY = row.event.poseY * 1000.0;
-    i.poseR = row.event.poseRot;
-    i.ballX = row.event.ballX * 1000.0;
-    i.ballY = row.event.ballY * 1000.0;
-    for (const std::string& k : row.annotation.labels) {
-      switch ((*groups)->at(k)) {
-        case db::LabelGroup::kBasis:
-          i.basis.push_back(k);
-          break;
-        case db::LabelGroup::kSituation:
-          i.situation.push_back(k);
-          break;
-        case db::LabelGroup::kResult:
-          i.result.push_back(k);
-          break;
+    rowsOf[row.robotLog.id][row.annotation.annotator].push_back(&row);
+  }
+  LabelArchive archive;
+  for (const auto& [gameId, logs] : logsOf) {
+    const db::Game& game = games.at(gameId);
+    std::vector<RobotLogLabels>& entries = archive[toolGameKey(game.name, game.half)];
+    entries.resize(logs.size());
+    for (std::size_t k = 0; k < logs.size(); ++k) {
+      const auto annotated = rowsOf.find(logs[k].id);
+      if (annotated == rowsOf.end()) continue;
+      std::map<std::int64_t, std::size_t> index;
+      auto base = baseIntervals(db, logs[k], index);
+      if (!base) return Error{base.error()};
+      for (const auto& [annotator, list] : annotated->second) {
+        IntervalList& out = entries[k][annotator];
+        out.intervals = *base;
+        for (auto& i : out.intervals) i.hasLabels = true;
+        for (const db::EventAnnotation* row : list) {
+          auto groups = schemes.of(row->annotation.scheme);
+          if (!groups) return Error{groups.error()};
+          LabeledInterval& i = out.intervals.at(index.at(row->event.beginFrame));
+          for (const std::string& key : row->annotation.labels) {
+            switch ((*groups)->at(key)) {
+              case db::LabelGroup::kBasis:
+                i.basis.push_back(key);
+                break;
+              case db::LabelGroup::kSituation:
+                i.situation.push_back(key);
+                break;
+              case db::LabelGroup::kResult:
+                i.result.push_back(key);
+                break;
+            }
+          }
+          i.comment = row->annotation.comment;
+        }
       }
     }
-    i.comment = row.annotation.comment;
-    archive[key][index.at(row.robotLog.id)][row.annotation.annotator].push_back(std::move(i));
   }
   return labelArchiveToJson(archive);
 }

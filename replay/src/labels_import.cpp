@@ -2,6 +2,8 @@
 
 #include <fnmatch.h>
 
+#include <charconv>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -108,8 +110,8 @@ core::Result<std::vector<std::string>> checkedKeys(const db::LabelScheme& scheme
 db::KickEvent eventFromInterval(std::int64_t logId, const LabeledInterval& i) {
   db::KickEvent e;
   e.robotLogId = logId;
-  e.beginFrame = i.begin;
-  e.endFrame = i.end;
+  e.beginFrame = static_cast<std::int64_t>(i.begin);
+  e.endFrame = static_cast<std::int64_t>(i.end);
   e.action = i.type;
   e.poseX = i.poseX / 1000.0;
   e.poseY = i.poseY / 1000.0;
@@ -119,21 +121,117 @@ db::KickEvent eventFromInterval(std::int64_t logId, const LabeledInterval& i) {
   return e;
 }
 
+// One frame of the robot clock at 30 frames/s, in ms.
+constexpr double kToleranceMs = 1000.0 / 30.0;
+
+bool hasContent(const LabeledInterval& i) {
+  return !i.basis.empty() || !i.situation.empty() || !i.result.empty() || !i.comment.empty();
+}
+
+std::string placeOf(const LabeledInterval& i, IntervalUnit unit) {
+  if (unit != IntervalUnit::kSeconds) return "frame " + std::to_string(std::llround(i.begin));
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, i.begin);  // shortest: "248.462"
+  return std::string(buf, r.ptr) + " s";
+}
+
+// The stored event an interval names, or an error saying why there is none.
+core::Result<const db::KickEvent*> matchEvent(const std::vector<db::KickEvent>& events,
+                                              const LabeledInterval& i, IntervalUnit unit) {
+  const db::KickEvent* best = nullptr;
+  if (unit == IntervalUnit::kSeconds) {
+    const double ms = i.begin * 1000.0;
+    double bestDistance = kToleranceMs;
+    for (const db::KickEvent& e : events) {
+      const double d = std::abs(static_cast<double>(e.beginMs) - ms);
+      if (d <= bestDistance) {
+        bestDistance = d;
+        best = &e;
+      }
+    }
+    if (best == nullptr) {
+      return Error{"no kick event of this robot log begins at " + placeOf(i, unit) +
+                   " (FrameInfo.time within 1/30 s)"};
+    }
+    if (toolTypeOfAction(best->action) != i.type) {
+      return Error{"type " + i.type + " at " + placeOf(i, unit) + ", but the event at frame " +
+                   std::to_string(best->beginFrame) + " is a " + best->action + " (" +
+                   toolTypeOfAction(best->action) + ")"};
+    }
+    return best;
+  }
+  const auto frame = static_cast<std::int64_t>(i.begin);
+  for (const db::KickEvent& e : events)
+    if (e.beginFrame == frame && static_cast<double>(frame) == i.begin) best = &e;
+  if (best == nullptr)
+    return Error{"no kick event of this robot log begins at " + placeOf(i, unit)};
+  if (best->action != i.type) {
+    return Error{"type " + i.type + " at " + placeOf(i, unit) + ", but the event there is a " +
+                 best->action};
+  }
+  return best;
+}
+
+// The unit of a list whose content did not tell: frames if every labeled interval names an
+// event by its first frame, else seconds if every one does by its time (labels_io.h); neither:
+// frames, so that errors name the frame of KickLab's older files.
+IntervalUnit resolveUnit(const std::vector<db::KickEvent>& events, const IntervalList& list) {
+  if (list.unit != IntervalUnit::kUndecided) return list.unit;
+  const auto all = [&](IntervalUnit unit) {
+    for (const LabeledInterval& i : list.intervals)
+      if (hasContent(i) && !matchEvent(events, i, unit)) return false;
+    return true;
+  };
+  if (all(IntervalUnit::kFrames)) return IntervalUnit::kFrames;
+  return all(IntervalUnit::kSeconds) ? IntervalUnit::kSeconds : IntervalUnit::kFrames;
+}
+
+// An interval that writes something: labels or a comment, or with --replace an empty "labels"
+// object (which clears).
+bool writes(const LabeledInterval& i, bool replace) {
+  return i.type != "none" && (hasContent(i) || (replace && i.hasLabels));
+}
+
+// Whether every interval of the list that writes names an event of `events`.
+bool allMatch(const std::vector<db::KickEvent>& events, const IntervalList& list, bool replace) {
+  const IntervalUnit unit = resolveUnit(events, list);
+  for (const LabeledInterval& i : list.intervals) {
+    if (writes(i, replace) && !matchEvent(events, i, unit)) return false;
+  }
+  return true;
+}
+
 core::Status importIntervals(db::Database& db, const db::LabelScheme& scheme, std::int64_t logId,
-                             const std::string& annotator,
-                             const std::vector<LabeledInterval>& intervals,
+                             const std::string& annotator, const IntervalList& list,
                              const std::string& where, const LabelImportOptions& options,
                              LabelImportSummary& summary) {
-  for (std::size_t k = 0; k < intervals.size(); ++k) {
-    const LabeledInterval& i = intervals[k];
+  auto events = db.kickEvents(logId);
+  if (!events) return Error{events.error()};
+  const IntervalUnit unit = resolveUnit(*events, list);
+  for (std::size_t k = 0; k < list.intervals.size(); ++k) {
+    const LabeledInterval& i = list.intervals[k];
     const std::string at = where + ".intervals[" + std::to_string(k) + "]";
     auto keys = checkedKeys(scheme, i, at);
     if (!keys) return Error{keys.error()};
-    auto event = db.findKickEvent(logId, i.begin);
-    if (!event) return Error{event.error()};
-    if (!event->has_value()) {
-      return Error{at + ": no kick event of this robot log begins at frame " +
-                   std::to_string(i.begin)};
+    if (i.type == "none") {
+      if (hasContent(i)) {
+        return Error{at + ": labels on a 'none' interval (" + placeOf(i, unit) +
+                     "); KickLab labels kick and turn events only"};
+      }
+      continue;
+    }
+    // Unlabeled intervals store nothing; with --replace an empty "labels" clears a stored one.
+    const bool clears = options.replace && i.hasLabels;
+    if (!hasContent(i) && !clears) continue;
+    auto event = matchEvent(*events, i, unit);
+    if (!event) {
+      if (!hasContent(i)) continue;
+      return Error{at + ": " + event.error()};
+    }
+    if (!hasContent(i)) {
+      auto existing = db.annotation((*event)->id, annotator);
+      if (!existing) return Error{existing.error()};
+      if (!existing->has_value()) continue;
     }
     if (auto s = writeAnnotation(db, scheme, (*event)->id, annotator, std::move(*keys), i.comment,
                                  options.replace, summary);
@@ -144,13 +242,18 @@ core::Status importIntervals(db::Database& db, const db::LabelScheme& scheme, st
   return core::Ok{};
 }
 
-// Every begin frame an entry's intervals name (over all annotators).
-std::set<std::int64_t> beginFrames(const RobotLogLabels& log) {
-  std::set<std::int64_t> out;
-  for (const auto& [annotator, intervals] : log) {
-    for (const auto& i : intervals) out.insert(i.begin);
-  }
-  return out;
+bool anyWrites(const RobotLogLabels& log, bool replace) {
+  for (const auto& [annotator, list] : log)
+    for (const auto& i : list.intervals)
+      if (writes(i, replace)) return true;
+  return false;
+}
+
+// A list in seconds cannot create events: frame numbers are unknown.
+bool inSeconds(const RobotLogLabels& log) {
+  for (const auto& [annotator, list] : log)
+    if (list.unit == IntervalUnit::kSeconds) return true;
+  return false;
 }
 
 std::string archiveLogPath(const std::string& key, std::size_t index) {
@@ -161,7 +264,7 @@ std::string archiveLogPath(const std::string& key, std::size_t index) {
 
 // Finds the stored robot log for archive entry `index` of a stored game.
 core::Result<std::int64_t> matchLog(db::Database& db, const db::Game& game, const std::string& key,
-                                    std::size_t index, const RobotLogLabels& entry,
+                                    std::size_t index, const RobotLogLabels& entry, bool replace,
                                     std::set<std::int64_t>& used, const std::string& where) {
   auto logs = db.robotLogs(game.id);
   if (!logs) return Error{logs.error()};
@@ -171,22 +274,20 @@ core::Result<std::int64_t> matchLog(db::Database& db, const db::Game& game, cons
       return l.id;
     }
   }
-  const std::set<std::int64_t> frames = beginFrames(entry);
   for (const db::RobotLog& l : *logs) {
     if (used.count(l.id) != 0) continue;
     auto events = db.kickEvents(l.id);
     if (!events) return Error{events.error()};
-    std::set<std::int64_t> have;
-    for (const auto& e : *events) have.insert(e.beginFrame);
     bool all = true;
-    for (std::int64_t f : frames) all = all && have.count(f) != 0;
+    for (const auto& [annotator, list] : entry) all = all && allMatch(*events, list, replace);
     if (all) {
       used.insert(l.id);
       return l.id;
     }
   }
   return Error{where + ": no stored robot log of " + key +
-               " has kick events beginning at all of this entry's interval frames"};
+               " has kick events where all of this entry's labeled intervals begin (by frame or, "
+               "in seconds, by FrameInfo.time within 1/30 s, and of the same type)"};
 }
 
 core::Status importArchive(db::Database& db, const db::LabelScheme& scheme,
@@ -216,6 +317,11 @@ core::Status importArchive(db::Database& db, const db::LabelScheme& scheme,
       const std::string at = where + "[" + std::to_string(k) + "]";
       std::int64_t logId = 0;
       if (create) {
+        if (inSeconds(entries[k])) {
+          return Error{at + ": game '" + name + "' half " + std::to_string(half) +
+                       " is not imported; the labeling tool's times (seconds) name events of "
+                       "imported robot logs: import the game first"};
+        }
         db::RobotLog log;
         log.gameId = game.id;
         log.path = archiveLogPath(key, k);
@@ -223,9 +329,9 @@ core::Status importArchive(db::Database& db, const db::LabelScheme& scheme,
         if (!id) return Error{id.error()};
         logId = *id;
         ++summary.robotLogsCreated;
-        std::set<std::int64_t> made;
-        for (const auto& [annotator, intervals] : entries[k]) {
-          for (const LabeledInterval& i : intervals) {
+        std::set<double> made;
+        for (const auto& [annotator, list] : entries[k]) {
+          for (const LabeledInterval& i : list.intervals) {
             if (!made.insert(i.begin).second) continue;
             if (auto e = db.upsertKickEvent(eventFromInterval(logId, i)); !e) {
               return Error{e.error()};
@@ -234,14 +340,15 @@ core::Status importArchive(db::Database& db, const db::LabelScheme& scheme,
           }
         }
       } else {
-        auto id = matchLog(db, game, key, k, entries[k], used, at);
+        if (!anyWrites(entries[k], options.replace)) continue;
+        auto id = matchLog(db, game, key, k, entries[k], options.replace, used, at);
         if (!id) return Error{id.error()};
         logId = *id;
       }
-      for (const auto& [annotator, intervals] : entries[k]) {
+      for (const auto& [annotator, list] : entries[k]) {
         const std::string who = options.annotator.empty() ? annotator : options.annotator;
-        if (auto s = importIntervals(db, scheme, logId, who, intervals, at + "." + annotator,
-                                     options, summary);
+        if (auto s = importIntervals(db, scheme, logId, who, list, at + "." + annotator, options,
+                                     summary);
             !s) {
           return s;
         }
@@ -253,7 +360,7 @@ core::Status importArchive(db::Database& db, const db::LabelScheme& scheme,
 
 // .../<game>/<half>/<robotlog>/labels-<annotator>.json
 core::Status importPerLog(db::Database& db, const db::LabelScheme& scheme,
-                          const std::vector<LabeledInterval>& intervals, const fs::path& source,
+                          const IntervalList& intervals, const fs::path& source,
                           const LabelImportOptions& options, LabelImportSummary& summary) {
   const std::string file = source.string();
   std::string annotator = options.annotator;

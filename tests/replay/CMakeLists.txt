@@ -16,7 +16,13 @@ kicklab_add_test(kicklab_replay_tests
 
 # Label import/export, statistics and the Table 4.1 report.
 kicklab_add_test(kicklab_report_tests
-  SOURCES labels_io_test.cpp report_test.cpp stats_test.cpp
-  LIBS kicklab_replay kicklab_db)
-# Shares the database fixtures of tests/db.
-target_include_directories(kicklab_report_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/db)
+  SOURCES labels_io_test.cpp labels_tool_test.cpp report_test.cpp stats_test.cpp
+  LIBS kicklab_replay kicklab_db kicklab_logparsing)
+# Shares the database fixtures of tests/db and the test behavior of tests/logparsing (to write the
+# robot log the labeling-tool fixture labels); runs the real `replay` binary for bad inputs.
+target_include_directories(kicklab_report_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/db
+                                                        ${PROJECT_SOURCE_DIR}/tests/logparsing)
+target_compile_definitions(kicklab_report_tests PRIVATE
+  KICKLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  KICKLAB_REPLAY_EXE="$<TARGET_FILE:replay>")
+add_dependencies(kicklab_report_tests replay)

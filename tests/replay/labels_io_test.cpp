@@ -232,7 +232,8 @@ TEST(LabelsImport, ArchiveMatchesImportedRobotLogsByEvents) {
   const Imported g = importGame(db);
   // Entry 0 names frames of log 2 (1007, 3007), entry 1 frames of log 1.
   const std::string archive = R"({"rc15_devils-1": [
-    {"anna": {"intervals": [{"type": "kick_short", "begin": 1007, "end": 1047},
+    {"anna": {"intervals": [{"type": "kick_short", "begin": 1007, "end": 1047,
+                             "labels": {"basisLabels": ["noBall"]}},
                             {"type": "kick_short", "begin": 3007, "end": 3047}]}},
     {"anna": {"intervals": [{"type": "kick_short", "begin": 2000, "end": 2040,
                              "labels": {"situationLabels": ["fall"]}}]}}]})";
@@ -243,37 +244,35 @@ TEST(LabelsImport, ArchiveMatchesImportedRobotLogsByEvents) {
   auto a = db.annotation((*e)->id, "anna");
   ASSERT_TRUE(a && a->has_value());
   EXPECT_EQ((*a)->labels, std::vector<std::string>{"fall"});
-  auto e2 = db.findKickEvent(g.log2, 3007);
+  auto e2 = db.findKickEvent(g.log2, 1007);
   auto a2 = db.annotation((*e2)->id, "anna");
   EXPECT_TRUE(a2 && a2->has_value());
+  // An unlabeled interval stores nothing (issue 12: the tool writes every run of the log).
+  auto e3 = db.findKickEvent(g.log2, 3007);
+  auto a3 = db.annotation((*e3)->id, "anna");
+  EXPECT_TRUE(a3 && !a3->has_value());
 
   const std::string noMatch = R"({"rc15_devils-1": [
-    {"anna": {"intervals": [{"type": "kick_short", "begin": 1234, "end": 1250}]}}]})";
+    {"anna": {"intervals": [{"type": "kick_short", "begin": 1234, "end": 1250,
+                             "labels": {"comment": "no such kick"}}]}}]})";
   auto bad = importLabelsText(db, noMatch, "b.json", {});
   ASSERT_FALSE(bad);
   EXPECT_NE(bad.error().find("b.json: rc15_devils-1[0]"), std::string::npos) << bad.error();
 }
 
-TEST(LabelsRoundTrip, ArchiveExportImportIsLossless) {
+// Issue 12: the tool's format gives log times (seconds); games created from a frame-number
+// archive have none, so export says so instead of writing wrong times (CSV still works). The
+// round trip through the tool's format is ToolFormat.ExportWritesTheToolsIntervalsAndImportsBack.
+TEST(LabelsExport, FrameNumberArchiveGamesNeedTheirLogsForTheToolsFormat) {
   db::Database a = memoryDb();
   ASSERT_TRUE(importLabelsText(a, kArchive, "in.json", {}));
   auto exported = exportLabels(a, LabelExportFormat::kVideoLogLabeling);
-  ASSERT_TRUE(exported) << exported.error();
-  db::Database b = memoryDb();
-  auto s = importLabelsText(b, *exported, "out.json", {});
-  ASSERT_TRUE(s) << s.error();
-  auto again = exportLabels(b, LabelExportFormat::kVideoLogLabeling);
-  ASSERT_TRUE(again);
-  EXPECT_EQ(*again, *exported);
-  auto rowsA = a.eventAnnotations(), rowsB = b.eventAnnotations();
-  ASSERT_EQ(rowsA->size(), rowsB->size());
-  for (std::size_t i = 0; i < rowsA->size(); ++i) {
-    EXPECT_EQ((*rowsA)[i].annotation.labels, (*rowsB)[i].annotation.labels);
-    EXPECT_EQ((*rowsA)[i].annotation.comment, (*rowsB)[i].annotation.comment);
-    EXPECT_EQ((*rowsA)[i].annotation.annotator, (*rowsB)[i].annotation.annotator);
-    EXPECT_EQ((*rowsA)[i].event.beginFrame, (*rowsB)[i].event.beginFrame);
-    EXPECT_NEAR((*rowsA)[i].event.poseX, (*rowsB)[i].event.poseX, 1e-9);
-  }
+  ASSERT_FALSE(exported);
+  EXPECT_NE(exported.error().find("labels-archive/2015-04-24_GO15_NaoDevils-1/00: the robot log "
+                                  "has no log times"),
+            std::string::npos)
+      << exported.error();
+  EXPECT_TRUE(exportLabels(a, LabelExportFormat::kCsv));
 }
 
 TEST(LabelsRoundTrip, CsvExportImportIsLossless) {

@@ -11,6 +11,7 @@
 #include "field_renderer.h"
 #include "gc_log_writer.h"
 #include "kicklab/core/sim/game.h"
+#include "kicklab/replay/labels_io.h"
 #include "kicklab/replay/presets.h"
 #include "kicklab/video/video_encoder.h"
 #include "robot_log.h"
@@ -169,20 +170,26 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
         {{"video_s", g.time - videoStart}, {"scorer", g.scorer == Team::Home ? "home" : "away"}});
   truth["goals"] = goals;
   truth["outs"] = truthRun.outs();
-  std::vector<json> intervals(5, json::array());
+  // The truth labels per robot, by the first frame of their kick.
+  std::vector<std::map<std::uint32_t, LabeledInterval>> truthLabels(5);
   json kicks = json::array();
   for (const auto& k : truthRun.kicks()) {
     const RobotFolder& r = robots[k.number - 1];
-    json labels = json::object(), grouped = {{"basisLabels", json::array()},
-                                             {"situationLabels", json::array()},
-                                             {"resultLabels", json::array()},
-                                             {"comment", "synthetic ground truth"}};
-    for (const auto& [key, value] : k.labels(config.field)) {
-      labels[std::string(key)] = value;
-      if (value) grouped[labelGroup(key)].push_back(std::string(key));
-    }
+    json labels = json::object();
     const std::uint32_t begin = r.clock.frameBase + k.beginCycle;
     const std::uint32_t end = r.clock.frameBase + k.endCycle;
+    LabeledInterval& grouped = truthLabels[k.number - 1][begin];
+    grouped.type = toolTypeOfAction(std::string(core::actionName(k.action)));
+    grouped.comment = "synthetic ground truth";
+    for (const auto& [key, value] : k.labels(config.field)) {
+      labels[std::string(key)] = value;
+      if (!value) continue;
+      const std::string_view group = labelGroup(key);
+      (group == "basisLabels"       ? grouped.basis
+       : group == "situationLabels" ? grouped.situation
+                                    : grouped.result)
+          .push_back(std::string(key));
+    }
     kicks.push_back({{"robot", k.number},
                      {"log", r.folder + "/game.log"},
                      {"action", core::actionName(k.action)},
@@ -195,16 +202,6 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
                      {"goal", k.goal},
                      {"out", k.out ? std::string(core::labelName(*k.out)) : ""},
                      {"labels", labels}});
-    intervals[k.number - 1].push_back(
-        {{"type", core::actionName(k.action)},
-         {"begin", begin},
-         {"end", end},
-         {"pose",
-          {{"x", k.believedPose.translation.x() * 1000.0},
-           {"y", k.believedPose.translation.y() * 1000.0},
-           {"r", core::radToDeg(k.believedPose.rotation)}}},
-         {"ball", {{"x", k.believedBall.x() * 1000.0}, {"y", k.believedBall.y() * 1000.0}}},
-         {"labels", grouped}});
   }
   truth["kicks"] = kicks;
   json robotsJson = json::array();
@@ -217,10 +214,32 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
                           {"drift", c.videoDrift()},
                           {"drift_ppm", c.videoDrift() * 1e6},
                           {"first_frame", c.frameBase}});
-    if (auto s =
-            writeJson(dir / robots[n].folder / "labels-truth.json", {{"intervals", intervals[n]}});
-        !s)
-      return s;
+    // The truth labels as the labeling tool's file: the log's runs, read back as the tool does.
+    const fs::path logPath = dir / robots[n].folder / "game.log";
+    auto runs = logRuns(logPath);
+    if (!runs) return core::Error{runs.error()};
+    std::vector<LabeledInterval> intervals;
+    std::size_t placed = 0;
+    for (LogRun& run : *runs) {
+      const auto it = truthLabels[n].find(static_cast<std::uint32_t>(run.firstFrame));
+      if (it != truthLabels[n].end() && it->second.type == run.interval.type) {
+        run.interval.basis = it->second.basis;
+        run.interval.situation = it->second.situation;
+        run.interval.result = it->second.result;
+        run.interval.comment = it->second.comment;
+        ++placed;
+      }
+      intervals.push_back(std::move(run.interval));
+    }
+    if (placed != truthLabels[n].size()) {
+      return core::Error{logPath.string() + ": " + std::to_string(truthLabels[n].size() - placed) +
+                         " simulated kicks are not kick events of the written log"};
+    }
+    const fs::path labelsPath = dir / robots[n].folder / "labels-truth.json";
+    std::ofstream out(labelsPath, std::ios::binary | std::ios::trunc);
+    out << intervalsToJson(intervals);
+    out.close();
+    if (!out) return core::Error{labelsPath.string() + ": cannot write"};
   }
   truth["robots"] = robotsJson;
   if (progress) progress(spec.name, 1.0);

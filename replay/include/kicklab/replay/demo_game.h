@@ -3,7 +3,9 @@
 // leaves behind, in the log-archive layout of DESIGN.md §3:
 //   <out>/<game>/game_logs/<player>_<number>_<NaoXXXX>_<yymmdd-hhmm>/game.log   (home robots)
 //   <out>/<game>/game_logs/<...>/labels-truth.json   (synthetic ground-truth labels, annotator
-//   "truth") <out>/<game>/gc_logs/gc_<yymmdd-hhmm>.yaml        (GameController 3 log)
+//                                                    "truth", in the labeling tool's format of
+//                                                    labels_io.h, written from the log's runs)
+//   <out>/<game>/gc_logs/gc_<yymmdd-hhmm>.yaml        (GameController 3 log)
 //   <out>/<game>/videos/<game>.mp4                    (H.264 + AAC, starts at READY)
 //   <out>/<game>/truth.json                           (clock offsets/drifts, kicks, outcomes,
 //   labels)

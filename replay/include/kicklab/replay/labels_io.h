@@ -1,29 +1,53 @@
 #pragma once
 // Import and export of labels: the labeling tool's JSON (VideoLogLabeling, DESIGN.md §8) and CSV.
 //
-// Formats
+// The labeling tool's JSON, as its sources write and read it (README "Labels in the labeling
+// tool's format" cites file and commit of each convention):
 // - Per robot log and annotator: `labels-<annotator>.json` = {"intervals": [{"type", "begin",
 //   "end", "pose": {x, y, r}, "ball": {x, y}, "labels": {"basisLabels": [...],
-//   "situationLabels": [...], "resultLabels": [...], "comment": "..."}}]}. begin/end are log
-//   frame numbers; pose x/y and ball x/y in mm (field), r in rad. The file's place names the
-//   game, half and robot log: .../<game>/<half>/<robotlog>/labels-<annotator>.json (the older
-//   labeling-tool layout, DESIGN.md §3). The game must be stored with name <game> and half = the
-//   digits of <half>; the robot log is the one whose game.log sits in a folder named <robotlog>.
-// - The merged archive: {"<game>-<half>": [{"<annotator>": {"intervals": [...]}, ...}, ...]},
-//   one array element per robot log. Where the game is stored, each element is matched to the
-//   robot log whose kick events begin at every interval's begin frame; where it is not, the
-//   game, robot logs (path "labels-archive/<game>-<half>/<index>") and events are created from
-//   the intervals (log times are unknown then and stored as 0).
+//   "situationLabels": [...], "resultLabels": [...], "comment": "..."}}]}. Every run of
+//   behavior frames of the log is one interval, in log order, the runs between kicks too
+//   (type "none"). begin = the run's first FrameInfo.time in seconds (ms / 1000), end = the
+//   next run's begin (the last run: its last frame's time); type is none, turn, kick_short,
+//   kick_long, kick_left or kick_right (where the ball goes: KickLab's sidekick_left is
+//   kick_left); pose x/y and ball x/y in mm (field) and r in rad, at the run's first frame.
+//   "labels" is absent or {} on an unlabeled interval; empty lists and an empty comment are
+//   not written (the tool's evaluateKickLabels.py counts a "comment" key as a label).
+//   The file's place names the game, half and robot log: .../<game>/<half>/<robotlog>/
+//   labels-<annotator>.json (the older labeling-tool layout, DESIGN.md §3), or it lies next to
+//   an imported game.log.
+// - The merged archive (the tool's labeledData.php, read by evaluateKickLabels.py):
+//   {"<game>-<half>": [{"<annotator>": {"intervals": [...]}, ...}, ...]}, one array element per
+//   robot log; each element is matched to the stored robot log whose kick events the labeled
+//   intervals name.
+// - KickLab's older files (written until issue 12) give begin/end as log frame numbers and use
+//   KickLab's action names (sidekick_left/right), no none intervals. They stay importable. The
+//   unit of one interval list ({"intervals": [...]}) is decided from its content:
+//   seconds if any begin/end is written with a fraction or exponent ("248.0") or any type is
+//   none/kick_left/kick_right; frames if any type is sidekick_left/sidekick_right (both: an
+//   error); otherwise (integers only, types turn/kick_short/kick_long) frames if every labeled
+//   interval begins at a stored event's first frame, else seconds.
 // - CSV: one row per event × annotator with the game, robot log and event columns, one 0/1
 //   column per label key and the comment; creates what is missing.
 //
-// Error behaviour: an import is one transaction. A parse error, an unknown label key, a label in
-// the wrong group, an interval that matches no stored event or a per-log file for a robot log
-// that is not stored fails the whole import with one line naming the file and the place; nothing
-// stored changes. Merging (default) only adds labels and replaces a comment with a non-empty one;
-// `replace` makes the file authoritative for the annotations it names.
-// Export → import into an empty database → export gives the same text (positions to 1 µm).
+// Matching (seconds): an interval names the stored event of its robot log whose first frame's
+// FrameInfo.time lies within one frame (1/30 s) of begin, and whose action is its type.
+// Intervals without labels or comment are checked but store nothing (with `replace`, an empty
+// "labels" object clears the annotation of a matched event); a none interval may not carry
+// labels. Frame-number archives of games that are not stored create the game, robot logs
+// (path "labels-archive/<game>-<half>/<index>") and events from the intervals (log times 0);
+// files in seconds need the robot logs imported.
+//
+// Error behaviour: an import is one transaction. A parse error, an unknown key, type or label,
+// a label in the wrong group, a number that is not finite or out of range (begin < 0, end before
+// begin, past the robot clock's 2^32 ms), "labels": null, an interval that matches no stored
+// event, a CSV row that lacks a label column of its scheme, or a per-log file for a robot log
+// that is not stored fails the whole import with one line naming the file and the place
+// (interval index, CSV line); nothing stored changes. Merging (default) only adds labels and
+// replaces a comment with a non-empty one; `replace` makes the file authoritative for the
+// annotations it names.
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -34,32 +58,69 @@
 
 namespace kicklab::replay {
 
-/// One interval of the labeling tool (units as in the tool: mm, rad, frame numbers).
+/// One interval of the labeling tool (units as in the tool: mm, rad; begin/end in the unit of
+/// its list: seconds of the robot clock, or frame numbers in KickLab's older files).
 struct LabeledInterval {
   std::string type;
-  std::int64_t begin = 0, end = 0;
+  double begin = 0.0, end = 0.0;
   double poseX = 0.0, poseY = 0.0, poseR = 0.0;
   double ballX = 0.0, ballY = 0.0;
+  bool hasLabels = false;  ///< the interval has a "labels" object (maybe {})
   std::vector<std::string> basis, situation, result;
   std::string comment;
 };
 
+/// How an interval list gives begin/end (see the rule above).
+enum class IntervalUnit {
+  kSeconds,    ///< the labeling tool: FrameInfo.time / 1000
+  kFrames,     ///< KickLab's older files: log frame numbers
+  kUndecided,  ///< integers only and no telling type: decided by matching
+};
+
+/// The content of one {"intervals": [...]}.
+struct IntervalList {
+  IntervalUnit unit = IntervalUnit::kSeconds;
+  std::vector<LabeledInterval> intervals;
+};
+
 /// The labels of one robot log, per annotator.
-using RobotLogLabels = std::map<std::string, std::vector<LabeledInterval>>;
+using RobotLogLabels = std::map<std::string, IntervalList>;
 /// The merged archive: "<game>-<half>" → one entry per robot log.
 using LabelArchive = std::map<std::string, std::vector<RobotLogLabels>>;
 
-/// {"intervals": [...]} → intervals. `source` names the text in errors.
-core::Result<std::vector<LabeledInterval>> parseIntervals(const std::string& json,
-                                                          const std::string& source);
+/// {"intervals": [...]} → intervals, checked as described above. `source` names the text in
+/// errors.
+core::Result<IntervalList> parseIntervals(const std::string& json, const std::string& source);
 core::Result<LabelArchive> parseLabelArchive(const std::string& json, const std::string& source);
+/// The tool's text of one list (2-space indent, as its web front end saves). Writes begin/end
+/// as seconds: every list must be in kSeconds with the tool's type names.
 std::string intervalsToJson(const std::vector<LabeledInterval>& intervals);
 std::string labelArchiveToJson(const LabelArchive& archive);
+
+/// FrameInfo.time (ms) → the tool's seconds, computed as its mainExportKicks.py does
+/// (time / (1000.0 * 60) * 60), so that the same double and text come out.
+double toolSeconds(std::int64_t ms);
+/// KickLab's action name ↔ the tool's type name ("sidekick_left" ↔ "kick_left"); "" if unknown.
+std::string toolTypeOfAction(const std::string& action);
+std::string actionOfToolType(const std::string& type);
+
+/// One run of behavior frames of a robot log, cut as the tool's mainExportKicks.py cuts them:
+/// consecutive frames of one KickLab event, or the frames between events (type "none").
+struct LogRun {
+  std::int64_t firstFrame = 0;  ///< log frame number of the run's first frame
+  LabeledInterval interval;     ///< seconds, the tool's type, pose/ball at the first frame
+};
+/// Reads `gameLog` (with the shipped kick rules) and returns its runs in log order. An event
+/// split by missing behavior frames stays two runs (the tool would merge them).
+core::Result<std::vector<LogRun>> logRuns(const std::filesystem::path& gameLog);
 
 /// "<game>-<half>" → (game, half): half = one digit 1..4 after the last '-' ("2", "half2"); a key
 /// without such a suffix is all game name, half 0.
 std::pair<std::string, int> splitGameKey(const std::string& key);
 std::string gameKey(const std::string& name, int half);
+/// The merged archive's key as the tool's labeledData.php writes it, "<game>-half<N>" (the
+/// video of half N is log/<game>/half<N>.mp4); just the name when the half is unknown.
+std::string toolGameKey(const std::string& name, int half);
 
 /// `--group PATTERN=TAG`: games whose "<game>-<half>" key or name matches the glob get TAG.
 struct GroupMapping {
@@ -93,7 +154,11 @@ core::Result<LabelImportSummary> importLabelsText(db::Database& db, const std::s
 enum class LabelExportFormat { kVideoLogLabeling, kCsv };
 core::Result<LabelExportFormat> parseLabelExportFormat(const std::string& text);
 
-/// Every annotation: the merged archive (videologlabeling) or CSV.
+/// Every annotation: the merged archive (videologlabeling) or CSV. The archive holds, per
+/// annotator and robot log, every run of the log as the tool writes it (read from the stored
+/// game.log path with logRuns()); where that file is gone or no longer has the stored events,
+/// the stored events alone (begin/end = their first and last frame's time). A robot log without
+/// log times (created from a frame-number archive) cannot be written in seconds: an error.
 core::Result<std::string> exportLabels(db::Database& db, LabelExportFormat format);
 
 }  // namespace kicklab::replay
