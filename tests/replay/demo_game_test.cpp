@@ -12,6 +12,7 @@
 #include "kicklab/db/database.h"
 #include "kicklab/replay/demo_game.h"
 #include "kicklab/replay/import.h"
+#include "kicklab/replay/labels_io.h"
 #include "kicklab/replay/offscreen_gui.h"
 #include "kicklab/replay/presets.h"
 #include "kicklab/replay/replay_run.h"
@@ -32,7 +33,7 @@ class DemoGame : public ::testing::Test {
     // ctest runs every test in its own process: the game is generated once into the build tree
     // (in a private folder, then renamed into place) and reused by the others. Bump the "-v1"
     // when the generator changes what it writes.
-    const fs::path shared = fs::path(KICKLAB_BINARY_DIR) / "test-data" / "demo-rc15-seed5-v1";
+    const fs::path shared = fs::path(KICKLAB_BINARY_DIR) / "test-data" / "demo-rc15-seed5-v2";
     if (!fs::exists(shared / "RC15-test-half1" / "truth.json")) {
       const fs::path mine = shared.string() + ".tmp" + std::to_string(getpid());
       fs::remove_all(mine);
@@ -99,6 +100,47 @@ TEST_F(DemoGame, ImportedEventsMatchTheTruthKicks) {
     const auto it = extracted.find({k["robot"].get<int>(), k["begin_frame"].get<std::int64_t>()});
     ASSERT_NE(it, extracted.end()) << "kick at frame " << k["begin_frame"];
     EXPECT_EQ(it->second, k["action"].get<std::string>());
+  }
+}
+
+// Issue 12: labels-truth.json is the labeling tool's file (seconds, none intervals, r in rad),
+// written by the one writer: it imports onto every truth kick and exports to the same text.
+TEST_F(DemoGame, TruthLabelsAreTheLabelingToolsFormat) {
+  ASSERT_EQ(status_, "");
+  auto db = db::Database::open(":memory:");
+  ASSERT_TRUE(db) << db.error();
+  ASSERT_TRUE(importGames(game(), *db, {"new", "", {}}));
+  int annotations = 0;
+  std::map<std::string, std::string> files;  // robot folder → labels-truth.json text
+  for (const auto& r : truth_["robots"]) {
+    const fs::path log = game() / r["log"].get<std::string>();
+    const fs::path labels = log.parent_path() / "labels-truth.json";
+    std::ifstream in(labels);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto list = parseIntervals(text, labels.string());
+    ASSERT_TRUE(list) << list.error();
+    EXPECT_EQ(list->unit, IntervalUnit::kSeconds);
+    ASSERT_FALSE(list->intervals.empty());
+    EXPECT_EQ(list->intervals.front().type, "none");
+    for (const auto& i : list->intervals) EXPECT_LE(std::abs(i.poseR), 3.1415927);
+    auto s = importLabels(*db, labels, {});
+    ASSERT_TRUE(s) << s.error();
+    annotations += s->annotations;
+    files[log.parent_path().filename().string()] = text;
+  }
+  EXPECT_EQ(annotations, static_cast<int>(truth_["kicks"].size()));
+  auto exported = exportLabels(*db, LabelExportFormat::kVideoLogLabeling);
+  ASSERT_TRUE(exported) << exported.error();
+  auto archive = parseLabelArchive(*exported, "export");
+  ASSERT_TRUE(archive) << archive.error();
+  const auto& entries = archive->at("RC15-test-half1-half1");
+  auto games = db->games();
+  auto logs = db->robotLogs(games->front().id);
+  ASSERT_EQ(entries.size(), logs->size());
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const std::string folder = fs::path((*logs)[k].path).parent_path().filename().string();
+    if (!entries[k].count("truth")) continue;  // a robot that never kicked
+    EXPECT_EQ(intervalsToJson(entries[k].at("truth").intervals), files.at(folder)) << folder;
   }
 }
 
