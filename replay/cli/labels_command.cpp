@@ -1,5 +1,6 @@
 // `replay labels import|export`: the label archive and CSV in and out of the database.
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -59,13 +60,17 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
   });
 
   struct ExportOptions {
-    std::string db, format = "videologlabeling", out;
+    std::string db, format = "videologlabeling", out, outDir;
   };
   auto ex = std::make_shared<ExportOptions>();
   auto* exp = labels->add_subcommand("export", "Export every annotation");
   exp->add_option("--db", ex->db, "Database file")->required();
   exp->add_option("--format", ex->format, "videologlabeling or csv")->capture_default_str();
-  exp->add_option("--out", ex->out, "Output file (default: stdout)");
+  auto* outOpt = exp->add_option("--out", ex->out, "Output file (default: stdout)");
+  exp->add_option("--out-dir", ex->outDir,
+                  "videologlabeling: write the tool's per-log files "
+                  "DIR/<game>/half<N>/<robot>/labels-<annotator>.json (and labels.json) instead")
+      ->excludes(outOpt);
   exp->callback([ex, &exitCode] {
     auto format = parseLabelExportFormat(ex->format);
     if (!format) {
@@ -77,6 +82,34 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
     if (!db) {
       std::cerr << "replay labels export: " << db.error() << "\n";
       exitCode = 1;
+      return;
+    }
+    if (!ex->outDir.empty()) {
+      if (*format != LabelExportFormat::kVideoLogLabeling) {
+        std::cerr << "replay labels export: --out-dir writes the videologlabeling format only\n";
+        exitCode = 2;
+        return;
+      }
+      auto files = exportLabelFiles(*db);
+      if (!files) {
+        std::cerr << "replay labels export: " << files.error() << "\n";
+        exitCode = 1;
+        return;
+      }
+      for (const auto& [relative, text] : *files) {
+        const std::filesystem::path path = std::filesystem::path(ex->outDir) / relative;
+        std::error_code ec;
+        std::filesystem::create_directories(path.parent_path(), ec);
+        std::ofstream out(path, std::ios::binary | std::ios::trunc);
+        out << text;
+        if (ec || !out.flush()) {
+          std::cerr << "replay labels export: " << path.string() << ": cannot write\n";
+          exitCode = 1;
+          return;
+        }
+      }
+      std::cerr << "replay labels export: " << files->size() << " files below " << ex->outDir
+                << "\n";
       return;
     }
     auto text = exportLabels(*db, *format);

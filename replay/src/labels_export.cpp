@@ -83,10 +83,18 @@ core::Result<std::vector<LabeledInterval>> baseIntervals(
   return out;
 }
 
-}  // namespace
+// One annotated robot log as the tool has it: its runs, and per annotator the runs with labels.
+struct ExportedLog {
+  db::Game game;
+  db::RobotLog log;
+  std::size_t index = 0;  ///< among the game's robot logs
+  std::vector<LabeledInterval> runs;
+  RobotLogLabels annotators;
+};
 
-core::Result<std::string> exportLabels(db::Database& db, LabelExportFormat format) {
-  if (format == LabelExportFormat::kCsv) return labels_detail::exportCsv(db);
+// Every annotated robot log, games and their logs in stored order; `logCount` per game id.
+core::Result<std::vector<ExportedLog>> collect(db::Database& db,
+                                               std::map<std::int64_t, std::size_t>& logCount) {
   auto rows = db.eventAnnotations();
   if (!rows) return Error{rows.error()};
   SchemeGroups schemes(db);
@@ -103,25 +111,25 @@ core::Result<std::string> exportLabels(db::Database& db, LabelExportFormat forma
     }
     rowsOf[row.robotLog.id][row.annotation.annotator].push_back(&row);
   }
-  LabelArchive archive;
+  std::vector<ExportedLog> out;
   for (const auto& [gameId, logs] : logsOf) {
-    const db::Game& game = games.at(gameId);
-    std::vector<RobotLogLabels>& entries = archive[toolGameKey(game.name, game.half)];
-    entries.resize(logs.size());
+    logCount[gameId] = logs.size();
     for (std::size_t k = 0; k < logs.size(); ++k) {
       const auto annotated = rowsOf.find(logs[k].id);
       if (annotated == rowsOf.end()) continue;
+      ExportedLog e{games.at(gameId), logs[k], k, {}, {}};
       std::map<std::int64_t, std::size_t> index;
       auto base = baseIntervals(db, logs[k], index);
       if (!base) return Error{base.error()};
+      e.runs = std::move(*base);
+      for (auto& i : e.runs) i.hasLabels = true;
       for (const auto& [annotator, list] : annotated->second) {
-        IntervalList& out = entries[k][annotator];
-        out.intervals = *base;
-        for (auto& i : out.intervals) i.hasLabels = true;
+        IntervalList& labeled = e.annotators[annotator];
+        labeled.intervals = e.runs;
         for (const db::EventAnnotation* row : list) {
           auto groups = schemes.of(row->annotation.scheme);
           if (!groups) return Error{groups.error()};
-          LabeledInterval& i = out.intervals.at(index.at(row->event.beginFrame));
+          LabeledInterval& i = labeled.intervals.at(index.at(row->event.beginFrame));
           for (const std::string& key : row->annotation.labels) {
             switch ((*groups)->at(key)) {
               case db::LabelGroup::kBasis:
@@ -138,9 +146,55 @@ core::Result<std::string> exportLabels(db::Database& db, LabelExportFormat forma
           i.comment = row->annotation.comment;
         }
       }
+      out.push_back(std::move(e));
     }
   }
+  return out;
+}
+
+}  // namespace
+
+core::Result<std::string> exportLabels(db::Database& db, LabelExportFormat format) {
+  if (format == LabelExportFormat::kCsv) return labels_detail::exportCsv(db);
+  std::map<std::int64_t, std::size_t> logCount;
+  auto logs = collect(db, logCount);
+  if (!logs) return Error{logs.error()};
+  LabelArchive archive;
+  for (ExportedLog& e : *logs) {
+    std::vector<RobotLogLabels>& entries = archive[toolGameKey(e.game.name, e.game.half)];
+    entries.resize(logCount.at(e.game.id));
+    entries[e.index] = std::move(e.annotators);
+  }
   return labelArchiveToJson(archive);
+}
+
+core::Result<std::map<std::filesystem::path, std::string>> exportLabelFiles(db::Database& db) {
+  std::map<std::int64_t, std::size_t> logCount;
+  auto logs = collect(db, logCount);
+  if (!logs) return Error{logs.error()};
+  std::map<std::filesystem::path, std::string> files;
+  for (const ExportedLog& e : *logs) {
+    const std::filesystem::path folder = std::filesystem::path(e.game.name) /
+                                         ("half" + std::to_string(e.game.half)) /
+                                         std::filesystem::path(e.log.path).parent_path().filename();
+    if (files.count(folder / "labels.json") != 0) {
+      return Error{e.log.path + ": a second robot log of " + e.game.name + " half " +
+                   std::to_string(e.game.half) + " in a folder named " +
+                   folder.filename().string() + "; the tool's layout needs one per folder"};
+    }
+    // labels.json: the tool's own file of the log (runall.py writes it); "labels": {} too, since
+    // the tool's listcontents.php (86d17bf) lists it as annotator "new" for labeledData.php and
+    // evaluateKickLabels.py reads event["labels"] of every interval.
+    files[folder / "labels.json"] = intervalsToJson(e.runs);
+    for (const auto& [annotator, list] : e.annotators) {
+      if (annotator.find_first_of("/\\") != std::string::npos || annotator == "." ||
+          annotator == "..") {
+        return Error{e.log.path + ": annotator '" + annotator + "' cannot name a file"};
+      }
+      files[folder / ("labels-" + annotator + ".json")] = intervalsToJson(list.intervals);
+    }
+  }
+  return files;
 }
 
 }  // namespace kicklab::replay

@@ -222,6 +222,20 @@ TEST_F(ToolFormat, ExportWritesTheToolsIntervalsAndImportsBack) {
   auto p = importLabelsText(*db_, perLog, logDir_ / "labels-carl.json", {});
   ASSERT_TRUE(p) << p.error();
   EXPECT_EQ(p->annotations, 2);
+
+  // The tool's per-log files, for its web front end: labels.json and labels-<annotator>.json.
+  auto files = exportLabelFiles(*db_);
+  ASSERT_TRUE(files) << files.error();
+  const fs::path folder = fs::path(kGame) / "half1" / logDir_.filename();
+  ASSERT_EQ(files->size(), 3u);  // labels.json, labels-anna.json, labels-carl.json
+  EXPECT_EQ(files->at(folder / "labels-anna.json"), perLog);
+  auto plain = parseIntervals(files->at(folder / "labels.json"), "labels.json");
+  ASSERT_TRUE(plain) << plain.error();
+  ASSERT_EQ(plain->intervals.size(), 5u);
+  for (const auto& i : plain->intervals) {
+    EXPECT_TRUE(i.hasLabels);  // "labels": {} (evaluateKickLabels.py reads every interval's)
+    EXPECT_TRUE(i.basis.empty() && i.situation.empty() && i.result.empty() && i.comment.empty());
+  }
 }
 
 // KickLab's older files (frame numbers, its own action names) stay importable.
@@ -359,6 +373,13 @@ TEST_F(ToolFormat, BadFilesFailThroughTheBinaryAndChangeNothing) {
       0)
       << err;
   EXPECT_EQ(readText(root_ / "after.json"), before);
+  ASSERT_EQ(
+      run(replay + " labels export --db " + db + " --out-dir " + (root_ / "tree").string(), err), 0)
+      << err;
+  EXPECT_TRUE(fs::exists(root_ / "tree" / kGame / "half1" / logDir_.filename() / "labels.json"));
+  EXPECT_NE(readText(root_ / "tree" / kGame / "half1" / logDir_.filename() / "labels-anna.json")
+                .find("\"kick_right\""),
+            std::string::npos);
   EXPECT_NE(before.find("ballToOppGoal"), std::string::npos);
 }
 

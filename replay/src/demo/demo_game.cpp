@@ -229,6 +229,7 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
         run.interval.comment = it->second.comment;
         ++placed;
       }
+      run.interval.hasLabels = true;
       intervals.push_back(std::move(run.interval));
     }
     if (placed != truthLabels[n].size()) {

@@ -160,5 +160,11 @@ core::Result<LabelExportFormat> parseLabelExportFormat(const std::string& text);
 /// the stored events alone (begin/end = their first and last frame's time). A robot log without
 /// log times (created from a frame-number archive) cannot be written in seconds: an error.
 core::Result<std::string> exportLabels(db::Database& db, LabelExportFormat format);
+/// The same labels as the tool's per-log files, for its web front end: relative path
+/// "<game>/half<N>/<robot log folder>/labels-<annotator>.json" → text, and for each annotated
+/// robot log its unlabeled "labels.json" (the tool's own file, which its front end requires).
+/// Errors as exportLabels, and when two robot logs of a half share a folder name or an annotator
+/// name cannot be a file name.
+core::Result<std::map<std::filesystem::path, std::string>> exportLabelFiles(db::Database& db);
 
 }  // namespace kicklab::replay
