@@ -238,6 +238,20 @@ TEST_F(ToolFormat, ExportWritesTheToolsIntervalsAndImportsBack) {
   }
 }
 
+// Times in seconds name events of imported logs; they cannot create a game (no frame numbers).
+TEST_F(ToolFormat, ArchiveInSecondsNeedsTheGameImported) {
+  const std::string archive = R"({"2016-06-30-RC-Other-half2": [{"anna": {"intervals": [
+    {"type": "kick_short", "begin": 12.5, "end": 13.0, "labels": {"basisLabels": ["noBall"]}}]}}]})";
+  auto r = importLabelsText(*db_, archive, "labels_all.json", {});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("labels_all.json: 2016-06-30-RC-Other-half2[0]: game "
+                           "'2016-06-30-RC-Other' half 2 is not imported"),
+            std::string::npos)
+      << r.error();
+  auto games = db_->games();
+  EXPECT_EQ(games->size(), 1u);
+}
+
 // KickLab's older files (frame numbers, its own action names) stay importable.
 TEST_F(ToolFormat, OlderFrameNumberFilesStayImportable) {
   const std::string old = R"({"intervals": [
