@@ -1,13 +1,13 @@
 #pragma once
 // Import and export of labels: the labeling tool's JSON (VideoLogLabeling, DESIGN.md §8) and CSV.
 //
-// The labeling tool's JSON, as its sources write and read it (README "Labels in the labeling
-// tool's format" cites file and commit of each convention):
+// The labeling tool's JSON, as its sources write and read it (README "The labeling tool's
+// format" cites file and commit of each convention):
 // - Per robot log and annotator: `labels-<annotator>.json` = {"intervals": [{"type", "begin",
 //   "end", "pose": {x, y, r}, "ball": {x, y}, "labels": {"basisLabels": [...],
 //   "situationLabels": [...], "resultLabels": [...], "comment": "..."}}]}. Every run of
 //   behavior frames of the log is one interval, in log order, the runs between kicks too
-//   (type "none"). begin = the run's first FrameInfo.time in seconds (ms / 1000), end = the
+//   (type "none"). begin = the run's first FrameInfo.time in seconds (toolSeconds), end = the
 //   next run's begin (the last run: its last frame's time); type is none, turn, kick_short,
 //   kick_long, kick_left or kick_right (where the ball goes: KickLab's sidekick_left is
 //   kick_left); pose x/y and ball x/y in mm (field) and r in rad, at the run's first frame.
