@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 namespace kicklab::app::test {
 
 fs::path demoGameFolder() {
-  const fs::path dir = fs::path(KICKLAB_BINARY_DIR) / "tests" / "app" / "demo-s7-0.5min-2019";
+  const fs::path dir = fs::path(KICKLAB_BINARY_DIR) / "tests" / "app" / "demo-s7-0.5min-2019-v3";
   const fs::path done = dir / "complete";
   if (fs::exists(done)) return dir;
   fs::remove_all(dir);
