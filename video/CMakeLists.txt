@@ -9,6 +9,8 @@ add_library(kicklab_video
   src/video_info.cpp
   src/frame_index.cpp
   src/frame_index_cache.cpp
+  src/recording.cpp
+  src/chapters.cpp
   src/video_encoder.cpp
   src/libav_log.cpp
   src/frame_decoder.cpp

@@ -1,5 +1,7 @@
 #include "kicklab/video/audio.h"
 
+#include <cmath>
+
 #include "av_handles.h"
 
 namespace kicklab::video {
@@ -93,6 +95,34 @@ Result<AudioTrack> decodeAudioMono(const std::string& path, int sampleRate) {
   }
   if (track.samples.empty()) return Error{path + ": audio stream has no decodable samples"};
   return track;
+}
+
+Result<AudioTrack> decodeAudioMono(const Recording& recording, int sampleRate) {
+  if (recording.chapterCount() == 0) return Error{"recording: no chapter"};
+  AudioTrack joined;
+  for (const Chapter& c : recording.chapters()) {
+    auto track = decodeAudioMono(c.path, sampleRate);
+    if (!track) return Error{track.error()};
+    if (&c == &recording.chapters().front()) {
+      joined = std::move(*track);
+      continue;
+    }
+    // Sample positions from the chapter's place on the joined clock, not from the length of
+    // what came before: the cut stays where the video has it.
+    const double at = c.startSeconds + track->startTime - joined.startTime;
+    const auto pos = static_cast<std::int64_t>(std::llround(at * sampleRate));
+    std::int64_t skip = 0;
+    if (pos < 0) {
+      skip = -pos;
+      joined.samples.clear();
+    } else {
+      joined.samples.resize(static_cast<size_t>(pos), 0.0f);
+    }
+    if (skip < static_cast<std::int64_t>(track->samples.size()))
+      joined.samples.insert(joined.samples.end(), track->samples.begin() + skip,
+                            track->samples.end());
+  }
+  return joined;
 }
 
 }  // namespace kicklab::video

@@ -1,6 +1,7 @@
 #include "kicklab/video/video_info.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "av_handles.h"
 
@@ -29,6 +30,25 @@ StreamKind kindOf(AVMediaType t) {
   }
 }
 
+// "YYYY-MM-DDThh:mm:ss[.ffffff][Z]" as seconds since the Unix epoch (the tag's own zone).
+std::optional<double> parseCreationTime(const char* text) {
+  int y = 0, mo = 0, d = 0, h = 0, mi = 0;
+  double s = 0.0;
+  if (text == nullptr ||
+      std::sscanf(text, "%4d-%2d-%2d%*1[T ]%2d:%2d:%lf", &y, &mo, &d, &h, &mi, &s) != 6)
+    return std::nullopt;
+  if (y < 1970 || mo < 1 || mo > 12 || d < 1 || d > 31 || h > 23 || mi > 59 || s < 0 || s >= 61)
+    return std::nullopt;
+  // Days from the civil date (Howard Hinnant's algorithm).
+  const int yy = y - (mo <= 2 ? 1 : 0);
+  const int era = yy / 400;
+  const int yoe = yy - era * 400;
+  const int doy = (153 * (mo + (mo > 2 ? -3 : 9)) + 2) / 5 + d - 1;
+  const int doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+  const std::int64_t days = static_cast<std::int64_t>(era) * 146097 + doe - 719468;
+  return static_cast<double>(days * 86400 + h * 3600 + mi * 60) + s;
+}
+
 }  // namespace
 
 Result<VideoInfo> probeVideo(const std::string& path) {
@@ -41,6 +61,8 @@ Result<VideoInfo> probeVideo(const std::string& path) {
       fmt->duration == AV_NOPTS_VALUE ? 0.0 : static_cast<double>(fmt->duration) / AV_TIME_BASE;
   info.startSeconds =
       fmt->start_time == AV_NOPTS_VALUE ? 0.0 : static_cast<double>(fmt->start_time) / AV_TIME_BASE;
+  if (const AVDictionaryEntry* e = av_dict_get(fmt->metadata, "creation_time", nullptr, 0))
+    info.creationTime = parseCreationTime(e->value);
   for (unsigned i = 0; i < fmt->nb_streams; ++i) {
     const AVStream* st = fmt->streams[i];
     StreamInfo s;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "kicklab/video/recording.h"
 #include "kicklab/video/result.h"
 
 namespace kicklab::video {
@@ -25,5 +26,12 @@ struct AudioTrack {
 /// track is treated as continuous). Errors: missing/unreadable file, no audio stream, no decoder,
 /// bad rate.
 Result<AudioTrack> decodeAudioMono(const std::string& path, int sampleRate);
+
+/// The audio of every chapter of `recording` as one track on its joined clock (recording.h):
+/// each chapter's samples are placed at the chapter's start + its own audio start, so a sound
+/// running over a cut stays continuous. Where a chapter's audio runs past the next chapter's
+/// start the next chapter wins; a gap between them is filled with silence. Errors: as above,
+/// naming the chapter's file.
+Result<AudioTrack> decodeAudioMono(const Recording& recording, int sampleRate);
 
 }  // namespace kicklab::video

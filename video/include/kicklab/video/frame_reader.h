@@ -2,9 +2,12 @@
 // Frame-accurate random access to a video: exact frames by number or time, one-frame steps,
 // and background prefetching around upcoming event times.
 //
-// Frames are numbered and timed as in frame_index.h. Every frame returned is exactly the frame
-// `ffmpeg -fps_mode passthrough -pix_fmt rgb24` would produce for that number (same decoder,
-// same YUV→RGB conversion: swscale bicubic, matrix and range from the frame's tags).
+// A reader reads one file or one recording of several chapter files (recording.h). Frames are
+// numbered and timed on the recording's joined clock: for one file as in frame_index.h, for
+// chapters across them (frame n is frame n − firstFrame(c) of chapter c). Every frame returned is
+// exactly the frame `ffmpeg -fps_mode passthrough -pix_fmt rgb24` would produce for that number
+// of that file (same decoder, same YUV→RGB conversion: swscale bicubic, matrix and range from the
+// frame's tags). Steps and prefetching cross chapter cuts like any other frame.
 //
 // Access works by seeking to the keyframe before the target and decoding forward; non-reference
 // frames before the target are not decoded and frames before it are not converted. A cache of
@@ -27,6 +30,7 @@
 #include <vector>
 
 #include "kicklab/video/frame_index.h"
+#include "kicklab/video/recording.h"
 #include "kicklab/video/result.h"
 #include "kicklab/video/video_frame.h"
 #include "kicklab/video/video_info.h"
@@ -37,11 +41,13 @@ struct ReaderOptions {
   int threads = 2;   ///< decoder threads per decoder (0 = libav chooses)
   int outWidth = 0;  ///< output size in pixels; 0,0 = the video's own size
   int outHeight = 0;
-  int cacheFrames = 32;        ///< decoded frames kept around the cursor
-  int backwardBatch = 12;      ///< frames kept when a backward step decodes a GOP
-  int prefetchFrames = 4;      ///< per prefetch time: the frame at that time and the ones after it
-  int prefetchCapacity = 64;   ///< prefetched frames kept (oldest request dropped first)
-  std::string indexCachePath;  ///< frame index cache file; empty = build the index in memory
+  int cacheFrames = 32;       ///< decoded frames kept around the cursor
+  int backwardBatch = 12;     ///< frames kept when a backward step decodes a GOP
+  int prefetchFrames = 4;     ///< per prefetch time: the frame at that time and the ones after it
+  int prefetchCapacity = 64;  ///< prefetched frames kept (oldest request dropped first)
+  /// Frame index cache file; empty = build the index in memory. For chapters, one file per
+  /// chapter (recording.h, chapterIndexCachePath). Not used by open(Recording).
+  std::string indexCachePath;
   /// Skip decoding non-reference frames before a target (identical output, faster seeks).
   /// false decodes every frame from the keyframe: only for measuring the gain.
   bool skipNonReference = true;
@@ -54,19 +60,30 @@ struct ReaderStats {
 
 class FrameReader {
  public:
+  /// One file.
   static Result<FrameReader> open(const std::string& path, const ReaderOptions& options = {});
+  /// The chapters of one recording, in recording order (one path: the same as open(path)).
+  static Result<FrameReader> openChapters(const std::vector<std::string>& chapterPaths,
+                                          const ReaderOptions& options = {});
+  /// A recording already indexed (its chapters' files are opened when first needed; an
+  /// unreadable chapter makes only its frames fail).
+  static Result<FrameReader> open(Recording recording, const ReaderOptions& options = {});
 
   FrameReader(FrameReader&&) noexcept;
   FrameReader& operator=(FrameReader&&) noexcept;
   ~FrameReader();
 
+  /// The first chapter's probe; durationSeconds is the whole recording's (from its index).
   const VideoInfo& info() const;
+  /// The joined clock: frame count, times, chapters.
+  const Recording& recording() const;
+  /// The first chapter's own frame index: the whole video's only when it is one file.
   const FrameIndex& index() const;
   std::int64_t frameCount() const;
 
-  /// Frame n (0-based presentation order); moves the cursor to n.
+  /// Frame n (0-based presentation order, joined clock); moves the cursor to n.
   Result<VideoFrame> frame(std::int64_t n);
-  /// The frame shown at video time t (s from frame 0); moves the cursor to it.
+  /// The frame shown at video time t (s from frame 0, joined clock); moves the cursor to it.
   Result<VideoFrame> frameAtTime(double seconds);
   /// Cursor + 1 / cursor − 1 (errors at the ends or before any frame was read).
   Result<VideoFrame> next();
@@ -89,6 +106,8 @@ class FrameReader {
  private:
   struct Impl;
   explicit FrameReader(std::unique_ptr<Impl> impl);
+  static Result<FrameReader> create(Recording recording, const ReaderOptions& options,
+                                    VideoInfo info);
   std::unique_ptr<Impl> impl_;
 };
 

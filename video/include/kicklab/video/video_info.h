@@ -3,6 +3,7 @@
 // Reads only the container header and the first packets (libavformat stream-info probing).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,9 +26,12 @@ struct StreamInfo {
 
 struct VideoInfo {
   std::string path;
-  std::string container;                   ///< e.g. "mov,mp4,m4a,3gp,3g2,mj2"
-  double durationSeconds = 0.0;            ///< container duration, s
-  double startSeconds = 0.0;               ///< container start time, s
+  std::string container;         ///< e.g. "mov,mp4,m4a,3gp,3g2,mj2"
+  double durationSeconds = 0.0;  ///< container duration, s
+  double startSeconds = 0.0;     ///< container start time, s
+  /// The container's `creation_time` tag (ISO 8601, as the camera wrote it; many write local
+  /// time marked as UTC), s since the Unix epoch; nullopt when absent or unreadable.
+  std::optional<double> creationTime;
   int width = 0, height = 0;               ///< best video stream, pixels
   int frameRateNum = 0, frameRateDen = 1;  ///< guessed frame rate of the best video stream
   double frameRate = 0.0;                  ///< frameRateNum / frameRateDen, frames/s
