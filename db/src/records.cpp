@@ -174,6 +174,16 @@ Result<std::int64_t> Database::upsertGame(const Game& g) {
 }
 
 Result<std::int64_t> Database::upsertVideo(const Video& v) {
+  std::vector<VideoChapter> chapters = v.chapters;
+  if (chapters.empty()) chapters.push_back({v.path, v.sizeBytes, v.mtimeNs});
+  if (chapters.front().path != v.path)
+    return impl_->error("upsert video " + v.path, "its first chapter is " + chapters.front().path);
+  auto version = schemaVersion();
+  if (!version) return Error{version.error()};
+  if (*version < 4 && chapters.size() > 1)
+    return impl_->error("upsert video " + v.path, "chapters need schema version 4");
+  auto tx = begin();
+  if (!tx) return Error{tx.error()};
   const std::string sql =
       "INSERT INTO videos(game_id, path, size_bytes, mtime_ns, hash) VALUES(?1, ?2, ?3, ?4, ?5) "
       "ON CONFLICT(game_id, path) DO UPDATE SET size_bytes = excluded.size_bytes, "
@@ -181,13 +191,80 @@ Result<std::int64_t> Database::upsertVideo(const Video& v) {
       keep("hash") +
       " WHERE size_bytes IS NOT excluded.size_bytes OR mtime_ns IS NOT excluded.mtime_ns OR " +
       differs("hash") + " RETURNING id";
-  return upsertRow(
+  auto id = upsertRow(
       *this, *impl_, sql,
       [&](Query& q) {
         q.bind(1, v.gameId).bind(2, v.path).bind(3, v.sizeBytes).bind(4, v.mtimeNs).bind(5, v.hash);
       },
       "SELECT id FROM videos WHERE game_id = ?1 AND path = ?2",
       [&](Query& q) { q.bind(1, v.gameId).bind(2, v.path); }, "videos", v.path);
+  if (!id) return id;
+  if (*version < 4) {
+    if (auto c = tx->commit(); !c) return Error{c.error()};
+    return id;
+  }
+  // Chapter rows: changed ones are audited, surplus ones (fewer chapters found) removed.
+  for (size_t c = 0; c < chapters.size(); ++c) {
+    const VideoChapter& ch = chapters[c];
+    auto up = impl_->prepare(
+        "INSERT INTO video_chapters(video_id, chapter, path, size_bytes, mtime_ns) "
+        "VALUES(?1, ?2, ?3, ?4, ?5) ON CONFLICT(video_id, chapter) DO UPDATE SET "
+        "path = excluded.path, size_bytes = excluded.size_bytes, mtime_ns = excluded.mtime_ns "
+        "WHERE path IS NOT excluded.path OR size_bytes IS NOT excluded.size_bytes OR "
+        "mtime_ns IS NOT excluded.mtime_ns RETURNING chapter",
+        "upsert video chapter");
+    if (!up) return Error{up.error()};
+    Query q(*up);
+    q.bind(1, *id).bind(2, static_cast<std::int64_t>(c)).bind(3, ch.path);
+    q.bind(4, ch.sizeBytes).bind(5, ch.mtimeNs);
+    const int rc = q.step();
+    if (rc == SQLITE_ROW) {
+      while (q.step() == SQLITE_ROW) {
+      }
+      if (auto a = impl_->audit("import", "upsert", "video_chapters", *id,
+                                "chapter " + std::to_string(c + 1) + ": " + ch.path);
+          !a)
+        return Error{a.error()};
+    } else if (rc != SQLITE_DONE) {
+      return impl_->error("upsert video chapter " + ch.path);
+    }
+  }
+  {
+    auto del = impl_->prepare("DELETE FROM video_chapters WHERE video_id = ?1 AND chapter >= ?2",
+                              "remove surplus video chapters");
+    if (!del) return Error{del.error()};
+    Query q(*del);
+    q.bind(1, *id).bind(2, static_cast<std::int64_t>(chapters.size()));
+    if (q.step() != SQLITE_DONE) return impl_->error("remove surplus chapters of " + v.path);
+  }
+  // A later chapter stored as a video of its own (imported before chapters were recognised).
+  for (size_t c = 1; c < chapters.size(); ++c) {
+    std::int64_t stale = 0;
+    {
+      auto find =
+          impl_->prepare("SELECT id FROM videos WHERE game_id = ?1 AND path = ?2", "find videos");
+      if (!find) return Error{find.error()};
+      Query q(*find);
+      q.bind(1, v.gameId).bind(2, chapters[c].path);
+      if (q.step() == SQLITE_ROW) stale = q.i64(0);
+    }
+    if (stale == 0 || stale == *id) continue;
+    for (const char* remove :
+         {"DELETE FROM video_chapters WHERE video_id = ?1", "DELETE FROM videos WHERE id = ?1"}) {
+      auto del = impl_->prepare(remove, "remove a chapter stored as a video");
+      if (!del) return Error{del.error()};
+      Query q(*del);
+      q.bind(1, stale);
+      if (q.step() != SQLITE_DONE) return impl_->error("remove video " + chapters[c].path);
+    }
+    if (auto a = impl_->audit(
+            "import", "delete", "videos", stale,
+            chapters[c].path + " is chapter " + std::to_string(c + 1) + " of " + v.path);
+        !a)
+      return Error{a.error()};
+  }
+  if (auto c = tx->commit(); !c) return Error{c.error()};
+  return id;
 }
 
 Result<std::int64_t> Database::upsertRobotLog(const RobotLog& r) {
@@ -334,14 +411,33 @@ Result<std::optional<Game>> Database::findGame(const std::string& name, int half
 }
 
 Result<std::vector<Video>> Database::videos(std::int64_t gameId) {
-  return readAll<Video>(
+  auto videos = readAll<Video>(
       *impl_,
       "SELECT id, game_id, path, size_bytes, mtime_ns, hash FROM videos WHERE game_id = ?1 "
       "ORDER BY path",
       [&](Query& q) { q.bind(1, gameId); }, "list videos",
       [](const Query& q) {
-        return Video{q.i64(0), q.i64(1), q.text(2), q.i64(3), q.i64(4), q.text(5)};
+        return Video{q.i64(0), q.i64(1), q.text(2), q.i64(3), q.i64(4), q.text(5), {}};
       });
+  if (!videos) return videos;
+  auto version = schemaVersion();
+  if (!version) return Error{version.error()};
+  for (Video& v : *videos) {
+    if (*version >= 4) {
+      auto chapters = readAll<VideoChapter>(
+          *impl_,
+          "SELECT path, size_bytes, mtime_ns FROM video_chapters WHERE video_id = ?1 "
+          "ORDER BY chapter",
+          [&](Query& q) { q.bind(1, v.id); }, "list video chapters",
+          [](const Query& q) {
+            return VideoChapter{q.text(0), q.i64(1), q.i64(2)};
+          });
+      if (!chapters) return Error{chapters.error()};
+      v.chapters = std::move(*chapters);
+    }
+    if (v.chapters.empty()) v.chapters.push_back({v.path, v.sizeBytes, v.mtimeNs});
+  }
+  return videos;
 }
 
 Result<std::vector<RobotLog>> Database::robotLogs(std::int64_t gameId) {

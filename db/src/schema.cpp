@@ -123,10 +123,25 @@ const std::vector<std::string_view> kVersion3 = {
          UNIQUE(game_id, path)))",
 };
 
+// Version 4: a video may be several chapter files of one recording (issue 12). Every video
+// stored before is one file: its own first chapter.
+const std::vector<std::string_view> kVersion4 = {
+    R"(CREATE TABLE video_chapters(
+         video_id INTEGER NOT NULL REFERENCES videos(id),
+         chapter INTEGER NOT NULL,
+         path TEXT NOT NULL,
+         size_bytes INTEGER NOT NULL DEFAULT 0,
+         mtime_ns INTEGER NOT NULL DEFAULT 0,
+         PRIMARY KEY(video_id, chapter)) WITHOUT ROWID)",
+    R"(INSERT INTO video_chapters(video_id, chapter, path, size_bytes, mtime_ns)
+       SELECT id, 0, path, size_bytes, mtime_ns FROM videos)",
+};
+
 }  // namespace
 
 const std::vector<std::vector<std::string_view>>& migrationSteps() {
-  static const std::vector<std::vector<std::string_view>> steps = {kVersion1, kVersion2, kVersion3};
+  static const std::vector<std::vector<std::string_view>> steps = {kVersion1, kVersion2, kVersion3,
+                                                                   kVersion4};
   return steps;
 }
 

@@ -265,3 +265,75 @@ TEST(Database, EventAnnotationsJoinContext) {
 
 }  // namespace
 }  // namespace kicklab::db
+
+namespace kicklab::db {
+namespace {
+
+// Issue 12: a video recorded in chapters is one video with its files in order; chapters an
+// earlier import stored as videos of their own are folded into it.
+TEST(Database, ChapteredVideoKeepsItsFilesInOrderAndReplacesSeparateRows) {
+  auto db = Database::open(":memory:");
+  ASSERT_TRUE(db);
+  const auto s = test::seed(*db, 1);
+  for (const char* path : {"videos/GH010042.MP4", "videos/GH020042.MP4", "videos/GH030042.MP4"}) {
+    Video single;
+    single.gameId = s.game;
+    single.path = path;
+    ASSERT_TRUE(db->upsertVideo(single));  // as an import before v4 registered them
+  }
+  Video v;
+  v.gameId = s.game;
+  v.path = "videos/GH010042.MP4";
+  v.sizeBytes = 10;
+  v.chapters = {{"videos/GH010042.MP4", 10, 1},
+                {"videos/GH020042.MP4", 20, 2},
+                {"videos/GH030042.MP4", 30, 3}};
+  auto id = db->upsertVideo(v);
+  ASSERT_TRUE(id) << id.error();
+  auto videos = db->videos(s.game);
+  ASSERT_TRUE(videos) << videos.error();
+  ASSERT_EQ(videos->size(), 1u);
+  EXPECT_EQ((*videos)[0].id, *id);
+  ASSERT_EQ((*videos)[0].chapters.size(), 3u);
+  for (size_t c = 0; c < 3; ++c) {
+    EXPECT_EQ((*videos)[0].chapters[c].path, v.chapters[c].path);
+    EXPECT_EQ((*videos)[0].chapters[c].sizeBytes, v.chapters[c].sizeBytes);
+  }
+  // The same again changes nothing and writes no audit row.
+  const auto before = db->audit();
+  ASSERT_TRUE(before);
+  ASSERT_TRUE(db->upsertVideo(v));
+  EXPECT_EQ(db->audit()->size(), before->size());
+  // A chapter fewer: the surplus row goes.
+  v.chapters.pop_back();
+  ASSERT_TRUE(db->upsertVideo(v));
+  EXPECT_EQ(db->videos(s.game)->front().chapters.size(), 2u);
+  // A first chapter other than the video's path is refused.
+  Video bad = v;
+  bad.chapters[0].path = "videos/other.mp4";
+  EXPECT_FALSE(db->upsertVideo(bad));
+  EXPECT_TRUE(db->integrityCheck());
+}
+
+TEST(Database, ChaptersNeedSchemaVersion4) {
+  OpenOptions v3;
+  v3.schemaVersion = 3;
+  auto db = Database::open(":memory:", v3);
+  ASSERT_TRUE(db);
+  const auto s = test::seed(*db, 1);
+  Video v;
+  v.gameId = s.game;
+  v.path = "a.mp4";
+  v.chapters = {{"a.mp4", 1, 1}, {"b.mp4", 2, 2}};
+  auto id = db->upsertVideo(v);
+  ASSERT_FALSE(id);
+  EXPECT_NE(id.error().find("schema version 4"), std::string::npos) << id.error();
+  v.chapters.clear();
+  ASSERT_TRUE(db->upsertVideo(v));
+  auto videos = db->videos(s.game);
+  ASSERT_TRUE(videos);
+  ASSERT_EQ(videos->front().chapters.size(), 1u);
+}
+
+}  // namespace
+}  // namespace kicklab::db

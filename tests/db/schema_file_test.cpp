@@ -86,6 +86,12 @@ TEST(Migration, EveryOlderVersionUpgradesKeepingData) {
       if (version >= 2) {
         ASSERT_TRUE(db->upsertReplayedDecision({0, s.events[1], "rc15", "kick_short", "{}", 7}));
       }
+      Video v;
+      v.gameId = s.game;
+      v.path = "videos/half1.mp4";
+      v.sizeBytes = 1234;
+      v.mtimeNs = 99;
+      ASSERT_TRUE(db->upsertVideo(v));
     }
     auto db = Database::open(file.string());
     ASSERT_TRUE(db) << db.error();
@@ -101,6 +107,21 @@ TEST(Migration, EveryOlderVersionUpgradesKeepingData) {
     auto files = db->gameFiles(s.game);
     ASSERT_TRUE(files);
     EXPECT_EQ(files->size(), 1u);
+    // v4 (issue 12): a video stored before is one file, its own first chapter.
+    auto videos = db->videos(s.game);
+    ASSERT_TRUE(videos) << videos.error();
+    ASSERT_EQ(videos->size(), 1u);
+    ASSERT_EQ((*videos)[0].chapters.size(), 1u);
+    EXPECT_EQ((*videos)[0].chapters[0].path, "videos/half1.mp4");
+    EXPECT_EQ((*videos)[0].chapters[0].sizeBytes, 1234);
+    EXPECT_EQ((*videos)[0].chapters[0].mtimeNs, 99);
+    Video two = (*videos)[0];
+    two.chapters.push_back({"videos/half1-2.mp4", 5, 6});
+    ASSERT_TRUE(db->upsertVideo(two));
+    videos = db->videos(s.game);
+    ASSERT_TRUE(videos);
+    ASSERT_EQ(videos->size(), 1u);
+    EXPECT_EQ((*videos)[0].chapters.size(), 2u);
     EXPECT_TRUE(db->integrityCheck());
   }
 }

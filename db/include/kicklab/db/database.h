@@ -31,7 +31,7 @@
 namespace kicklab::db {
 
 /// The schema version this build writes.
-inline constexpr int kSchemaVersion = 3;
+inline constexpr int kSchemaVersion = 4;
 
 struct OpenOptions {
   /// Milliseconds to wait for another process's lock before failing with "database is locked".
@@ -67,6 +67,10 @@ class Database {
 
   // --- Upserts by natural key; each returns the row id. ---
   Result<std::int64_t> upsertGame(const Game& game);
+  /// A video with its chapters (records.h): chapter rows follow `video.chapters` (surplus ones
+  /// are removed), and a game's other video rows whose path is one of its later chapters (made
+  /// by an import before chapters were recognised) are removed, so each file is stored once.
+  /// Several chapters need schema v4 (an error before).
   Result<std::int64_t> upsertVideo(const Video& video);
   Result<std::int64_t> upsertRobotLog(const RobotLog& log);
   Result<std::int64_t> upsertKickEvent(const KickEvent& event);

@@ -21,7 +21,16 @@ struct Game {
                          ///< keeps the stored one
 };
 
-/// A match video of a game. Natural key: (gameId, path).
+/// One file of a video recorded as several chapter files (schema v4).
+struct VideoChapter {
+  std::string path;
+  std::int64_t sizeBytes = 0;
+  std::int64_t mtimeNs = 0;  ///< file modification time, ns since the Unix epoch
+};
+
+/// A match video of a game: one recording, stored as one file or as chapter files that form one
+/// video clock. Natural key: (gameId, path); `path`, `sizeBytes` and `mtimeNs` are the first
+/// file's.
 struct Video {
   std::int64_t id = 0;
   std::int64_t gameId = 0;
@@ -29,6 +38,9 @@ struct Video {
   std::int64_t sizeBytes = 0;
   std::int64_t mtimeNs = 0;  ///< file modification time, ns since the Unix epoch
   std::string hash;          ///< content hash (hex), may be empty
+  /// Its files in recording order, the first being `path` (v4). Read back, a one-file video (and
+  /// every video stored before v4) has one chapter: itself. Empty on upsert means one file.
+  std::vector<VideoChapter> chapters;
 };
 
 /// Another file of a game, e.g. kind "gc_log" for a GameController log. Natural key:
