@@ -19,6 +19,7 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
     std::string size = "1280x720";
     std::string home, away = "legacy";
     std::string x264Preset = "ultrafast";
+    int chapters = 1;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -35,6 +36,10 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
                   "legacy as 'old' and rc15 as 'new')");
   cmd->add_option("--away", opt->away, "Opponent preset for --home")->capture_default_str();
   cmd->add_option("--x264-preset", opt->x264Preset, "x264 speed preset")->capture_default_str();
+  cmd->add_option("--chapters", opt->chapters,
+                  "Write each video as N GoPro chapter files (GH010042.MP4, GH020042.MP4, ...)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 99));
   cmd->callback([opt, &exitCode] {
     DemoVideoSettings video;
     if (std::sscanf(opt->size.c_str(), "%dx%d", &video.width, &video.height) != 2 ||
@@ -44,6 +49,7 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
       return;
     }
     video.x264Preset = opt->x264Preset;
+    video.chapters = opt->chapters;
     std::vector<DemoGameSpec> games;
     if (opt->home.empty()) {
       auto d = defaultDemoGames(opt->seed, opt->minutes);

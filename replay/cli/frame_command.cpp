@@ -1,11 +1,14 @@
-// `replay frame VIDEO (--frame N | --time SECONDS) --out FILE.png|FILE.ppm`: writes exactly that
-// frame of the video at full size.
+// `replay frame VIDEO... (--frame N | --time SECONDS) --out FILE.png|FILE.ppm`: writes exactly
+// that frame of the video at full size. Several files are the chapters of one recording, and the
+// frame number or time is on its joined clock.
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include "commands.h"
+#include "kicklab/video/chapters.h"
 #include "kicklab/video/frame_reader.h"
 #include "kicklab/video/image_file.h"
 #include "kicklab/video/libav_log.h"
@@ -14,13 +17,17 @@ namespace kicklab::replay::cli {
 
 void addFrameCommand(CLI::App& app, int& exitCode) {
   struct Options {
-    std::string video, out, indexCache;
+    std::vector<std::string> videos;
+    std::string out, indexCache;
     std::optional<std::int64_t> frame;
     std::optional<double> time;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("frame", "Write one exact video frame as PNG or PPM");
-  cmd->add_option("VIDEO", opt->video, "Video file")->required();
+  cmd->add_option("VIDEO", opt->videos,
+                  "Video file, or the chapter files of one recording (GoPro names, or by "
+                  "creation time and duration; any order)")
+      ->required();
   auto* byFrame = cmd->add_option("--frame", opt->frame, "Frame number (0 = first frame)");
   auto* byTime = cmd->add_option("--time", opt->time, "Video time in seconds from the first frame");
   byFrame->excludes(byTime);
@@ -33,9 +40,24 @@ void addFrameCommand(CLI::App& app, int& exitCode) {
       return;
     }
     video::setLibavLog(video::LibavLog::kErrors);
+    std::vector<std::string> chapters = opt->videos;
+    if (chapters.size() > 1) {
+      const auto recordings = video::findRecordings(chapters);
+      if (recordings.size() != 1) {
+        std::cerr << "replay frame: these files are not the chapters of one recording (";
+        for (size_t i = 0; i < recordings.size(); ++i)
+          std::cerr << (i ? "; " : "")
+                    << std::filesystem::path(recordings[i].front()).filename().string()
+                    << (recordings[i].size() > 1 ? " + chapters" : "");
+        std::cerr << "); see README, Video chapters\n";
+        exitCode = 2;
+        return;
+      }
+      chapters = recordings.front();
+    }
     video::ReaderOptions options;
     options.indexCachePath = opt->indexCache;
-    auto reader = video::FrameReader::open(opt->video, options);
+    auto reader = video::FrameReader::openChapters(chapters, options);
     if (!reader) {
       std::cerr << "replay frame: " << reader.error() << "\n";
       exitCode = 1;
@@ -52,10 +74,17 @@ void addFrameCommand(CLI::App& app, int& exitCode) {
       exitCode = 1;
       return;
     }
-    const auto& e = reader->index().entry(frame->number);
-    std::cout << "frame " << frame->number << " of " << reader->frameCount()
-              << " (t = " << frame->time << " s, pts " << e.pts << " in "
-              << reader->index().timeBaseNum() << "/" << reader->index().timeBaseDen() << ", "
+    const video::Recording& recording = reader->recording();
+    const video::ChapterFrame at = recording.locate(frame->number);
+    const video::Chapter& chapter = recording.chapters()[static_cast<size_t>(at.chapter)];
+    const auto& e = chapter.index.entry(at.frame);
+    std::cout << "frame " << frame->number << " of " << reader->frameCount() << " (";
+    if (recording.chapterCount() > 1)
+      std::cout << "chapter " << at.chapter + 1 << " of " << recording.chapterCount() << ": "
+                << std::filesystem::path(chapter.path).filename().string() << " frame " << at.frame
+                << ", ";
+    std::cout << "t = " << frame->time << " s, pts " << e.pts << " in "
+              << chapter.index.timeBaseNum() << "/" << chapter.index.timeBaseDen() << ", "
               << frame->width << "x" << frame->height << ") -> " << opt->out << "\n";
   });
 }

@@ -10,6 +10,7 @@
 #include "kicklab/db/transaction.h"
 #include "kicklab/log/log_analysis.h"
 #include "kicklab/replay/presets.h"
+#include "kicklab/video/chapters.h"
 
 namespace kicklab::replay {
 namespace fs = std::filesystem;
@@ -298,22 +299,43 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
     auto gameId = db.upsertGame(game);
     if (!gameId) return core::Error{gameId.error()};
     ++summary.games;
-    if (options.report)
-      options.report("game " + g.name + ": " + std::to_string(g.robotLogs.size()) +
-                     " robot logs, " + std::to_string(g.videos.size()) + " videos");
-    for (const fs::path& v : g.videos) {
-      std::error_code ec;
+    // Chapter files of one camera take are one video (video/chapters.h: GoPro names, or
+    // creation time + duration).
+    std::vector<std::string> files;
+    for (const fs::path& v : g.videos) files.push_back(v.string());
+    const auto recordings = video::findRecordings(files);
+    if (options.report) {
+      std::string line = "game " + g.name + ": " + std::to_string(g.robotLogs.size()) +
+                         " robot logs, " + std::to_string(recordings.size()) + " videos";
+      for (const auto& r : recordings)
+        if (r.size() > 1)
+          line += ", " + fs::path(r.front()).filename().string() + " in " +
+                  std::to_string(r.size()) + " chapters";
+      options.report(line);
+    }
+    for (const auto& chapters : recordings) {
       db::Video video;
       video.gameId = *gameId;
-      video.path = fs::absolute(v).lexically_normal().string();
-      video.sizeBytes = static_cast<std::int64_t>(fs::file_size(v, ec));
-      const auto mtime = fs::last_write_time(v, ec);
-      if (ec) {
-        skip(v.string() + ": " + ec.message());
-        continue;
+      bool readable = true;
+      for (const std::string& file : chapters) {
+        std::error_code ec;
+        db::VideoChapter c;
+        c.path = fs::absolute(file).lexically_normal().string();
+        c.sizeBytes = static_cast<std::int64_t>(fs::file_size(file, ec));
+        const auto mtime = fs::last_write_time(file, ec);
+        if (ec) {
+          skip(file + ": " + ec.message());
+          readable = false;
+          break;
+        }
+        c.mtimeNs =
+            std::chrono::duration_cast<std::chrono::nanoseconds>(mtime.time_since_epoch()).count();
+        video.chapters.push_back(std::move(c));
       }
-      video.mtimeNs =
-          std::chrono::duration_cast<std::chrono::nanoseconds>(mtime.time_since_epoch()).count();
+      if (!readable) continue;
+      video.path = video.chapters.front().path;
+      video.sizeBytes = video.chapters.front().sizeBytes;
+      video.mtimeNs = video.chapters.front().mtimeNs;
       if (auto id = db.upsertVideo(video); !id) return core::Error{id.error()};
       ++summary.videos;
     }

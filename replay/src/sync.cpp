@@ -93,7 +93,22 @@ core::Result<std::vector<LogMoment>> readLogMoments(const fs::path& path) {
 }
 
 core::Result<std::vector<VideoMoment>> detectVideoWhistles(const fs::path& path) {
-  auto audio = video::decodeAudioMono(path.string(), kAudioRate);
+  return detectVideoWhistles(std::vector<fs::path>{path});
+}
+
+core::Result<std::vector<VideoMoment>> detectVideoWhistles(const std::vector<fs::path>& chapters) {
+  if (chapters.empty()) return core::Error{"no video file"};
+  const fs::path& path = chapters.front();
+  const auto decode = [&]() -> video::Result<video::AudioTrack> {
+    if (chapters.size() == 1) return video::decodeAudioMono(path.string(), kAudioRate);
+    // The chapters' audio on the one clock of the recording: every chapter's whistles count.
+    std::vector<std::string> files;
+    for (const auto& c : chapters) files.push_back(c.string());
+    auto recording = video::openRecording(files);
+    if (!recording) return video::Error{recording.error()};
+    return video::decodeAudioMono(*recording, kAudioRate);
+  };
+  auto audio = decode();
   if (!audio) return core::Error{audio.error()};
   auto coarse = video::detectWhistles(*audio);
   if (!coarse) return core::Error{path.string() + ": " + coarse.error()};
@@ -125,14 +140,19 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
       if (options.report)
         options.report("game " + game.name + ": no video; only video-start anchors");
     } else {
-      auto whistles = detectVideoWhistles(videos->front().path);
+      std::vector<fs::path> chapters;
+      for (const auto& c : videos->front().chapters) chapters.push_back(c.path);
+      auto whistles = detectVideoWhistles(chapters);
       if (!whistles) {
         if (options.report) options.report(whistles.error());
       } else {
         videoMoments = *whistles;
         if (options.report)
           options.report("game " + game.name + ": " + std::to_string(whistles->size()) +
-                         " whistles in " + videos->front().path);
+                         " whistles in " + videos->front().path +
+                         (chapters.size() > 1
+                              ? " and its " + std::to_string(chapters.size() - 1) + " next chapters"
+                              : ""));
       }
     }
     auto files = db.gameFiles(game.id);

@@ -20,3 +20,9 @@ kicklab_add_test(kicklab_report_tests
   LIBS kicklab_replay kicklab_db)
 # Shares the database fixtures of tests/db.
 target_include_directories(kicklab_report_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/db)
+
+# The chaptered demo's `replay frame` test runs the CLI itself.
+if(TARGET replay)
+  add_dependencies(kicklab_replay_tests replay)
+  target_compile_definitions(kicklab_replay_tests PRIVATE KICKLAB_REPLAY_EXE="$<TARGET_FILE:replay>")
+endif()

@@ -2,12 +2,17 @@
 // ffmpeg CLI and its whistles are where truth.json says.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "kicklab/db/database.h"
 #include "kicklab/replay/demo_game.h"
@@ -17,6 +22,8 @@
 #include "kicklab/replay/replay_run.h"
 #include "kicklab/replay/sync.h"
 #include "kicklab/video/audio.h"
+#include "kicklab/video/frame_index.h"
+#include "kicklab/video/recording.h"
 #include "kicklab/video/whistle_detector.h"
 
 namespace kicklab::replay {
@@ -24,32 +31,39 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The short test game (seed 5, 1.5 min, 320x180) in `folder` under the build tree, made once:
+// ctest runs every test in its own process, so it is generated into a private folder, renamed
+// into place and reused by the others. `chapters` > 1 writes its video as GoPro chapters.
+fs::path sharedDemoGame(const std::string& folder, int chapters) {
+  const fs::path shared = fs::path(KICKLAB_BINARY_DIR) / "test-data" / folder;
+  if (!fs::exists(shared / "RC15-test-half1" / "truth.json")) {
+    const fs::path mine = shared.string() + ".tmp" + std::to_string(getpid());
+    fs::remove_all(mine);
+    auto rc15 = loadPreset("rc15");
+    auto legacy = loadPreset("legacy");
+    EXPECT_TRUE(rc15 && legacy);
+    if (!rc15 || !legacy) return shared;
+    DemoGameSpec spec{"RC15-test-half1", "new", *rc15, *legacy, 5, 1.5};
+    DemoVideoSettings video;
+    video.width = 320;
+    video.height = 180;
+    video.chapters = chapters;
+    const auto s = generateDemoGame(spec, video, mine, {});
+    EXPECT_TRUE(s) << s.error();
+    std::error_code ec;
+    fs::rename(mine, shared, ec);  // fails harmlessly when another process was first
+    if (ec) fs::remove_all(mine);
+  }
+  return shared;
+}
+
 // One short game for the whole suite (generation takes a few seconds).
 class DemoGame : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     ensureOffscreenGui();  // rendering needs Qt's fonts
-    // ctest runs every test in its own process: the game is generated once into the build tree
-    // (in a private folder, then renamed into place) and reused by the others. Bump the "-v1"
-    // when the generator changes what it writes.
-    const fs::path shared = fs::path(KICKLAB_BINARY_DIR) / "test-data" / "demo-rc15-seed5-v1";
-    if (!fs::exists(shared / "RC15-test-half1" / "truth.json")) {
-      const fs::path mine = shared.string() + ".tmp" + std::to_string(getpid());
-      fs::remove_all(mine);
-      auto rc15 = loadPreset("rc15");
-      auto legacy = loadPreset("legacy");
-      ASSERT_TRUE(rc15 && legacy);
-      DemoGameSpec spec{"RC15-test-half1", "new", *rc15, *legacy, 5, 1.5};
-      DemoVideoSettings video;
-      video.width = 320;
-      video.height = 180;
-      const auto s = generateDemoGame(spec, video, mine, {});
-      ASSERT_TRUE(s) << s.error();
-      std::error_code ec;
-      fs::rename(mine, shared, ec);  // fails harmlessly when another process was first
-      if (ec) fs::remove_all(mine);
-    }
-    dir_ = shared;
+    // Bump the "-v1" when the generator changes what it writes.
+    dir_ = sharedDemoGame("demo-rc15-seed5-v1", 1);
     status_ = fs::exists(game() / "truth.json") ? "" : "generation failed";
     std::ifstream in(game() / "truth.json");
     truth_ = nlohmann::json::parse(in);
@@ -224,4 +238,213 @@ TEST_F(DemoGame, SyncRecoversTheTrueClocksFromAutomaticAnchors) {
   EXPECT_GE(driftChecked, 3);
 }
 
+}  // namespace kicklab::replay
+
+namespace kicklab::replay {
+namespace {
+
+// Issue 12: the same half with its video written as two GoPro chapters (GH010042.MP4,
+// GH020042.MP4, cut at a frame boundary): one video, one clock, every whistle, the same sync.
+class ChapteredDemo : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    ensureOffscreenGui();
+    oneFile_ = sharedDemoGame("demo-rc15-seed5-v1", 1) / "RC15-test-half1";
+    chaptered_ = sharedDemoGame("demo-rc15-seed5-chapters2-v1", 2) / "RC15-test-half1";
+    std::ifstream in(chaptered_ / "truth.json");
+    truth_ = nlohmann::json::parse(in, nullptr, false);
+  }
+  static fs::path chapter(int c) { return chaptered_ / "videos" / demoChapterName(c); }
+  static std::vector<fs::path> chapters() { return {chapter(1), chapter(2)}; }
+  static std::int64_t cut() { return truth_["video"]["chapters"][1]["first_frame"]; }
+
+  static inline fs::path oneFile_, chaptered_;
+  static inline nlohmann::json truth_;
+};
+
+TEST_F(ChapteredDemo, WritesGoProChaptersCutAtAFrameBoundary) {
+  ASSERT_TRUE(truth_.is_object()) << "generation failed";
+  EXPECT_EQ(demoChapterName(1), "GH010042.MP4");
+  ASSERT_TRUE(fs::exists(chapter(1)));
+  ASSERT_TRUE(fs::exists(chapter(2)));
+  EXPECT_FALSE(fs::exists(chaptered_ / "videos" / "RC15-test-half1.mp4"));
+  const auto& listed = truth_["video"]["chapters"];
+  ASSERT_EQ(listed.size(), 2u);
+  auto one = video::buildFrameIndex((oneFile_ / "videos" / "RC15-test-half1.mp4").string());
+  auto a = video::buildFrameIndex(chapter(1).string());
+  auto b = video::buildFrameIndex(chapter(2).string());
+  ASSERT_TRUE(one && a && b);
+  EXPECT_EQ(a->frameCount() + b->frameCount(), one->frameCount());
+  EXPECT_EQ(a->frameCount(), listed[0]["frames"].get<std::int64_t>());
+  EXPECT_EQ(cut(), a->frameCount());
+  EXPECT_TRUE(b->entry(0).keyframe);
+  // The joined clock is the one file's clock, frame for frame.
+  auto recording = video::openRecording({chapter(1).string(), chapter(2).string()});
+  ASSERT_TRUE(recording) << recording.error();
+  ASSERT_EQ(recording->frameCount(), one->frameCount());
+  for (std::int64_t n = 0; n < one->frameCount(); ++n)
+    ASSERT_NEAR(recording->timeOf(n), one->timeOf(n), 1e-9) << "frame " << n;
+  EXPECT_NEAR(recording->durationSeconds(), one->durationSeconds(), 1e-9);
+}
+
+TEST_F(ChapteredDemo, ImportRegistersOneVideoWithBothChapters) {
+  ASSERT_TRUE(truth_.is_object());
+  auto db = db::Database::open(":memory:");
+  ASSERT_TRUE(db);
+  std::vector<std::string> lines;
+  auto summary =
+      importGames(chaptered_, *db, {"new", "", [&](const std::string& l) { lines.push_back(l); }});
+  ASSERT_TRUE(summary) << summary.error();
+  EXPECT_EQ(summary->videos, 1);
+  EXPECT_EQ(summary->skipped, 0);
+  auto videos = db->videos(db->games()->front().id);
+  ASSERT_TRUE(videos);
+  ASSERT_EQ(videos->size(), 1u);
+  ASSERT_EQ((*videos)[0].chapters.size(), 2u);
+  EXPECT_EQ(fs::path((*videos)[0].path).filename(), "GH010042.MP4");
+  EXPECT_EQ(fs::path((*videos)[0].chapters[1].path).filename(), "GH020042.MP4");
+  ASSERT_FALSE(lines.empty());
+  EXPECT_NE(lines.front().find("1 videos, GH010042.MP4 in 2 chapters"), std::string::npos)
+      << lines.front();
+  // Re-importing changes nothing.
+  auto again = importGames(chaptered_, *db, {"new", "", {}});
+  ASSERT_TRUE(again);
+  EXPECT_EQ(db->videos(db->games()->front().id)->size(), 1u);
+}
+
+TEST_F(ChapteredDemo, WhistlesOfEveryChapterAreFoundOnTheJoinedClock) {
+  ASSERT_TRUE(truth_.is_object());
+  auto whistles = detectVideoWhistles(chapters());
+  ASSERT_TRUE(whistles) << whistles.error();
+  const auto& truth = truth_["whistles_video_s"];
+  ASSERT_EQ(whistles->size(), truth.size());
+  for (size_t i = 0; i < truth.size(); ++i)
+    EXPECT_NEAR((*whistles)[i].time, truth[i].get<double>(), 0.05) << "whistle " << i;
+  // What the issue saw: the first chapter alone has only the first whistles.
+  auto first = detectVideoWhistles(chapter(1));
+  ASSERT_TRUE(first);
+  EXPECT_LT(first->size(), whistles->size());
+}
+
+std::map<int, SyncResult> syncedClocks(const fs::path& game) {
+  std::map<int, SyncResult> out;
+  auto db = db::Database::open(":memory:");
+  EXPECT_TRUE(db);
+  if (!db) return out;
+  EXPECT_TRUE(importGames(game, *db, {"new", "", {}}));
+  auto synced = syncGames(*db, {});
+  EXPECT_TRUE(synced) << synced.error();
+  if (!synced) return out;
+  for (const auto& r : *synced) {
+    EXPECT_TRUE(r.result) << r.error;
+    if (r.result) out[r.playerNumber] = *r.result;
+  }
+  return out;
+}
+
+TEST_F(ChapteredDemo, SyncGivesTheOneFileClocksWithinAFrame) {
+  ASSERT_TRUE(truth_.is_object());
+  const auto one = syncedClocks(oneFile_);
+  const auto joined = syncedClocks(chaptered_);
+  ASSERT_EQ(one.size(), 5u);
+  ASSERT_EQ(joined.size(), 5u);
+  auto db = db::Database::open(":memory:");
+  ASSERT_TRUE(db);
+  ASSERT_TRUE(importGames(chaptered_, *db, {"new", "", {}}));
+  auto logs = db->robotLogs(db->games()->front().id);
+  ASSERT_TRUE(logs);
+  std::printf(
+      "robot  truth offset s  drift ppm | one file offset s  drift ppm | chapters offset s"
+      "  drift ppm\n");
+  for (const auto& t : truth_["robots"]) {
+    const int robot = t["number"];
+    const double offset = t["offset_s"], drift = t["drift"];
+    const SyncResult& a = one.at(robot);
+    const SyncResult& b = joined.at(robot);
+    std::printf("%5d  %14.3f  %9.1f | %17.3f  %9.1f | %17.3f  %9.1f\n", robot, offset, drift * 1e6,
+                a.offset, a.drift * 1e6, b.offset, b.drift * 1e6);
+    for (const auto& l : *logs) {
+      if (l.playerNumber != robot) continue;
+      // Judged over the logged span, as DemoGame.SyncRecoversTheTrueClocksFromAutomaticAnchors.
+      for (double s : {l.beginMs / 1000.0, l.endMs / 1000.0}) {
+        EXPECT_NEAR(b.toVideo(s), a.toVideo(s), 1.0 / 30) << "robot " << robot << " at " << s;
+        EXPECT_NEAR(b.toVideo(s), (1 + drift) * s + offset, 1.0 / 30)
+            << "robot " << robot << " at " << s;
+      }
+    }
+    EXPECT_NEAR(b.drift, a.drift, 5e-6) << "robot " << robot;
+  }
+}
+
+#ifdef KICKLAB_REPLAY_EXE
+// The RGB bytes of a binary PPM.
+std::string ppmPixels(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::string magic;
+  int w = 0, h = 0, max = 0;
+  in >> magic >> w >> h >> max;
+  in.get();
+  std::string px(static_cast<size_t>(w) * h * 3, '\0');
+  in.read(px.data(), static_cast<std::streamsize>(px.size()));
+  return in ? px : "";
+}
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST_F(ChapteredDemo, ReplayFrameCountsFramesAcrossTheCut) {
+  ASSERT_TRUE(truth_.is_object());
+  if (std::system("ffmpeg -version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no ffmpeg CLI";
+  const fs::path tmp = fs::temp_directory_path() / ("kicklab_frame_" + std::to_string(getpid()));
+  fs::create_directories(tmp);
+  struct Remove {
+    fs::path p;
+    ~Remove() { fs::remove_all(p); }
+  } cleanup{tmp};
+  const std::int64_t cut = ChapteredDemo::cut();
+  // Joined frame → (file, its frame) as ffmpeg numbers them.
+  const std::vector<std::tuple<std::int64_t, int, std::int64_t>> cases = {
+      {cut - 1, 1, cut - 1}, {cut, 2, 0}, {cut + 7, 2, 7}};
+  for (const auto& [joined, file, local] : cases) {
+    SCOPED_TRACE("joined frame " + std::to_string(joined));
+    const fs::path out = tmp / ("f" + std::to_string(joined) + ".ppm");
+    const fs::path expected = tmp / ("e" + std::to_string(joined) + ".rgb");
+    const fs::path said = tmp / "stdout.txt";
+    // Chapters given in any order.
+    const std::string cmd = std::string(KICKLAB_REPLAY_EXE) + " frame '" + chapter(2).string() +
+                            "' '" + chapter(1).string() + "' --frame " + std::to_string(joined) +
+                            " --out '" + out.string() + "' > '" + said.string() + "'";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    EXPECT_NE(readAll(said).find("chapter " + std::to_string(file) + " of 2: " +
+                                 demoChapterName(file) + " frame " + std::to_string(local)),
+              std::string::npos)
+        << readAll(said);
+    const std::string ff = "ffmpeg -nostdin -v error -i '" + chapter(file).string() +
+                           "' -vf 'select=eq(n\\," + std::to_string(local) +
+                           ")' -fps_mode passthrough -frames:v 1 -pix_fmt rgb24 -f rawvideo '" +
+                           expected.string() + "'";
+    ASSERT_EQ(std::system(ff.c_str()), 0) << ff;
+    const std::string got = ppmPixels(out);
+    ASSERT_FALSE(got.empty());
+    EXPECT_TRUE(got == readAll(expected)) << "pixels differ from ffmpeg's frame";
+  }
+  // By time: the cut's time is the second chapter's first frame.
+  const std::string t = std::to_string(cut / 30.0);
+  const fs::path said = tmp / "time.txt";
+  const std::string cmd = std::string(KICKLAB_REPLAY_EXE) + " frame '" + chapter(1).string() +
+                          "' '" + chapter(2).string() + "' --time " + t + " --out '" +
+                          (tmp / "t.ppm").string() + "' > '" + said.string() + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  EXPECT_EQ(readAll(said).rfind("frame " + std::to_string(cut) + " of ", 0), 0u) << readAll(said);
+  // Files of two recordings are refused (usage error).
+  const std::string two = std::string(KICKLAB_REPLAY_EXE) + " frame '" + chapter(1).string() +
+                          "' '" + (oneFile_ / "videos" / "RC15-test-half1.mp4").string() +
+                          "' --frame 1 --out '" + (tmp / "x.ppm").string() + "' 2> /dev/null";
+  EXPECT_EQ(WEXITSTATUS(std::system(two.c_str())), 2);
+}
+#endif
+
+}  // namespace
 }  // namespace kicklab::replay

@@ -1,8 +1,10 @@
 #include "kicklab/replay/demo_game.h"
 
 #include <QImage>
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -25,6 +27,7 @@ namespace {
 
 constexpr std::array<const char*, 5> kPlayers{"Anna", "Bert", "Carl", "Dora", "Emil"};
 constexpr int kAudioRate = 48000;
+constexpr int kDemoTake = 42;  // the GoPro file number of the demo's chaptered video
 
 // Which scheme group a default label key belongs to, in the labeling tool's JSON.
 const char* labelGroup(std::string_view key) {
@@ -64,6 +67,12 @@ struct RobotFolder {
 
 }  // namespace
 
+std::string demoChapterName(int chapter) {
+  char name[16];
+  std::snprintf(name, sizeof name, "GH%02d%04d.MP4", std::clamp(chapter, 1, 99), kDemoTake);
+  return name;
+}
+
 core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings& videoSettings,
                               const fs::path& outDir, const DemoProgress& progress) {
   const fs::path dir = outDir / spec.name;
@@ -78,13 +87,29 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
   GameSimulator truthRun(config);
   core::sim::CycleSnapshot snap;
   int cycles = 0;
-  while (truthRun.step(snap)) ++cycles;
+  std::vector<double> cycleTimes;
+  while (truthRun.step(snap)) {
+    ++cycles;
+    cycleTimes.push_back(snap.time);
+  }
   double videoStart = 0.0;
   for (const auto& c : truthRun.stateChanges())
     if (c.state == core::sim::GameState::Ready) {
       videoStart = c.time;
       break;
     }
+  // The video as one file, or as GoPro chapters cut at frame boundaries (each its own file and
+  // encoder, starting on a keyframe, as the camera writes them).
+  const auto videoFrames = static_cast<std::int64_t>(std::count_if(
+      cycleTimes.begin(), cycleTimes.end(), [&](double t) { return t + 1e-9 >= videoStart; }));
+  const int chapterCount = std::clamp(videoSettings.chapters, 1, 99);
+  std::vector<std::string> videoFiles;
+  std::vector<std::int64_t> chapterFirst;
+  for (int c = 0; c < chapterCount; ++c) {
+    videoFiles.push_back(chapterCount == 1 ? spec.name + ".mp4" : demoChapterName(c + 1));
+    chapterFirst.push_back(videoFrames * c / chapterCount);
+  }
+  chapterFirst.push_back(videoFrames);
 
   core::Rng clockRng(core::Rng::deriveSeed(spec.seed, 0xC10C));
   const std::string stamp = "150720-1400";
@@ -122,9 +147,10 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
   es.preset = videoSettings.x264Preset;
   es.crf = videoSettings.crf;
   es.audioSampleRate = kAudioRate;
-  const fs::path videoPath = dir / "videos" / (spec.name + ".mp4");
-  auto encoder = video::VideoEncoder::open(videoPath.string(), es);
+  auto encoder = video::VideoEncoder::open((dir / "videos" / videoFiles[0]).string(), es);
   if (!encoder) return core::Error{encoder.error()};
+  int chapter = 0;
+  std::int64_t videoFrame = 0;
   demo::FieldRenderer renderer(config.field, es.width, es.height);
   demo::AudioSynth audio(whistleVideoTimes, core::Rng::deriveSeed(spec.seed, 0xA0D10));
   std::vector<float> chunk(kAudioRate / config.cyclesPerSecond);
@@ -137,6 +163,16 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
       if (auto s = logs[n].write(snap.cycle, snap.time, snap.robots[n]); !s)
         return core::Error{(dir / robots[n].folder / "game.log").string() + ": " + s.error()};
     if (snap.time + 1e-9 >= videoStart) {
+      if (videoFrame == chapterFirst[static_cast<size_t>(chapter) + 1] &&
+          chapter + 1 < chapterCount) {
+        if (auto s = encoder->finish(); !s) return core::Error{s.error()};
+        ++chapter;
+        auto next = video::VideoEncoder::open(
+            (dir / "videos" / videoFiles[static_cast<size_t>(chapter)]).string(), es);
+        if (!next) return core::Error{next.error()};
+        *encoder = std::move(*next);
+      }
+      ++videoFrame;
       const QImage& frame = renderer.render(snap);
       if (auto s = encoder->addFrame(frame.constBits(), static_cast<int>(frame.bytesPerLine())); !s)
         return core::Error{s.error()};
@@ -159,8 +195,16 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
   truth["seed"] = spec.seed;
   truth["minutes"] = spec.minutes;
   truth["note"] = "synthetic ground truth of a simulated game; labels by annotator 'truth'";
-  truth["video"] = {{"path", "videos/" + spec.name + ".mp4"},
+  json chaptersJson = json::array();
+  for (int c = 0; c < chapterCount; ++c)
+    chaptersJson.push_back({{"path", "videos/" + videoFiles[static_cast<size_t>(c)]},
+                            {"first_frame", chapterFirst[static_cast<size_t>(c)]},
+                            {"frames", chapterFirst[static_cast<size_t>(c) + 1] -
+                                           chapterFirst[static_cast<size_t>(c)]}});
+  truth["video"] = {{"path", "videos/" + videoFiles[0]},
                     {"fps", config.cyclesPerSecond},
+                    {"frames", videoFrames},
+                    {"chapters", chaptersJson},
                     {"start_true_time_s", videoStart}};
   truth["whistles_video_s"] = whistleVideoTimes;
   json goals = json::array();

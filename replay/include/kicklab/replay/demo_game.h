@@ -4,7 +4,8 @@
 //   <out>/<game>/game_logs/<player>_<number>_<NaoXXXX>_<yymmdd-hhmm>/game.log   (home robots)
 //   <out>/<game>/game_logs/<...>/labels-truth.json   (synthetic ground-truth labels, annotator
 //   "truth") <out>/<game>/gc_logs/gc_<yymmdd-hhmm>.yaml        (GameController 3 log)
-//   <out>/<game>/videos/<game>.mp4                    (H.264 + AAC, starts at READY)
+//   <out>/<game>/videos/<game>.mp4                    (H.264 + AAC, starts at READY), or
+//   <out>/<game>/videos/GH010042.MP4, GH020042.MP4, ... (the same video as GoPro chapters)
 //   <out>/<game>/truth.json                           (clock offsets/drifts, kicks, outcomes,
 //   labels)
 // Deterministic for a seed. Needs a QGuiApplication (offscreen is fine) for rendering.
@@ -26,7 +27,14 @@ struct DemoVideoSettings {
   int gop = 120;
   std::string x264Preset = "ultrafast";
   int crf = 26;
+  /// 1: one file <game>.mp4. N > 1 (at most 99): N GoPro chapter files (demoChapterName), the
+  /// video cut at frame boundaries into N nearly equal parts, the sound continuous across them.
+  int chapters = 1;
 };
+
+/// The file name of chapter `chapter` (1-based) of the demo's video: "GH" + 2-digit chapter +
+/// the file number 0042, e.g. "GH020042.MP4".
+std::string demoChapterName(int chapter);
 
 struct DemoGameSpec {
   std::string name;                 ///< folder name, e.g. "RC15-demo-half1"

@@ -21,8 +21,10 @@ struct DiscoveredGame {
   std::string name;  ///< folder name, e.g. "RC15-demo-half1"; labeling-tool layout: "<game>"
   int half = 0;      ///< 1, 2 or 0 when the name does not tell
   std::vector<std::filesystem::path> robotLogs;  ///< game.log files
-  std::vector<std::filesystem::path> videos;     ///< .mp4 .mov .mkv .avi .mts .m2ts .ts
-  std::vector<std::filesystem::path> gcLogs;     ///< GameController logs (yaml, txt, log)
+  /// Video files (.mp4 .mov .mkv .avi .mts .m2ts .ts); chapter files of one take are listed
+  /// one by one here and stored as one video by importGames (video/chapters.h).
+  std::vector<std::filesystem::path> videos;
+  std::vector<std::filesystem::path> gcLogs;  ///< GameController logs (yaml, txt, log)
 };
 
 /// Finds games below `dir`: the log archive layout (<game>/game_logs/<robot>/game.log,
@@ -39,6 +41,7 @@ struct ImportOptions {
 };
 
 struct ImportSummary {
+  /// `videos` counts recordings: the chapter files of one camera take count once.
   int games = 0, robotLogs = 0, videos = 0, gcLogs = 0, events = 0, kicks = 0, skipped = 0;
   std::vector<std::string> problems;  ///< one line per unreadable file or damaged place
 };

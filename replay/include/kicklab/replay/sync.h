@@ -24,6 +24,10 @@ core::Result<std::vector<LogMoment>> readLogMoments(const std::filesystem::path&
 
 /// Whistles in a video's audio track, as video moments (kind "whistle").
 core::Result<std::vector<VideoMoment>> detectVideoWhistles(const std::filesystem::path& video);
+/// Whistles in the audio of a video recorded as chapter files (in recording order), on the
+/// recording's joined clock (video/recording.h); one file is the same as above.
+core::Result<std::vector<VideoMoment>> detectVideoWhistles(
+    const std::vector<std::filesystem::path>& chapters);
 
 struct SyncOptions {
   std::string game;  ///< only this game (name); "" = all games
