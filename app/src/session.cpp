@@ -63,6 +63,7 @@ core::Status Session::selectGame(int index) {
   logs_.clear();
   events_.clear();
   video_.clear();
+  videoChapters_.clear();
   game_ = -1;
   tracksLoaded_ = false;
   if (index < 0 || index >= static_cast<int>(games_.size())) {
@@ -73,7 +74,10 @@ core::Status Session::selectGame(int index) {
   const auto& game = games_[index];
   auto videos = db_.videos(game.id);
   if (!videos) return core::Error{videos.error()};
-  if (!videos->empty()) video_ = videos->front().path;
+  if (!videos->empty()) {
+    video_ = videos->front().path;
+    for (const auto& c : videos->front().chapters) videoChapters_.push_back(c.path);
+  }
   auto logs = db_.robotLogs(game.id);
   if (!logs) return core::Error{logs.error()};
   std::sort(logs->begin(), logs->end(), [](const db::RobotLog& a, const db::RobotLog& b) {

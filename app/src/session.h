@@ -85,6 +85,9 @@ class Session : public QObject {
   int eventIndex(std::int64_t eventId) const;
   /// The game's first video file, "" when it has none.
   const std::string& videoPath() const { return video_; }
+  /// That video's files in recording order (several when it was recorded in chapters; one clock
+  /// over all of them, video/recording.h); empty when the game has no video.
+  const std::vector<std::string>& videoChapters() const { return videoChapters_; }
 
   /// Video time (s) of an event's first / last frame.
   double eventVideoBegin(int event) const;
@@ -120,6 +123,7 @@ class Session : public QObject {
   std::vector<LogEntry> logs_;
   std::vector<EventEntry> events_;
   std::string video_;
+  std::vector<std::string> videoChapters_;
   QThread* trackThread_ = nullptr;
   std::uint64_t generation_ = 0;
   bool tracksLoaded_ = false;

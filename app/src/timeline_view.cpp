@@ -53,6 +53,11 @@ void TimelineView::setCurrentEvent(int event) {
   update();
 }
 
+void TimelineView::setChapterCuts(std::vector<double> seconds) {
+  cuts_ = std::move(seconds);
+  update();
+}
+
 void TimelineView::setDuration(double seconds) {
   duration_ = std::max(1.0, seconds);
   span_ = std::min(span_, duration_);
@@ -129,6 +134,10 @@ void TimelineView::paintEvent(QPaintEvent*) {
     p.drawText(QPointF(x + 2, kRuler - 6),
                QStringLiteral("%1:%2").arg(sec / 60).arg(sec % 60, 2, 10, QLatin1Char('0')));
   }
+  // The video goes on in its next chapter file here: one clock, so only a mark.
+  p.setPen(QPen(QColor(80, 160, 255), 2));
+  for (double t : cuts_)
+    if (t >= begin_ && t <= begin_ + span_) p.drawLine(QPointF(xOf(t), 0), QPointF(xOf(t), kRuler));
   const auto& logs = session_.logs();
   for (int li = 0; li < static_cast<int>(logs.size()); ++li) {
     const int y = kRuler + li * kLane;

@@ -2,7 +2,8 @@
 // Timelines on the video clock: one lane per robot log with its game-state bands as background,
 // the whistles the robot heard as ticks and its kick events as blocks coloured by action; a time
 // ruler with the whistles of the video's audio that the stored sync paired (a dashed line through
-// every lane, so a lane's ticks sit on it when its clock is right); the shared cursor.
+// every lane, so a lane's ticks sit on it when its clock is right); where a video recorded in
+// chapters goes on in its next file (a blue mark on the ruler); the shared cursor.
 // Click sets the cursor (on a block: jumps to that event); wheel zooms around the mouse;
 // Shift+wheel or dragging with the right button scrolls. The view follows the cursor.
 // GUI thread only; Session and TimeCursor must outlive it.
@@ -31,6 +32,9 @@ class TimelineView : public QWidget {
   void setCurrentEvent(int event);
   /// Length of the video (s); the scroll range.
   void setDuration(double seconds);
+  /// Video times (s) where the next chapter file of the video begins (none for one file).
+  void setChapterCuts(std::vector<double> seconds);
+  const std::vector<double>& chapterCuts() const { return cuts_; }
   double viewBegin() const { return begin_; }
   double viewSpan() const { return span_; }
   /// Every whistle tick the timeline draws (visible or scrolled away): the lanes' in lane order,
@@ -59,6 +63,7 @@ class TimelineView : public QWidget {
   TimeCursor& cursor_;
   int current_ = -1;
   double duration_ = 60.0;
+  std::vector<double> cuts_;
   double begin_ = 0.0, span_ = 60.0;
   int dragX_ = 0;
   double dragBegin_ = 0.0;

@@ -58,16 +58,16 @@ VideoController::~VideoController() {
   thread_.wait();
 }
 
-void VideoController::open(const QString& path) {
+void VideoController::open(const QStringList& chapters) {
   pause();
   open_ = false;
   current_ = {};
   requestedFrame_ = -1;
-  emit requestOpen(path);
+  emit requestOpen(chapters);
 }
 
 std::int64_t VideoController::frameAt(double t) const {
-  const auto& index = source_.index;
+  const auto& index = source_.recording;
   if (index.frameCount() == 0) return -1;
   const std::int64_t n = index.frameAt(t);
   if (n >= 0) return n;
@@ -86,7 +86,7 @@ void VideoController::onCursor(double t) {
   ++request_;
   requestClock_.restart();
   worker_->setNewestRequest(request_);
-  emit requestFrame(source_.index.timeOf(n), request_);
+  emit requestFrame(source_.recording.timeOf(n), request_);
 }
 
 void VideoController::customEvent(QEvent* event) {
@@ -168,10 +168,12 @@ void VideoController::tick() {
     playClock_.restart();
     lastPlayedFrame_ = -1;
   }
-  const double end = source_.index.durationSeconds();
+  const double end = source_.recording.durationSeconds();
   if (t >= end) {
     pause();
-    t = source_.index.frameCount() > 0 ? source_.index.timeOf(source_.index.frameCount() - 1) : 0;
+    t = source_.recording.frameCount() > 0
+            ? source_.recording.timeOf(source_.recording.frameCount() - 1)
+            : 0;
   }
   settingCursor_ = true;
   cursor_.setTime(t);
@@ -179,12 +181,13 @@ void VideoController::tick() {
 }
 
 void VideoController::stepFrames(int frames) {
-  if (!open_ || source_.index.frameCount() == 0) return;
+  if (!open_ || source_.recording.frameCount() == 0) return;
   pause();
   const std::int64_t from =
       current_.number >= 0 && settled() ? current_.number : frameAt(cursor_.time());
-  const std::int64_t n = std::clamp<std::int64_t>(from + frames, 0, source_.index.frameCount() - 1);
-  cursor_.setTime(source_.index.timeOf(n));
+  const std::int64_t n =
+      std::clamp<std::int64_t>(from + frames, 0, source_.recording.frameCount() - 1);
+  cursor_.setTime(source_.recording.timeOf(n));
 }
 
 void VideoController::stepSeconds(double seconds) {

@@ -41,8 +41,9 @@ class VideoController : public QObject {
   explicit VideoController(TimeCursor& cursor, QObject* parent = nullptr);
   ~VideoController() override;
 
-  /// Opens `path` on the worker thread; sourceOpened() or failed() follows.
-  void open(const QString& path);
+  /// Opens a video's files (one, or the chapters of one recording in order) on the worker
+  /// thread; sourceOpened() or failed() follows. Times and frame numbers are on its joined clock.
+  void open(const QStringList& chapters);
   bool isOpen() const { return open_; }
   const VideoSource& source() const { return source_; }
   /// The frame on screen (null image before the first).
@@ -80,7 +81,7 @@ class VideoController : public QObject {
   void speedChanged(double speed);
   void failed(const QString& message);
   // To the worker (queued).
-  void requestOpen(const QString& path);
+  void requestOpen(const QStringList& chapters);
   void requestFrame(double seconds, quint64 request);
   void requestPrefetch(const QVector<double>& times);
 

@@ -27,21 +27,23 @@ VideoWorker::VideoWorker() {
 
 VideoWorker::~VideoWorker() = default;
 
-void VideoWorker::open(const QString& path) {
+void VideoWorker::open(const QStringList& chapters) {
   reader_.reset();
   video::ReaderOptions options;
   options.cacheFrames = 48;
   options.prefetchFrames = 6;
   options.prefetchCapacity = 96;
-  auto reader = video::FrameReader::open(path.toStdString(), options);
+  std::vector<std::string> files;
+  for (const QString& c : chapters) files.push_back(c.toStdString());
+  auto reader = video::FrameReader::openChapters(files, options);
   if (!reader) {
     emit failed(QString::fromStdString(reader.error()));
     return;
   }
   reader_ = std::make_unique<video::FrameReader>(std::move(*reader));
   VideoSource source;
-  source.path = path;
-  source.index = reader_->index();
+  source.path = chapters.value(0);
+  source.recording = reader_->recording();
   source.frameRate = reader_->info().frameRate;
   source.width = reader_->info().width;
   source.height = reader_->info().height;
@@ -52,7 +54,7 @@ void VideoWorker::show(double videoSeconds, quint64 request) {
   if (!reader_ || request < newest_.load()) return;
   QElapsedTimer timer;
   timer.start();
-  const auto& index = reader_->index();
+  const auto& index = reader_->recording();
   std::int64_t n = index.frameAt(videoSeconds);
   if (n < 0) n = videoSeconds <= 0.0 ? 0 : index.frameCount() - 1;
   if (n < 0) return;

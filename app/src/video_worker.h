@@ -10,12 +10,13 @@
 #include <QMetaType>
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <QVector>
 #include <atomic>
 #include <cstdint>
 #include <memory>
 
-#include "kicklab/video/frame_index.h"
+#include "kicklab/video/recording.h"
 #include "kicklab/video/video_frame.h"
 
 namespace kicklab::video {
@@ -27,7 +28,7 @@ namespace kicklab::app {
 /// One decoded frame on its way to the screen.
 struct ShownFrame {
   QImage image;              ///< RGB888, shares the decoder's pixels (no copy)
-  qint64 number = -1;        ///< frame number
+  qint64 number = -1;        ///< frame number (on the recording's joined clock)
   double time = 0.0;         ///< video time of the frame, s
   quint64 request = 0;       ///< the request it answers
   double requestedAt = 0.0;  ///< video time asked for, s
@@ -37,10 +38,11 @@ struct ShownFrame {
 /// Wraps a decoded frame as a QImage without copying its pixels.
 QImage toImage(const video::VideoFrame& frame);
 
-/// What the GUI needs to step frame-accurately.
+/// What the GUI needs to step frame-accurately: the recording's joined clock (one file, or
+/// chapter files that form one clock; video/recording.h).
 struct VideoSource {
-  QString path;
-  video::FrameIndex index;
+  QString path;  ///< the first file
+  video::Recording recording;
   double frameRate = 0.0;
   int width = 0, height = 0;
 };
@@ -56,7 +58,8 @@ class VideoWorker : public QObject {
   void setNewestRequest(quint64 request) { newest_.store(request); }
 
  public slots:
-  void open(const QString& path);
+  /// Opens the chapter files of one recording, in recording order (or one file).
+  void open(const QStringList& chapters);
   void show(double videoSeconds, quint64 request);
   void prefetch(const QVector<double>& videoSeconds);
 

@@ -34,7 +34,12 @@ Workspace::Workspace(std::unique_ptr<Session> session, const std::string& preset
   connect(&cursor_, &TimeCursor::timeChanged, this, &Workspace::onCursor);
   connect(timeline_, &TimelineView::eventClicked, &events_, &EventListModel::setCurrent);
   connect(&video_, &VideoController::sourceOpened, this, [this] {
-    timeline_->setDuration(video_.source().index.durationSeconds());
+    const video::Recording& recording = video_.source().recording;
+    timeline_->setDuration(recording.durationSeconds());
+    std::vector<double> cuts;
+    for (int c = 1; c < recording.chapterCount(); ++c)
+      cuts.push_back(recording.chapters()[static_cast<size_t>(c)].startSeconds);
+    timeline_->setChapterCuts(std::move(cuts));
     prefetchAround(events_.current());
   });
   connect(&video_, &VideoController::failed, this, &Workspace::problem);
@@ -46,15 +51,21 @@ Workspace::Workspace(std::unique_ptr<Session> session, const std::string& preset
   connect(session_.get(), &Session::tracksLoaded, this, [this] { onCursor(cursor_.time()); });
   connect(session_.get(), &Session::gameChanged, this, [this] {
     undo_.clear();
-    if (!session_->videoPath().empty()) video_.open(QString::fromStdString(session_->videoPath()));
+    if (!session_->videoPath().empty()) video_.open(videoChapters());
     events_.next();
   });
 
   if (session_->videoPath().empty())
     problems_ << tr("this game has no video");
   else
-    video_.open(QString::fromStdString(session_->videoPath()));
+    video_.open(videoChapters());
   events_.next();
+}
+
+QStringList Workspace::videoChapters() const {
+  QStringList files;
+  for (const std::string& c : session_->videoChapters()) files << QString::fromStdString(c);
+  return files;
 }
 
 Workspace::~Workspace() {

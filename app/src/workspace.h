@@ -11,6 +11,7 @@
 
 #include <QObject>
 #include <QPointer>
+#include <QStringList>
 #include <QUndoStack>
 #include <memory>
 #include <optional>
@@ -69,6 +70,8 @@ class Workspace : public QObject {
   void problem(const QString& message);
 
  private:
+  /// The session's video files (its chapters in order) for the player.
+  QStringList videoChapters() const;
   void onCurrentEvent(int event);
   void onCursor(double t);
   void prefetchAround(int event);

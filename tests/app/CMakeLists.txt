@@ -8,6 +8,7 @@ add_executable(app_tests
   models_test.cpp
   crash_test.cpp
   menu_test.cpp
+  chapters_test.cpp
 )
 target_link_libraries(app_tests PRIVATE kicklab_app Qt5::Test GTest::gtest)
 target_compile_definitions(app_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
