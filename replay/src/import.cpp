@@ -314,6 +314,21 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
       options.report(line);
     }
     for (const auto& chapters : recordings) {
+      // A chapter not copied off the card shifts the clock of every later one: say so.
+      int expected = -1;
+      for (const std::string& file : chapters) {
+        const auto name = video::goproName(file);
+        if (!name) break;
+        if (expected < 0) expected = name->take.rfind("GOPR", 0) == 0 ? 0 : 1;
+        if (name->chapter != expected) {
+          const std::string problem = file + ": GoPro chapter " + std::to_string(expected) +
+                                      " of this take is missing; " +
+                                      "video times from here on are early by its length";
+          summary.problems.push_back(problem);
+          if (options.report) options.report(problem);
+        }
+        expected = name->chapter + 1;
+      }
       db::Video video;
       video.gameId = *gameId;
       bool readable = true;

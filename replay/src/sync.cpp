@@ -150,9 +150,9 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
         if (options.report)
           options.report("game " + game.name + ": " + std::to_string(whistles->size()) +
                          " whistles in " + videos->front().path +
-                         (chapters.size() > 1
-                              ? " and its " + std::to_string(chapters.size() - 1) + " next chapters"
-                              : ""));
+                         (chapters.size() > 1 ? " (" + std::to_string(chapters.size()) +
+                                                    " chapter files, one clock)"
+                                              : ""));
       }
     }
     auto files = db.gameFiles(game.id);

@@ -448,3 +448,29 @@ TEST_F(ChapteredDemo, ReplayFrameCountsFramesAcrossTheCut) {
 
 }  // namespace
 }  // namespace kicklab::replay
+
+namespace kicklab::replay {
+namespace {
+
+// A chapter left on the camera's card: the take is still one video, and the gap is reported.
+TEST(ChapterImport, AMissingGoProChapterIsReported) {
+  const fs::path dir = fs::temp_directory_path() / ("kicklab_gap_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "game" / "game_logs");
+  fs::create_directories(dir / "game" / "videos");
+  for (const char* name : {"GH010042.MP4", "GH030042.MP4"})
+    std::ofstream(dir / "game" / "videos" / name) << "not really a video";
+  auto db = db::Database::open(":memory:");
+  ASSERT_TRUE(db);
+  auto summary = importGames(dir / "game", *db, {"", "", {}});
+  ASSERT_TRUE(summary) << summary.error();
+  EXPECT_EQ(summary->videos, 1);
+  ASSERT_EQ(summary->problems.size(), 1u);
+  EXPECT_NE(summary->problems[0].find("GH030042.MP4: GoPro chapter 2 of this take is missing"),
+            std::string::npos)
+      << summary->problems[0];
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace kicklab::replay
