@@ -17,8 +17,10 @@
 //
 // Thread-safety: every public member may be called from any thread; calls are serialized by an
 // internal mutex (one caller decodes at a time). Prefetching runs on one background thread with
-// its own demuxer and decoder, so it never blocks the caller except while handing over a frame.
-// The reader is movable, not copyable; destroying it stops and joins the prefetch thread.
+// its own demuxers and decoders, so it never blocks the caller except while handing over a frame.
+// Each side opens a chapter's file when it first needs a frame of it and keeps at most two
+// chapters open (the least recently used is closed). The reader is movable, not copyable;
+// destroying it stops and joins the prefetch thread.
 //
 // Errors: open() fails for missing, unreadable, truncated-beyond-use or non-video files and for
 // streams without a decoder; frame access fails with a message naming the file and the frame.
