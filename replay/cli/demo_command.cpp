@@ -20,6 +20,7 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
     std::string home, away = "legacy";
     std::string x264Preset = "ultrafast";
     std::string logStyle = "2015";
+    int chapters = 1;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -41,6 +42,10 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
                   "from GameController packets) or 2019 (robots hear and log whistles)")
       ->capture_default_str()
       ->check(CLI::IsMember({"2015", "2019"}));
+  cmd->add_option("--chapters", opt->chapters,
+                  "Write each video as N GoPro chapter files (GH010042.MP4, GH020042.MP4, ...)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 99));
   cmd->callback([opt, &exitCode] {
     DemoVideoSettings video;
     if (std::sscanf(opt->size.c_str(), "%dx%d", &video.width, &video.height) != 2 ||
@@ -50,6 +55,7 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
       return;
     }
     video.x264Preset = opt->x264Preset;
+    video.chapters = opt->chapters;
     std::vector<DemoGameSpec> games;
     if (opt->home.empty()) {
       auto d = defaultDemoGames(opt->seed, opt->minutes, opt->logStyle);

@@ -26,3 +26,9 @@ target_compile_definitions(kicklab_report_tests PRIVATE
   KICKLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   KICKLAB_REPLAY_EXE="$<TARGET_FILE:replay>")
 add_dependencies(kicklab_report_tests replay)
+
+# The chaptered demo's `replay frame` test runs the CLI itself.
+if(TARGET replay)
+  add_dependencies(kicklab_replay_tests replay)
+  target_compile_definitions(kicklab_replay_tests PRIVATE KICKLAB_REPLAY_EXE="$<TARGET_FILE:replay>")
+endif()
