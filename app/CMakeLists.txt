@@ -6,6 +6,7 @@ add_library(kicklab_app STATIC
   src/annotation_model.cpp
   src/event_list_model.cpp
   src/field_view.cpp
+  src/hotkey_focus.cpp
   src/instrumented_run.cpp
   src/label_commands.cpp
   src/label_panel.cpp

@@ -39,7 +39,7 @@ LabelPanel::LabelPanel(Session& session, AnnotationModel& annotations, EventList
       table_(new QTableView(this)) {
   header_->setTextFormat(Qt::RichText);
   header_->setWordWrap(true);
-  comment_->setPlaceholderText(tr("comment (Enter stores it)"));
+  comment_->setPlaceholderText(tr("comment (Ctrl+Return to edit, Enter stores it)"));
   saved_->setTextFormat(Qt::PlainText);
   labeled_->addItems({tr("all"), tr("labeled"), tr("unlabeled")});
 

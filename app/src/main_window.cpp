@@ -18,6 +18,7 @@
 
 #include "background_job.h"
 #include "field_view.h"
+#include "hotkey_focus.h"
 #include "kicklab/db/database.h"
 #include "kicklab/replay/import.h"
 #include "kicklab/replay/presets.h"
@@ -34,7 +35,6 @@ namespace kicklab::app {
 
 namespace {
 constexpr int kMaxRecent = 8;
-const double kSpeeds[] = {0.1, 0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0};
 }  // namespace
 
 MainWindow::MainWindow(WindowOptions options, QWidget* parent)
@@ -44,6 +44,7 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
     options_.annotator =
         settings.value("annotator", qEnvironmentVariable("USER", "annotator")).toString();
   setWindowTitle(tr("KickLab"));
+  hotkeyFocus_ = new HotkeyFocus(*this);
   status_ = new QLabel(this);
   statusBar()->addWidget(status_, 1);
   auto* placeholder = new QLabel(tr("Open a KickLab database (File ▸ Open, Ctrl+O)"), this);
@@ -154,18 +155,10 @@ void MainWindow::installShortcuts() {
          [events] { events->nextUnlabeled(); });
   addKey(tr("Event start"), {QKeySequence(Qt::Key_Home)}, [w] { w->seekToCurrentEvent(); });
   addKey(tr("Loop event on/off"), keys({}, "L"), [video] { video->setLooping(!video->looping()); });
-  addKey(tr("Slower"), {QKeySequence(Qt::Key_BracketLeft)}, [video] {
-    double s = kSpeeds[0];
-    for (double x : kSpeeds)
-      if (x < video->speed() - 1e-9) s = x;
-    video->setSpeed(s);
-  });
-  addKey(tr("Faster"), {QKeySequence(Qt::Key_BracketRight)}, [video] {
-    double s = kSpeeds[std::size(kSpeeds) - 1];
-    for (auto it = std::rbegin(kSpeeds); it != std::rend(kSpeeds); ++it)
-      if (*it > video->speed() + 1e-9) s = *it;
-    video->setSpeed(s);
-  });
+  addKey(tr("Slower"), {QKeySequence(Qt::Key_BracketLeft)},
+         [video] { video->setSpeed(slowerSpeed(video->speed())); });
+  addKey(tr("Faster"), {QKeySequence(Qt::Key_BracketRight)},
+         [video] { video->setSpeed(fasterSpeed(video->speed())); });
   // Not plain Return: the comment field needs Return to store itself.
   addKey(tr("Comment"), {QKeySequence(QStringLiteral("Ctrl+Return"))},
          [w] { w->labelPanel()->commentEdit()->setFocus(); });
@@ -189,6 +182,7 @@ void MainWindow::placeViews() {
     return d;
   };
   dock(w->labelPanel(), tr("Labels"), "labels", Qt::RightDockWidgetArea);
+  hotkeyFocus_->allowEditor(w->labelPanel()->commentEdit());
   auto* field = dock(w->fieldView(), tr("Field"), "field", Qt::LeftDockWidgetArea);
   auto* sync = dock(w->syncPanel(), tr("Sync"), "sync", Qt::LeftDockWidgetArea);
   tabifyDockWidget(field, sync);
@@ -226,10 +220,18 @@ bool MainWindow::openDatabase(const QString& path) {
   rebuildGameMenu();
   connect(&workspace_->session(), &Session::gameChanged, this, &MainWindow::rebuildGameMenu);
   rememberRecent(path);
+  dbName_ = QFileInfo(path).fileName();
+  VideoController* video = &workspace_->video();
+  connect(&workspace_->events(), &EventListModel::currentChanged, this, &MainWindow::updateTitle);
+  connect(&workspace_->session(), &Session::gameChanged, this, &MainWindow::updateTitle);
+  connect(video, &VideoController::frameShown, this, &MainWindow::updateTitle);
+  connect(video, &VideoController::playingChanged, this, &MainWindow::updateTitle);
+  connect(video, &VideoController::speedChanged, this, &MainWindow::updateTitle);
+  connect(video, &VideoController::loopingChanged, this, &MainWindow::updateTitle);
+  updateTitle();
   const auto& s = workspace_->session();
   const QString game =
       s.gameIndex() >= 0 ? QString::fromStdString(s.games()[s.gameIndex()].name) : tr("no game");
-  setWindowTitle(tr("KickLab — %1 — %2").arg(QFileInfo(path).fileName(), game));
   showStatus(tr("%1: %2 events of %3 robot logs · annotator %4 · scheme %5")
                  .arg(game)
                  .arg(s.events().size())
@@ -268,6 +270,22 @@ void MainWindow::rebuildGameMenu() {
     });
   }
   gameMenu_->setEnabled(!gameMenu_->isEmpty());
+}
+
+void MainWindow::updateTitle() {
+  if (!workspace_) return setWindowTitle(tr("KickLab"));
+  const Session& s = workspace_->session();
+  const VideoController& v = workspace_->video();
+  const QString game =
+      s.gameIndex() >= 0 ? QString::fromStdString(s.games()[s.gameIndex()].name) : tr("no game");
+  const int event = workspace_->events().current();
+  QString where = event >= 0 ? tr("event %1/%2").arg(event + 1).arg(s.events().size())
+                             : tr("no event (%1)").arg(s.events().size());
+  if (v.isOpen() && v.current().number >= 0) where += tr(" · frame %1").arg(v.current().number);
+  setWindowTitle(tr("KickLab — %1 — %2 — %3 · %4 · %5× · loop %6")
+                     .arg(dbName_, game, where, v.playing() ? tr("playing") : tr("paused"))
+                     .arg(v.speed())
+                     .arg(v.looping() ? tr("on") : tr("off")));
 }
 
 QString MainWindow::statusText() const {

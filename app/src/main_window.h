@@ -3,7 +3,10 @@
 // Game: which game of the database; Replay: run a preset, automatic sync, export the report;
 // View: the docks, other robots' beliefs; Settings: annotator), the window-wide hotkeys, and the
 // docks holding the Workspace's views. Remembers the window layout, recent
-// databases and the annotator name in QSettings. GUI thread only.
+// databases and the annotator name in QSettings. The keyboard belongs to the hotkeys: no widget
+// but the comment field, while the user edits it, takes the focus (HotkeyFocus). The title shows
+// where the user is: "KickLab — DB — GAME — event 3/11 · frame 412 · paused · 1× · loop on".
+// GUI thread only.
 
 #include <QMainWindow>
 #include <QString>
@@ -17,6 +20,7 @@ class QMenu;
 
 namespace kicklab::app {
 
+class HotkeyFocus;
 class Workspace;
 
 struct WindowOptions {
@@ -62,6 +66,7 @@ class MainWindow : public QMainWindow {
   void exportReport();
   void showProblem(const QString& message);
   void showStatus(const QString& text);
+  void updateTitle();
   QAction* addKey(const QString& text, const QList<QKeySequence>& keys, std::function<void()> slot);
 
   WindowOptions options_;
@@ -73,6 +78,8 @@ class MainWindow : public QMainWindow {
   QMenu* gameMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QLabel* status_ = nullptr;
+  HotkeyFocus* hotkeyFocus_ = nullptr;
+  QString dbName_;
   QString lastError_;
 };
 

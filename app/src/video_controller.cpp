@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QEvent>
 #include <algorithm>
+#include <iterator>
 
 #include "time_cursor.h"
 
@@ -112,6 +113,20 @@ void VideoController::onFrame(const ShownFrame& frame) {
   emit frameShown(current_);
 }
 
+double slowerSpeed(double speed) {
+  double s = kPlaybackSpeeds[0];
+  for (double x : kPlaybackSpeeds)
+    if (x < speed - 1e-9) s = x;
+  return s;
+}
+
+double fasterSpeed(double speed) {
+  double s = kPlaybackSpeeds[std::size(kPlaybackSpeeds) - 1];
+  for (auto it = std::rbegin(kPlaybackSpeeds); it != std::rend(kPlaybackSpeeds); ++it)
+    if (*it > speed + 1e-9) s = *it;
+  return s;
+}
+
 void VideoController::setSpeed(double speed) {
   speed = std::clamp(speed, 0.1, 4.0);
   if (speed == speed_) return;
@@ -124,7 +139,9 @@ void VideoController::setSpeed(double speed) {
 }
 
 void VideoController::setLooping(bool on) {
+  if (on == loop_) return;
   loop_ = on;
+  emit loopingChanged(loop_);
 }
 
 void VideoController::setLoopWindow(double begin, double end) {

@@ -25,6 +25,12 @@ namespace kicklab::app {
 
 class TimeCursor;
 
+/// The playback speeds the speed control offers and `[` / `]` step through (× real time).
+inline constexpr double kPlaybackSpeeds[] = {0.1, 0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0};
+/// The next speed of kPlaybackSpeeds below / above `speed` (the slowest / fastest at the ends).
+double slowerSpeed(double speed);
+double fasterSpeed(double speed);
+
 struct PlaybackStats {
   qint64 shown = 0;          ///< frames shown while playing
   qint64 dropped = 0;        ///< frames skipped while playing at speed ≤ 1
@@ -78,6 +84,7 @@ class VideoController : public QObject {
   void frameShown(const kicklab::app::ShownFrame& frame);
   void playingChanged(bool playing);
   void speedChanged(double speed);
+  void loopingChanged(bool on);
   void failed(const QString& message);
   // To the worker (queued).
   void requestOpen(const QString& path);

@@ -1,7 +1,7 @@
 #include "video_view.h"
 
 #include <QCheckBox>
-#include <QDoubleSpinBox>
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPainter>
@@ -46,13 +46,13 @@ VideoView::VideoView(VideoController& controller, QWidget* parent)
   play_->setText(tr("Play"));
   play_->setToolTip(tr("Play/pause (Space)"));
   play_->setFocusPolicy(Qt::NoFocus);
-  speed_ = new QDoubleSpinBox(this);
-  speed_->setRange(0.1, 4.0);
-  speed_->setSingleStep(0.1);
-  speed_->setDecimals(1);
-  speed_->setSuffix(QStringLiteral("×"));
-  speed_->setValue(controller.speed());
+  // A list, not a spin box: a spin box's text field takes the hotkeys' letters and Ctrl+Z when
+  // focused, and its one-decimal steps could not hold 0.25× (issue 13).
+  speed_ = new QComboBox(this);
+  for (double s : kPlaybackSpeeds) speed_->addItem(QStringLiteral("%1×").arg(s), s);
+  speed_->setCurrentIndex(speed_->findData(controller.speed()));
   speed_->setToolTip(tr("Playback speed ([ slower, ] faster)"));
+  speed_->setFocusPolicy(Qt::NoFocus);
   loop_ = new QCheckBox(tr("Loop event"), this);
   loop_->setChecked(controller.looping());
   loop_->setToolTip(tr("Loop the event window: begin − 1 s … end + 3 s (L)"));
@@ -75,12 +75,12 @@ VideoView::VideoView(VideoController& controller, QWidget* parent)
   connect(play_, &QToolButton::clicked, &controller_, &VideoController::togglePlay);
   connect(&controller_, &VideoController::playingChanged, this,
           [this](bool playing) { play_->setText(playing ? tr("Pause") : tr("Play")); });
-  connect(speed_, QOverload<double>::of(&QDoubleSpinBox::valueChanged), &controller_,
-          &VideoController::setSpeed);
-  connect(&controller_, &VideoController::speedChanged, this, [this](double s) {
-    if (speed_->value() != s) speed_->setValue(s);
-  });
+  connect(speed_, QOverload<int>::of(&QComboBox::activated), &controller_,
+          [this](int i) { controller_.setSpeed(speed_->itemData(i).toDouble()); });
+  connect(&controller_, &VideoController::speedChanged, this,
+          [this](double s) { speed_->setCurrentIndex(speed_->findData(s)); });
   connect(loop_, &QCheckBox::toggled, &controller_, &VideoController::setLooping);
+  connect(&controller_, &VideoController::loopingChanged, loop_, &QCheckBox::setChecked);
   connect(&controller_, &VideoController::frameShown, this, &VideoView::onFrame);
   connect(&controller_, &VideoController::failed, this,
           [this](const QString& m) { frame_->setFrame({}, m); });

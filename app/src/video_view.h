@@ -1,12 +1,14 @@
 #pragma once
 // The video panel: the frame on screen (aspect-fit), frame number and time, and the playback
-// controls (play/pause, speed 0.1–4×, loop the event window). Shows what VideoController
-// delivers; it never decodes. GUI thread only; the controller must outlive the view.
+// controls (play/pause, speed out of kPlaybackSpeeds, loop the event window). Shows what
+// VideoController delivers; it never decodes. None of its controls takes the keyboard focus
+// (a click on them leaves the keys to the window's hotkeys). GUI thread only; the controller
+// must outlive the view.
 
 #include <QWidget>
 
 class QCheckBox;
-class QDoubleSpinBox;
+class QComboBox;
 class QLabel;
 class QToolButton;
 
@@ -56,7 +58,7 @@ class VideoView : public QWidget {
   VideoController& controller_;
   FrameWidget* frame_;
   QToolButton* play_;
-  QDoubleSpinBox* speed_;
+  QComboBox* speed_;
   QCheckBox* loop_;
   QLabel* position_;
   QString syncNote_;

@@ -19,3 +19,25 @@ add_test(NAME app_tests COMMAND app_tests)
 set_tests_properties(app_tests PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
   TIMEOUT 300)
+
+# The real binary under real X input (issue 13): its own Xvfb, xdotool; skipped (77) with a
+# message when no X server can be started.
+add_executable(app_real_input_tests
+  real_input_main.cpp
+  real_input_fixture.cpp
+  real_input_test.cpp
+  x_input.cpp
+  demo_fixture.cpp
+)
+target_link_libraries(app_real_input_tests PRIVATE kicklab_app Qt5::Test GTest::gtest)
+target_compile_definitions(app_real_input_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
+                                                        KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
+                                                        KICKLAB_APP_EXE="$<TARGET_FILE:kicklab>"
+                                                        KICKLAB_DEMO_FOLDER="demo-s7-0.5min-x")
+add_dependencies(app_real_input_tests kicklab)
+kicklab_configure_target(app_real_input_tests)
+add_test(NAME app_real_input_tests COMMAND app_real_input_tests)
+set_tests_properties(app_real_input_tests PROPERTIES
+  ENVIRONMENT "KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
+  SKIP_RETURN_CODE 77
+  TIMEOUT 900)

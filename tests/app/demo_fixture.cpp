@@ -13,10 +13,15 @@
 
 namespace fs = std::filesystem;
 
+// Test binaries that ctest may run at the same time each make their own copy of the demo game.
+#ifndef KICKLAB_DEMO_FOLDER
+#define KICKLAB_DEMO_FOLDER "demo-s7-0.5min"
+#endif
+
 namespace kicklab::app::test {
 
 fs::path demoGameFolder() {
-  const fs::path dir = fs::path(KICKLAB_BINARY_DIR) / "tests" / "app" / "demo-s7-0.5min";
+  const fs::path dir = fs::path(KICKLAB_BINARY_DIR) / "tests" / "app" / KICKLAB_DEMO_FOLDER;
   const fs::path done = dir / "complete";
   if (fs::exists(done)) return dir;
   fs::remove_all(dir);

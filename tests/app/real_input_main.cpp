@@ -1,0 +1,43 @@
+// The real-input tests (issue 13) run on an X server of their own: Xvfb is started before the
+// QApplication, which uses it too (xcb), so the reference window the tests measure is laid out
+// on the same screen, with the same fonts, as the kicklab process they drive. Exit code 77
+// (ctest SKIP_RETURN_CODE) with a message when no X server can be started here.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <cstdio>
+#include <cstdlib>
+
+#include "x_input.h"
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  constexpr int kSkip = 77;
+  if (QStandardPaths::findExecutable("xdotool").isEmpty()) {
+    std::printf("SKIPPED: xdotool is not installed (scripts/setup installs it)\n");
+    return kSkip;
+  }
+  std::string why;
+  auto server = kicklab::app::test::XServer::start(why);
+  if (!server) {
+    std::printf("SKIPPED: no X server can be started: %s (scripts/setup installs xvfb)\n",
+                why.c_str());
+    return kSkip;
+  }
+  ::setenv("DISPLAY", server->display().c_str(), 1);
+  ::setenv("QT_QPA_PLATFORM", "xcb", 1);
+  // The reference window's settings: none, as for a first start of kicklab.
+  QTemporaryDir config;
+  ::setenv("XDG_CONFIG_HOME", config.path().toUtf8().constData(), 1);
+  std::printf("real input on Xvfb %s\n", server->display().c_str());
+  int rc = 0;
+  {
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("KickLab");
+    QApplication::setApplicationName("kicklab");
+    rc = RUN_ALL_TESTS();
+  }
+  return rc;
+}
