@@ -320,13 +320,13 @@ void RealInput::expectHotkeysOwnTheKeyboard(const std::string& after, const std:
   for (const auto& [k, label] : probes) {
     key(k);
     toggle(label);
-    EXPECT_TRUE(waitLabels([&](const StoredLabels& l) { return l == want; }))
+    EXPECT_TRUE(waitLabels([&](const StoredLabels& l) { return l == want; }, annotator))
         << k.toStdString() << " did not toggle " << label << " of event " << id;
   }
   for (auto it = probes.rbegin(); it != probes.rend(); ++it) {
     key("ctrl+z");
     toggle(it->second);
-    EXPECT_TRUE(waitLabels([&](const StoredLabels& l) { return l == want; }))
+    EXPECT_TRUE(waitLabels([&](const StoredLabels& l) { return l == want; }, annotator))
         << "Ctrl+Z did not undo " << it->second << " of event " << id;
   }
   // Space, twice

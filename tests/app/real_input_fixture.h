@@ -89,7 +89,7 @@ class RealInput : public ::testing::Test {
   bool waitTitle(F done, int ms = 10000);
   StoredLabels labels(const std::string& annotator = "tester");
   template <typename F>
-  bool waitLabels(F done, int ms = 10000);
+  bool waitLabels(F done, const std::string& annotator = "tester", int ms = 10000);
   std::string comment(std::int64_t eventId, const std::string& annotator = "tester");
   bool waitComment(std::int64_t eventId, const std::string& text, int ms = 10000);
   /// The event id the title shows as current.
@@ -125,11 +125,11 @@ bool RealInput::waitTitle(F done, int ms) {
 }
 
 template <typename F>
-bool RealInput::waitLabels(F done, int ms) {
+bool RealInput::waitLabels(F done, const std::string& annotator, int ms) {
   QElapsedTimer t;
   t.start();
   for (;;) {
-    if (done(labels())) return true;
+    if (done(labels(annotator))) return true;
     if (t.elapsed() > ms) return false;
     QTest::qWait(15);
   }

@@ -153,10 +153,11 @@ TEST_F(RealInput, CommentEditTakesTheKeysAndReturnOrEscapeGiveThemBack) {
   EXPECT_TRUE(waitComment(id, "late kick 2 q")) << comment(id);
   expectHotkeysOwnTheKeyboard("a click into the comment, then on the video");
 
-  // Ctrl+Z while not editing undoes the comment too.
+  // Ctrl+Z while not editing undoes the comment too; one event's comment edits in a row merge
+  // into one undo step (the label toggles in between were undone).
   const StoredLabels now = labels();
   key("ctrl+z");
-  EXPECT_TRUE(waitComment(id, "late kick 2")) << comment(id);
+  EXPECT_TRUE(waitComment(id, "")) << comment(id);
   EXPECT_EQ(labels(), now);
 }
 
@@ -224,9 +225,7 @@ TEST_F(RealInput, DialogsLeaveTheKeysToTheHotkeysWhenTheyClose) {
   ASSERT_TRUE(waitTitle([&](const TitleState&) {
     return findWindow("Open KickLab database").isEmpty();
   })) << "Escape did not close the open dialog";
-  EXPECT_TRUE(
-      waitTitle([&](const TitleState&) { return xdotool({"getwindowfocus"}) == window_; }, 3000))
-      << "the main window did not get the input focus back";
+  // There is no window manager to give the main window the input focus back: do what it does.
   focus(window_);
   expectHotkeysOwnTheKeyboard("the open dialog (Ctrl+O, Escape)");
 
