@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <cstdlib>
 #include <fstream>
 
 #include "kicklab/db/database.h"
@@ -55,9 +56,14 @@ namespace {
 DemoDatabase build() {
   DemoDatabase d;
   const fs::path demo = demoGameFolder();
-  d.dir = fs::temp_directory_path() / ("kicklab-app-test-" + std::to_string(::getpid()));
-  fs::remove_all(d.dir);
-  fs::create_directories(d.dir);
+  // A new folder of its own (mkdtemp): a name made of the process id is not unique across the
+  // PID namespaces of sessions sharing /tmp, and a second test binary removed the first's files.
+  std::string dir = (fs::temp_directory_path() / "kicklab-app-test-XXXXXX").string();
+  if (::mkdtemp(dir.data()) == nullptr) {
+    ADD_FAILURE() << "cannot make a folder like " << dir;
+    return d;
+  }
+  d.dir = dir;
   d.db = (d.dir / "demo.db").string();
   if (demo.empty()) return d;
   auto db = db::Database::open(d.db);

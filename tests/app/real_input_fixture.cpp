@@ -10,6 +10,7 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QRegularExpression>
+#include <QScreen>
 #include <QTabBar>
 
 #include "demo_fixture.h"
@@ -124,11 +125,14 @@ ReferenceLayout buildLayout() {
   L.comment = panel->commentEdit()->mapTo(&win, panel->commentEdit()->rect().center());
   L.video =
       w.videoView()->frameWidget()->mapTo(&win, w.videoView()->frameWidget()->rect().center());
-  for (QAction* a : win.menuBar()->actions())
-    if (a->text().remove(QLatin1Char('&')) == QLatin1String("Settings"))
-      L.settingsMenu = win.menuBar()->mapTo(&win, win.menuBar()->actionGeometry(a).center());
+  for (QAction* a : win.menuBar()->actions()) {
+    const QPoint at = win.menuBar()->mapTo(&win, win.menuBar()->actionGeometry(a).center());
+    if (a->text().remove(QLatin1Char('&')) == QLatin1String("Settings")) L.settingsMenu = at;
+    if (a->text().remove(QLatin1Char('&')) == QLatin1String("Replay")) L.replayMenu = at;
+  }
 
   TimelineView* timeline = w.timeline();
+  L.timeline = QRect(timeline->mapTo(&win, QPoint(0, 0)), timeline->size());
   for (int y = 0; y < timeline->height() && L.timelineEventIndex < 0; y += 2)
     for (int x = 0; x < timeline->width(); x += 2) {
       const int e = timeline->eventAt({x, y});
@@ -268,6 +272,13 @@ std::string RealInput::comment(std::int64_t eventId, const std::string& annotato
 
 bool RealInput::waitComment(std::int64_t eventId, const std::string& text, int ms) {
   return waitUntil([&] { return comment(eventId) == text; }, ms);
+}
+
+QImage RealInput::grab(const QRect& rect) {
+  return QGuiApplication::primaryScreen()
+      ->grabWindow(static_cast<WId>(window_.toULongLong()), rect.x(), rect.y(), rect.width(),
+                   rect.height())
+      .toImage();
 }
 
 std::int64_t RealInput::currentEventId() {

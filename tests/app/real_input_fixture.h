@@ -13,8 +13,10 @@
 #include <gtest/gtest.h>
 
 #include <QElapsedTimer>
+#include <QImage>
 #include <QPoint>
 #include <QProcess>
+#include <QRect>
 #include <QSize>
 #include <QString>
 #include <QTemporaryDir>
@@ -42,7 +44,8 @@ struct ReferenceLayout {
   std::vector<std::pair<QString, std::string>> hotkeys;  ///< xdotool key name, label key
   std::vector<ClickTarget> widgets;      ///< every clickable widget, Field dock raised
   std::vector<ClickTarget> syncWidgets;  ///< the sync panel's, Sync dock raised
-  QPoint syncTab, fieldTab, comment, video, settingsMenu;
+  QPoint syncTab, fieldTab, comment, video, settingsMenu, replayMenu;
+  QRect timeline;               ///< the timeline view
   QPoint timelineEvent;         ///< on an event block of the timeline right after start
   int timelineEventIndex = -1;  ///< that event (session index)
 };
@@ -92,6 +95,8 @@ class RealInput : public ::testing::Test {
   bool waitLabels(F done, const std::string& annotator = "tester", int ms = 10000);
   std::string comment(std::int64_t eventId, const std::string& annotator = "tester");
   bool waitComment(std::int64_t eventId, const std::string& text, int ms = 10000);
+  /// The pixels of `rect` (window coordinates) of the kicklab window, as on the X screen.
+  QImage grab(const QRect& rect);
   /// The event id the title shows as current.
   std::int64_t currentEventId();
   /// A visible window of the kicklab process whose name matches `nameRegex`, "" when none.

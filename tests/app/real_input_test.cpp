@@ -213,6 +213,35 @@ TEST_F(RealInput, EventChangesLeaveTheKeysToTheHotkeys) {
   expectHotkeysOwnTheKeyboard("U");
 }
 
+TEST_F(RealInput, TimelineWheelZoomsShiftWheelAndRightDragScroll) {
+  const QRect r = layout().timeline;
+  ASSERT_FALSE(r.isEmpty());
+  const int event = title().event;
+  const QString x = QString::number(r.center().x()), y = QString::number(r.center().y());
+  xdotool({"mousemove", "--window", window_, "--sync", x, y});
+  QTest::qWait(200);
+  const auto changes = [this, &r](const QImage& before) {
+    QElapsedTimer t;
+    t.start();
+    while (grab(r) == before && t.elapsed() < 5000) QTest::qWait(20);
+    return grab(r) != before;
+  };
+  const QImage start = grab(r);
+  ASSERT_FALSE(start.isNull());
+  QTest::qWait(300);
+  ASSERT_EQ(grab(r), start) << "the timeline changes by itself: nothing to compare with";
+  xdotool({"click", "4"});  // wheel up: zoom in around the pointer
+  EXPECT_TRUE(changes(start)) << "the wheel did not zoom the timeline";
+  const QImage zoomed = grab(r);
+  xdotool({"keydown", "shift", "click", "5", "keyup", "shift"});
+  EXPECT_TRUE(changes(zoomed)) << "Shift+wheel did not scroll the timeline";
+  const QImage scrolled = grab(r);
+  xdotool({"mousedown", "3", "mousemove_relative", "--sync", "150", "0", "mouseup", "3"});
+  EXPECT_TRUE(changes(scrolled)) << "a right-drag did not scroll the timeline";
+  EXPECT_EQ(title().event, event) << "the wheel or a drag changed the event";
+  expectHotkeysOwnTheKeyboard("the timeline's wheel and right-drag");
+}
+
 TEST_F(RealInput, DialogsLeaveTheKeysToTheHotkeysWhenTheyClose) {
   // Ctrl+O: the open dialog; Escape closes it.
   key("ctrl+o");
