@@ -128,7 +128,6 @@ ReferenceLayout buildLayout() {
   for (QAction* a : win.menuBar()->actions()) {
     const QPoint at = win.menuBar()->mapTo(&win, win.menuBar()->actionGeometry(a).center());
     if (a->text().remove(QLatin1Char('&')) == QLatin1String("Settings")) L.settingsMenu = at;
-    if (a->text().remove(QLatin1Char('&')) == QLatin1String("Replay")) L.replayMenu = at;
   }
 
   TimelineView* timeline = w.timeline();

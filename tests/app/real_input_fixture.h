@@ -44,7 +44,7 @@ struct ReferenceLayout {
   std::vector<std::pair<QString, std::string>> hotkeys;  ///< xdotool key name, label key
   std::vector<ClickTarget> widgets;      ///< every clickable widget, Field dock raised
   std::vector<ClickTarget> syncWidgets;  ///< the sync panel's, Sync dock raised
-  QPoint syncTab, fieldTab, comment, video, settingsMenu, replayMenu;
+  QPoint syncTab, fieldTab, comment, video, settingsMenu;
   QRect timeline;               ///< the timeline view
   QPoint timelineEvent;         ///< on an event block of the timeline right after start
   int timelineEventIndex = -1;  ///< that event (session index)
