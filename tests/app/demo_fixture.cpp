@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <cstdlib>
 #include <fstream>
 
 #include "kicklab/db/database.h"
@@ -13,10 +14,15 @@
 
 namespace fs = std::filesystem;
 
+// Test binaries that ctest may run at the same time each make their own copy of the demo game.
+#ifndef KICKLAB_DEMO_FOLDER
+#define KICKLAB_DEMO_FOLDER "demo-s7-0.5min-2019-v3"
+#endif
+
 namespace kicklab::app::test {
 
 fs::path demoGameFolder() {
-  const fs::path dir = fs::path(KICKLAB_BINARY_DIR) / "tests" / "app" / "demo-s7-0.5min-2019-v3";
+  const fs::path dir = fs::path(KICKLAB_BINARY_DIR) / "tests" / "app" / KICKLAB_DEMO_FOLDER;
   const fs::path done = dir / "complete";
   if (fs::exists(done)) return dir;
   fs::remove_all(dir);
@@ -51,9 +57,14 @@ namespace {
 DemoDatabase build() {
   DemoDatabase d;
   const fs::path demo = demoGameFolder();
-  d.dir = fs::temp_directory_path() / ("kicklab-app-test-" + std::to_string(::getpid()));
-  fs::remove_all(d.dir);
-  fs::create_directories(d.dir);
+  // A new folder of its own (mkdtemp): a name made of the process id is not unique across the
+  // PID namespaces of sessions sharing /tmp, and a second test binary removed the first's files.
+  std::string dir = (fs::temp_directory_path() / "kicklab-app-test-XXXXXX").string();
+  if (::mkdtemp(dir.data()) == nullptr) {
+    ADD_FAILURE() << "cannot make a folder like " << dir;
+    return d;
+  }
+  d.dir = dir;
   d.db = (d.dir / "demo.db").string();
   if (demo.empty()) return d;
   auto db = db::Database::open(d.db);
