@@ -9,8 +9,11 @@ add_executable(app_tests
   crash_test.cpp
   menu_test.cpp
   chapters_test.cpp
+  log_track_test.cpp
 )
 target_link_libraries(app_tests PRIVATE kicklab_app Qt5::Test GTest::gtest)
+# The hand-written NaoTH conformance logs of tests/logparsing.
+target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/logparsing)
 target_compile_definitions(app_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
                                              KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                              KICKLAB_APP_EXE="$<TARGET_FILE:kicklab>")
