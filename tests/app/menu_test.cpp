@@ -2,6 +2,7 @@
 // — the same library calls as the CLI — with progress"), triggered through their QActions with
 // their own dialogs answered as a user would, and checked through db/ or the written file.
 #include <QAction>
+#include <QApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
@@ -147,6 +148,12 @@ TEST_F(MenuTest, RunAPresetStoresADecisionForEveryEvent) {
       << window_->statusText().toStdString();
   auto after = readBack();
   EXPECT_EQ(decisionsOf(after, "legacy"), rc15);
+  // Labels after a preset run are stored as before (the run wrote through its own connection).
+  QApplication::setActiveWindow(window_.get());
+  key(Qt::Key_A);
+  EXPECT_TRUE(window_->lastError().isEmpty()) << window_->lastError().toStdString();
+  EXPECT_EQ(storedLabels(currentEventId()), (std::vector<std::string>{"moved"}))
+      << "event " << currentEventId() << " status " << window_->statusText().toStdString();
 }
 
 TEST_F(MenuTest, ExportReportWritesTable41OfTheLabels) {
