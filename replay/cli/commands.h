@@ -4,7 +4,31 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <sstream>
+#include <string>
+
 namespace kicklab::replay::cli {
+
+/// Exit code of a usage error (bad option, bad value): documented as 2.
+inline constexpr int kUsageExit = 2;
+
+/// A number option's check: finite (not nan, not inf) and within [min, max]. CLI::Range alone
+/// lets nan through (every comparison with nan is false).
+inline CLI::Validator finiteRange(double min, double max) {
+  std::ostringstream range;
+  range << "[" << min << ", " << max << "]";
+  return CLI::Validator(
+      [min, max, text = range.str()](std::string& value) -> std::string {
+        double v = 0;
+        std::istringstream in(value);
+        if (!(in >> v) || !(in >> std::ws).eof()) return "'" + value + "' is not a number";
+        if (!std::isfinite(v) || v < min || v > max)
+          return "'" + value + "' is not a finite number in " + text;
+        return {};
+      },
+      "NUMBER in " + range.str());
+}
 
 void addDecideCommand(CLI::App& app, int& exitCode);
 void addDemoCommand(CLI::App& app, int& exitCode);

@@ -19,11 +19,13 @@ void addDecideCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--pose", opt->pose, "Robot pose X,Y,ROT (m, m, degrees)")
       ->required()
       ->delimiter(',')
-      ->expected(3);
+      ->expected(3)
+      ->check(finiteRange(-1000.0, 1000.0));
   cmd->add_option("--ball", opt->ball, "Ball position X,Y (field, m)")
       ->required()
       ->delimiter(',')
-      ->expected(2);
+      ->expected(2)
+      ->check(finiteRange(-100.0, 100.0));
   cmd->add_option("--preset", opt->preset, "Preset name or JSON file")->capture_default_str();
   cmd->add_option("--field", opt->field, "Field geometry name or JSON file")->capture_default_str();
   cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str();

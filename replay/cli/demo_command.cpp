@@ -30,7 +30,7 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str();
   cmd->add_option("--minutes", opt->minutes, "PLAYING time per half (min)")
       ->capture_default_str()
-      ->check(CLI::Range(0.1, 60.0));
+      ->check(finiteRange(0.1, 60.0));
   cmd->add_option("--size", opt->size, "Video size WxH")->capture_default_str();
   cmd->add_option("--home", opt->home,
                   "Only one game, the home team deciding with this preset (default: two games, "

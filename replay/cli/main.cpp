@@ -2,6 +2,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <exception>
+#include <iostream>
+
 #include "commands.h"
 #include "kicklab/video/libav_log.h"
 
@@ -21,10 +24,21 @@ int main(int argc, char** argv) {
   kicklab::replay::cli::addReportCommand(app, exitCode);
   kicklab::replay::cli::addExperimentCommand(app, exitCode);
   kicklab::replay::cli::addInspectCommand(app, exitCode);
+  if (argc > 1 && argv[1][0] != '-' &&
+      app.get_subcommands([&](const CLI::App* sub) { return sub->get_name() == argv[1]; })
+          .empty()) {
+    std::cerr << "replay: unknown subcommand '" << argv[1] << "' (replay --help lists them)\n";
+    return kicklab::replay::cli::kUsageExit;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every other parse error is a usage error.
+    return app.exit(e) == 0 ? 0 : kicklab::replay::cli::kUsageExit;
+  } catch (const std::exception& e) {
+    // Library code reports expected failures as values; this is the last line of defence.
+    std::cerr << "replay: internal error: " << e.what() << "\n";
+    return 1;
   }
   return exitCode;
 }

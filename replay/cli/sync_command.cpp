@@ -71,12 +71,12 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--whistle-latency", opt->latency,
                   "s from a whistle's start to the robot's detection frame")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finiteRange(0.0, 1.0));
   cmd->add_option("--operator-delay", opt->operatorDelay,
                   "s from a whistle to the operator's PLAYING/goal entry in the GameController, "
                   "on average")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 3.0));
+      ->check(finiteRange(0.0, 3.0));
   auto* log = cmd->add_option("--log", opt->log, "Manual sync: the robot log id (see --json)");
   cmd->add_option("--point", opt->points,
                   "Manual sync point LOG_SECONDS=VIDEO_SECONDS (repeat: 1 fixes the offset, 2+ "

@@ -1,6 +1,7 @@
 #include "kicklab/replay/presets.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -33,6 +34,29 @@ T get(const json& obj, const char* key, T fallback) {
   return it == obj.end() ? fallback : it->get<T>();
 }
 
+// Error text when `obj` has a key outside `known` (a misspelled key must not be ignored).
+std::string unknownKey(const json& obj, std::initializer_list<const char*> known,
+                       const std::string& where) {
+  for (const auto& [key, value] : obj.items()) {
+    bool ok = false;
+    for (const char* k : known) ok = ok || key == k;
+    if (!ok) {
+      std::string list;
+      for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+      return where + ": unknown key '" + key + "' (known: " + list + ")";
+    }
+  }
+  return {};
+}
+
+// Error text when `v` is not finite or outside [lo, hi].
+std::string outside(double v, double lo, double hi, const std::string& what) {
+  if (std::isfinite(v) && v >= lo && v <= hi) return {};
+  std::ostringstream o;
+  o << what << " must be a finite number in [" << lo << ", " << hi << "], not " << v;
+  return o.str();
+}
+
 core::Algorithm parseAlgorithm(const std::string& s, const std::string& source) {
   if (s == "simulation") return core::Algorithm::Simulation;
   if (s == "turn_strategy") return core::Algorithm::TurnStrategy;
@@ -52,6 +76,13 @@ core::Result<core::DecisionParams> parsePreset(const std::string& text, const st
   try {
     const json j = json::parse(text);
     if (!j.is_object()) return Error{source + ": a preset must be a JSON object"};
+    if (auto e = unknownKey(
+            j,
+            {"name", "description", "algorithm", "rolling_resistance", "samples", "t0", "t1",
+             "min_goal_samples", "min_goal_likelihood", "averaging", "turn", "kicks"},
+            source);
+        !e.empty())
+      return Error{e};
     core::DecisionParams p;
     p.name = get<std::string>(j, "name", fs::path(source).stem().string());
     p.algorithm = parseAlgorithm(get<std::string>(j, "algorithm", "simulation"), source);
@@ -69,22 +100,43 @@ core::Result<core::DecisionParams> parsePreset(const std::string& text, const st
     else
       return Error{source + ": averaging: unknown value '" + averaging + "' (all, in_play)"};
     if (const auto t = j.find("turn"); t != j.end()) {
+      if (!t->is_object()) return Error{source + ": turn: must be an object"};
+      if (auto e =
+              unknownKey(*t, {"particles", "iterations", "jitter_deg", "execute_threshold_deg"},
+                         source + ": turn");
+          !e.empty())
+        return Error{e};
       p.turn.particles = get<int>(*t, "particles", p.turn.particles);
       p.turn.iterations = get<int>(*t, "iterations", p.turn.iterations);
       p.turn.jitter = core::degToRad(get<double>(*t, "jitter_deg", core::radToDeg(p.turn.jitter)));
       p.turn.executeThreshold = core::degToRad(
           get<double>(*t, "execute_threshold_deg", core::radToDeg(p.turn.executeThreshold)));
     }
-    if (p.rollingResistance <= 0) return Error{source + ": rolling_resistance must be > 0"};
+    for (const std::string& e :
+         {p.rollingResistance > 0 ? outside(p.rollingResistance, 0, 1, "rolling_resistance")
+                                  : std::string("rolling_resistance must be > 0"),
+          outside(p.t0, 0, 1, "t0"), outside(p.t1, 0, 1, "t1"),
+          outside(p.minGoalLikelihood, 0, 1, "min_goal_likelihood"),
+          outside(core::radToDeg(p.turn.jitter), 0, 180, "turn: jitter_deg"),
+          outside(core::radToDeg(p.turn.executeThreshold), 0, 180, "turn: execute_threshold_deg")})
+      if (!e.empty()) return Error{source + ": " + e};
     if (p.samples < 1 || p.samples > 100000) return Error{source + ": samples must be 1..100000"};
-    if (p.turn.particles < 1 || p.turn.iterations < 0)
-      return Error{source + ": turn: particles must be >= 1 and iterations >= 0"};
+    if (p.minGoalSamples < 0 || p.minGoalSamples > p.samples)
+      return Error{source + ": min_goal_samples must be 0..samples"};
+    if (p.turn.particles < 1 || p.turn.particles > 10000 || p.turn.iterations < 0 ||
+        p.turn.iterations > 1000)
+      return Error{source + ": turn: particles must be 1..10000 and iterations 0..1000"};
     const auto kicks = j.find("kicks");
     if (kicks == j.end() || !kicks->is_array() || kicks->empty())
       return Error{source + ": kicks: need a non-empty array"};
     for (size_t i = 0; i < kicks->size(); ++i) {
       const json& k = (*kicks)[i];
       const std::string where = source + ": kicks[" + std::to_string(i) + "]";
+      if (!k.is_object()) return Error{where + ": must be an object"};
+      if (auto e =
+              unknownKey(k, {"type", "speed", "speed_std", "angle_deg", "angle_std_deg"}, where);
+          !e.empty())
+        return Error{e};
       const auto type = core::parseActionType(k.at("type").get<std::string>());
       if (!type || *type == core::ActionType::None || *type == core::ActionType::Turn)
         return Error{where +
@@ -96,8 +148,11 @@ core::Result<core::DecisionParams> parsePreset(const std::string& text, const st
       a.speedStd = get<double>(k, "speed_std", 0.0);
       a.angle = core::degToRad(get<double>(k, "angle_deg", 0.0));
       a.angleStd = core::degToRad(get<double>(k, "angle_std_deg", 0.0));
-      if (a.speed < 0 || a.speedStd < 0 || a.angleStd < 0)
-        return Error{where + ": speed, speed_std and angle_std_deg must be >= 0"};
+      for (const std::string& e :
+           {outside(a.speed, 0, 20, "speed"), outside(a.speedStd, 0, 10, "speed_std"),
+            outside(core::radToDeg(a.angle), -360, 360, "angle_deg"),
+            outside(core::radToDeg(a.angleStd), 0, 180, "angle_std_deg")})
+        if (!e.empty()) return Error{where + ": " + e};
       p.kicks.push_back(a);
     }
     return p;

@@ -25,15 +25,17 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-/// `args` is appended to the binary's path as shell words (quote them yourself).
+/// `args` is appended to the binary's path as shell words (quote them yourself). The run is
+/// killed after 60 s (exit 128 + 9): a hang fails the test instead of stalling the suite.
 inline Run replay(const std::string& args, const std::filesystem::path& scratch) {
   std::filesystem::create_directories(scratch);
   const auto outPath = scratch / "stdout.txt", errPath = scratch / "stderr.txt";
-  const std::string cmd = std::string("'") + KICKLAB_REPLAY + "' " + args + " > '" +
-                          outPath.string() + "' 2> '" + errPath.string() + "' < /dev/null";
+  const std::string cmd = std::string("timeout -s KILL 60 '") + KICKLAB_REPLAY + "' " + args +
+                          " > '" + outPath.string() + "' 2> '" + errPath.string() + "' < /dev/null";
   const int status = std::system(cmd.c_str());
   Run r;
   if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
+  if (r.exitCode == 137) r.exitCode = 128 + 9;  // timeout's report of the kill
   if (WIFSIGNALED(status)) r.exitCode = 128 + WTERMSIG(status);
   r.out = slurp(outPath);
   r.err = slurp(errPath);

@@ -50,7 +50,10 @@ TEST(Presets, BadFilesGiveOneLineErrors) {
   expectOneLineError(R"({"kicks": []})", "kicks");
   expectOneLineError(R"({"kicks": [{"type": "fly", "speed": 1}]})", "kicks[0]");
   expectOneLineError(R"({"kicks": [{"type": "kick_short"}]})", "speed");
-  expectOneLineError(R"({"kicks": [{"type": "kick_short", "speed": -1}]})", ">= 0");
+  expectOneLineError(R"({"kicks": [{"type": "kick_short", "speed": -1}]})",
+                     "speed must be a finite number in [0, 20]");
+  expectOneLineError(R"({"sampels": 30, "kicks": [)" + kick + "]}", "unknown key 'sampels'");
+  expectOneLineError(R"({"t0": 5, "kicks": [)" + kick + "]}", "t0 must be");
   expectOneLineError(R"({"algorithm": "magic", "kicks": [)" + kick + "]}", "algorithm");
   expectOneLineError(R"({"averaging": "median", "kicks": [)" + kick + "]}", "averaging");
   expectOneLineError(R"({"samples": 0, "kicks": [)" + kick + "]}", "samples");
