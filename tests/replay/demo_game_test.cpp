@@ -63,6 +63,13 @@ fs::path sharedDemoGame(const std::string& style, int chapters = 1) {
   return fs::exists(shared / "RC15-test-half1" / "truth.json") ? shared : fs::path();
 }
 
+// The truth.json entry of robot `number`, or nullptr.
+const nlohmann::json* truthRobot(const nlohmann::json& truth, int number) {
+  for (const auto& t : truth["robots"])
+    if (t["number"] == number) return &t;
+  return nullptr;
+}
+
 // The 2019 style: robots hear whistles and log WhistlePercepts.
 class DemoGame : public ::testing::Test {
  protected:
@@ -258,9 +265,7 @@ TEST_F(DemoGame, SyncRecoversTheTrueClocksFromAutomaticAnchors) {
   int driftChecked = 0;
   for (const auto& r : *synced) {
     ASSERT_TRUE(r.result) << r.error;
-    const nlohmann::json* truth = nullptr;
-    for (const auto& t : truth_["robots"])
-      if (t["number"] == r.playerNumber) truth = &t;
+    const nlohmann::json* truth = truthRobot(truth_, r.playerNumber);
     ASSERT_NE(truth, nullptr);
     const double offset = (*truth)["offset_s"], drift = (*truth)["drift"];
     int whistles = 0;
@@ -323,9 +328,7 @@ TEST_F(DemoGame2015, SyncRecoversTheTrueClocksFromGameControllerStates) {
   ASSERT_TRUE(logs);
   for (const auto& r : *synced) {
     ASSERT_TRUE(r.result) << r.error;
-    const nlohmann::json* truth = nullptr;
-    for (const auto& t : truth_["robots"])
-      if (t["number"] == r.playerNumber) truth = &t;
+    const nlohmann::json* truth = truthRobot(truth_, r.playerNumber);
     ASSERT_NE(truth, nullptr);
     const double offset = (*truth)["offset_s"], drift = (*truth)["drift"];
     int states = 0;
