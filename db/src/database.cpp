@@ -60,7 +60,16 @@ Result<sqlite3_stmt*> Database::Impl::prepare(const std::string& sql, const std:
 }
 
 Error Database::Impl::error(const std::string& what) const {
-  return error(what, conn ? sqlite3_errmsg(conn.get()) : "no connection");
+  if (!conn) return error(what, "no connection");
+  std::string cause = sqlite3_errmsg(conn.get());
+  // An I/O error names the operating system's cause (no space left, file too large, ...).
+  const int rc = sqlite3_extended_errcode(conn.get());
+  if ((rc & 0xff) == SQLITE_IOERR || (rc & 0xff) == SQLITE_FULL) {
+    if (const int sys = sqlite3_system_errno(conn.get()); sys != 0) {
+      cause += std::string(" (") + std::strerror(sys) + ")";
+    }
+  }
+  return error(what, cause);
 }
 
 Error Database::Impl::error(const std::string& what, const std::string& cause) const {
