@@ -5,6 +5,7 @@ option(KICKLAB_WERROR "Treat compiler warnings as errors" OFF)
 option(KICKLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KICKLAB_BUILD_APP "Build the Qt labeling app" ON)
 option(KICKLAB_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(KICKLAB_BUILD_TESTS "Build the test suite (ctest)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -23,13 +24,14 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(KickLabTarget)
 
 # Data files (field geometries, kick presets, kick rules, label schemes) are read at run time
-# from KICKLAB_DATA_DIR (environment) or, by default, from the source tree's data/ folder.
+# from $KICKLAB_DATA_DIR or from share/kicklab beside the executable (data_dir.h). The build
+# tree gets that folder as a link to data/, so built and installed executables find it alike;
+# tests are pointed at the source's data/ directly.
 set(KICKLAB_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share)
+file(CREATE_LINK ${KICKLAB_DATA_DIR} ${CMAKE_BINARY_DIR}/share/kicklab SYMBOLIC)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-
-enable_testing()
-find_package(GTest REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(logparsing)
@@ -39,7 +41,13 @@ add_subdirectory(replay)
 if(KICKLAB_BUILD_APP)
   add_subdirectory(app)
 endif()
-add_subdirectory(tests)
+if(KICKLAB_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
 if(KICKLAB_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+include(KickLabInstall)

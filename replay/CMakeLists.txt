@@ -4,6 +4,7 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Gui)
 find_package(yaml-cpp REQUIRED)
 
 add_library(kicklab_replay
+  src/data_dir.cpp
   src/decision_report.cpp
   src/gc_events.cpp
   src/import.cpp
@@ -39,7 +40,6 @@ target_include_directories(kicklab_replay PUBLIC include)
 target_link_libraries(kicklab_replay
   PUBLIC kicklab_core kicklab_db nlohmann_json::nlohmann_json
   PRIVATE Qt5::Gui kicklab_logparsing kicklab_video yaml-cpp)
-target_compile_definitions(kicklab_replay PRIVATE KICKLAB_DEFAULT_DATA_DIR="${KICKLAB_DATA_DIR}")
 kicklab_configure_target(kicklab_replay)
 
 add_executable(replay

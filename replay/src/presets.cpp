@@ -67,11 +67,6 @@ core::Algorithm parseAlgorithm(const std::string& s, const std::string& source) 
 
 }  // namespace
 
-fs::path dataDir() {
-  if (const char* env = std::getenv("KICKLAB_DATA_DIR"); env != nullptr && *env != '\0') return env;
-  return KICKLAB_DEFAULT_DATA_DIR;
-}
-
 core::Result<core::DecisionParams> parsePreset(const std::string& text, const std::string& source) {
   try {
     const json j = json::parse(text);

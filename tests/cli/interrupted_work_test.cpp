@@ -28,7 +28,9 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 const fs::path& root() {
-  static const fs::path dir = fs::path(KICKLAB_BINARY_DIR) / "cli-tests" / "interrupted";
+  // One folder per process: ctest runs each test in a process of its own, several at once.
+  static const fs::path dir =
+      fs::path(KICKLAB_BINARY_DIR) / "cli-tests" / "interrupted" / std::to_string(::getpid());
   return dir;
 }
 
@@ -151,6 +153,8 @@ class InterruptedWork : public ::testing::Test {
       reference_[step.name] = dump(db);
     }
   }
+
+  static void TearDownTestSuite() { fs::remove_all(root()); }
 
   struct Step {
     std::string name;

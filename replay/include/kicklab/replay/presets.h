@@ -8,11 +8,9 @@
 #include "kicklab/core/decision.h"
 #include "kicklab/core/field.h"
 #include "kicklab/core/result.h"
+#include "kicklab/replay/data_dir.h"
 
 namespace kicklab::replay {
-
-/// The data folder: $KICKLAB_DATA_DIR if set, else the source tree's data/ compiled in.
-std::filesystem::path dataDir();
 
 /// Loads a preset: `nameOrPath` is a file path when it contains '/' or ends in ".json", else
 /// the name of a preset in dataDir()/presets. Errors name the file and the offending key.
