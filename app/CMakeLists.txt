@@ -7,13 +7,13 @@ add_library(kicklab_app STATIC
   src/event_list_model.cpp
   src/field_view.cpp
   src/hotkey_focus.cpp
-  src/instrumented_run.cpp
   src/label_commands.cpp
   src/label_panel.cpp
   src/log_track.cpp
   src/main_window.cpp
   src/sample_decision.cpp
   src/session.cpp
+  src/start_command_line.cpp
   src/sync_panel.cpp
   src/time_cursor.cpp
   src/timeline_view.cpp
@@ -33,3 +33,11 @@ kicklab_configure_target(kicklab_app)
 add_executable(kicklab src/main.cpp)
 target_link_libraries(kicklab PRIVATE kicklab_app)
 kicklab_configure_target(kicklab)
+
+# The same window with scripted runs for tests, benchmarks and screenshots; not installed.
+if(KICKLAB_BUILD_TESTS OR KICKLAB_BUILD_BENCH)
+  add_executable(kicklab-scripted scripted/main.cpp scripted/scripted_run.cpp)
+  target_include_directories(kicklab-scripted PRIVATE scripted)
+  target_link_libraries(kicklab-scripted PRIVATE kicklab_app)
+  kicklab_configure_target(kicklab-scripted)
+endif()

@@ -4,7 +4,7 @@
 #      thread), over N jumps through the demo game's events;
 #   2. 720p/30 fps playback at 1×: frames shown vs. dropped during S seconds.
 # Usage: bench/app/app_bench.sh [BUILD_DIR] [WORK_DIR]   (needs build/replay/replay and
-# build/app/kicklab; the demo game is generated once into WORK_DIR and reused).
+# build/app/kicklab-scripted; the demo game is generated once into WORK_DIR and reused).
 set -euo pipefail
 build=${1:-build}
 work=${2:-/tmp/kicklab-app-bench}
@@ -20,5 +20,5 @@ if [[ ! -f "$work/bench.db" ]]; then
 fi
 export QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-offscreen}
 export XDG_CONFIG_HOME="$work/config"
-"$build/app/kicklab" "$work/bench.db" --annotator bench --bench-jumps "${JUMPS:-30}"
-"$build/app/kicklab" "$work/bench.db" --annotator bench --bench-playback "${SECONDS_PLAYED:-10}"
+"$build/app/kicklab-scripted" "$work/bench.db" --annotator bench --bench-jumps "${JUMPS:-30}"
+"$build/app/kicklab-scripted" "$work/bench.db" --annotator bench --bench-playback "${SECONDS_PLAYED:-10}"

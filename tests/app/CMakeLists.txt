@@ -10,14 +10,16 @@ add_executable(app_tests
   menu_test.cpp
   chapters_test.cpp
   log_track_test.cpp
+  command_line_test.cpp
 )
 target_link_libraries(app_tests PRIVATE kicklab_app Qt5::Test GTest::gtest)
 # The hand-written NaoTH conformance logs of tests/logparsing.
 target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/logparsing)
 target_compile_definitions(app_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
                                              KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
-                                             KICKLAB_APP_EXE="$<TARGET_FILE:kicklab>")
-add_dependencies(app_tests kicklab)
+                                             KICKLAB_APP_EXE="$<TARGET_FILE:kicklab>"
+                                             KICKLAB_SCRIPTED_EXE="$<TARGET_FILE:kicklab-scripted>")
+add_dependencies(app_tests kicklab kicklab-scripted)
 kicklab_configure_target(app_tests)
 add_test(NAME app_tests COMMAND app_tests)
 set_tests_properties(app_tests PROPERTIES

@@ -1,5 +1,5 @@
 // Killing the real kicklab process right after a hotkey leaves the label in the database
-// (issue 8). The app's --test-hotkey hook presses the key once everything is loaded and prints
+// (issue 8). kicklab-scripted's --test-hotkey hook presses the key once everything is loaded and prints
 // the event it labeled; the test then sends SIGKILL at once.
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@ TEST(Crash, SigkillRightAfterAHotkeyKeepsTheLabel) {
   env.insert("QT_QPA_PLATFORM", "offscreen");
   env.insert("XDG_CONFIG_HOME", config.path());
   app.setProcessEnvironment(env);
-  app.start(KICKLAB_APP_EXE, {QString::fromStdString(db), "--annotator", "killtest",
+  app.start(KICKLAB_SCRIPTED_EXE, {QString::fromStdString(db), "--annotator", "killtest",
                               "--test-hotkey", "W", "--event", "1"});
   ASSERT_TRUE(app.waitForStarted(10000));
   QByteArray out;

@@ -22,7 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // Answers the next modal dialog of type D (the one the action opens) with `answer`, from the
-// dialog's own event loop; gives up after 10 s.
+// dialog's own event loop. Gives up after 60 s (a dialog can take seconds to appear on a loaded
+// machine); then any modal widget still open is closed, so the test fails instead of hanging.
 template <typename D, typename F>
 void answerDialog(F answer) {
   auto* timer = new QTimer;
@@ -31,10 +32,15 @@ void answerDialog(F answer) {
   timer->setInterval(10);
   QObject::connect(timer, &QTimer::timeout, [timer, clock, answer] {
     auto* d = qobject_cast<D*>(QApplication::activeModalWidget());
-    if (d == nullptr && clock->elapsed() < 10000) return;
+    if (d == nullptr && clock->elapsed() < 60000) return;
     timer->stop();
     timer->deleteLater();
-    if (d != nullptr) answer(d);
+    if (d != nullptr) {
+      answer(d);
+    } else if (QWidget* other = QApplication::activeModalWidget()) {
+      ADD_FAILURE() << "no dialog of the expected type within 60 s";
+      other->close();
+    }
   });
   timer->start();
 }

@@ -1,8 +1,8 @@
 #pragma once
-// Scripted runs of the real window for tests, benchmarks and screenshots (kicklab options
-// --test-hotkey, --bench-jumps, --bench-playback, --screenshot). Each starts once the database
-// is open, the log tracks are loaded and the first frame is on screen, prints one result line
-// to stdout (flushed) and, except --test-hotkey, quits the application.
+// Scripted runs of the real window for tests, benchmarks and screenshots (kicklab-scripted's
+// options --test-hotkey, --bench-jumps, --bench-playback, --screenshot). Each starts once the
+// database is open, the log tracks are loaded and the first frame is on screen, prints one result
+// line to stdout (flushed) and, except --test-hotkey, quits the application.
 
 #include <QString>
 
@@ -15,7 +15,6 @@ struct ScriptedRun {
   int jumps = 0;           ///< jump event to event this many times; print latency figures
   double playSeconds = 0;  ///< play from the first event at 1× this long; print shown/dropped
   QString screenshot;      ///< grab the window into this PNG after a short settle, then quit
-  int event = 0;           ///< go to this event (session index) before anything else
 };
 
 /// Arms the run on `window` (which must have a database open).

@@ -1,4 +1,4 @@
-#include "instrumented_run.h"
+#include "scripted_run.h"
 
 #include <QAction>
 #include <QApplication>
@@ -141,8 +141,6 @@ void runPlayback(Workspace& w, double seconds) {
 void startScriptedRun(MainWindow& window, const ScriptedRun& run) {
   Workspace* w = window.workspace();
   if (w == nullptr) return;
-  if (run.event > 0 && run.event < static_cast<int>(w->session().events().size()))
-    w->events().setCurrent(run.event);
   whenSettled(*w, [&window, w, run] {
     if (!run.hotkey.isEmpty()) {
       QAction* a = window.actionFor(QKeySequence(run.hotkey));

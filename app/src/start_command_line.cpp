@@ -1,0 +1,49 @@
+#include "start_command_line.h"
+
+#include <cstdio>
+
+#include "workspace.h"
+
+namespace kicklab::app {
+
+StartCommandLine::StartCommandLine(QCommandLineParser& cli)
+    : cli_(cli),
+      annotator_("annotator", "Annotator name (default: from settings)", "name"),
+      scheme_("scheme", "Label scheme (default: default15)", "name", "default15"),
+      preset_("preset", "Decision preset the field view shows (default: rc15)", "name", "rc15"),
+      event_("event", "Start at this event (index in time order)", "n", "0") {
+  cli.addPositionalArgument("db", "KickLab database to open");
+  for (const auto& o : {annotator_, scheme_, preset_, event_}) cli.addOption(o);
+}
+
+WindowOptions StartCommandLine::windowOptions() const {
+  WindowOptions options;
+  options.annotator = cli_.value(annotator_);
+  options.scheme = cli_.value(scheme_);
+  options.preset = cli_.value(preset_);
+  return options;
+}
+
+QString StartCommandLine::database() const {
+  const auto args = cli_.positionalArguments();
+  return args.isEmpty() ? QString() : args.front();
+}
+
+int StartCommandLine::event() const {
+  return cli_.value(event_).toInt();
+}
+
+bool openStartDatabase(MainWindow& window, const StartCommandLine& start) {
+  if (start.database().isEmpty()) return true;
+  if (!window.openDatabase(start.database())) {
+    std::fprintf(stderr, "kicklab: %s\n", window.lastError().toUtf8().constData());
+    return false;
+  }
+  Workspace* w = window.workspace();
+  const int event = start.event();
+  if (w != nullptr && event > 0 && event < static_cast<int>(w->session().events().size()))
+    w->events().setCurrent(event);
+  return true;
+}
+
+}  // namespace kicklab::app

@@ -1,0 +1,34 @@
+#pragma once
+// The command line of `kicklab` (shared with its scripted twin `kicklab-scripted`, which adds
+// the test and benchmark options): `kicklab [DB] [--annotator NAME] [--scheme NAME]
+// [--preset NAME] [--event N]`.
+
+#include <QCommandLineOption>
+#include <QCommandLineParser>
+#include <QString>
+
+#include "main_window.h"
+
+namespace kicklab::app {
+
+class StartCommandLine {
+ public:
+  /// Adds the options and the DB argument to `cli`; read them after cli.process().
+  explicit StartCommandLine(QCommandLineParser& cli);
+
+  WindowOptions windowOptions() const;
+  /// The database to open; empty when none was given.
+  QString database() const;
+  /// The event to start at (index in time order); 0 when not given.
+  int event() const;
+
+ private:
+  QCommandLineParser& cli_;
+  QCommandLineOption annotator_, scheme_, preset_, event_;
+};
+
+/// Opens the command line's database in `window` (when one was given) and goes to its start
+/// event. False when it could not be opened: the reason is on stderr, the window stays empty.
+bool openStartDatabase(MainWindow& window, const StartCommandLine& start);
+
+}  // namespace kicklab::app
