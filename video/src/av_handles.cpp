@@ -2,18 +2,29 @@
 
 #include <filesystem>
 
+#include "kicklab/video/libav_log.h"
+
 namespace kicklab::video::detail {
 
 std::string openInput(const std::string& path, InputContextPtr& out) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return path + ": no such file";
   if (std::filesystem::is_directory(path, ec)) return path + ": is a directory, not a video";
+  // A FIFO or device would block or never end; a video is a file.
+  if (!std::filesystem::is_regular_file(path, ec)) return path + ": not a regular file";
+  if (std::filesystem::file_size(path, ec) == 0 && !ec) return path + ": empty file (0 bytes)";
+  // What libav logs while opening explains a refusal; it is named in the error, not printed.
+  LibavCapture log;
+  const auto cause = [&log](int rc) {
+    const std::string said = log.summary();
+    return avErrorText(rc) + (said.empty() ? "" : " (" + said + ")");
+  };
   AVFormatContext* raw = nullptr;
   int rc = avformat_open_input(&raw, path.c_str(), nullptr, nullptr);
-  if (rc < 0) return path + ": cannot open as video: " + avErrorText(rc);
+  if (rc < 0) return path + ": cannot open as video: " + cause(rc);
   InputContextPtr ctx(raw);
   rc = avformat_find_stream_info(ctx.get(), nullptr);
-  if (rc < 0) return path + ": cannot read stream info: " + avErrorText(rc);
+  if (rc < 0) return path + ": cannot read stream info: " + cause(rc);
   out = std::move(ctx);
   return {};
 }
