@@ -261,7 +261,7 @@ Result<FrameReader> FrameReader::openChapters(const std::vector<std::string>& ch
   // Probe first: a missing or non-video file is reported as probing finds it.
   auto info = probeVideo(chapterPaths.front());
   if (!info) return Error{info.error()};
-  auto recording = openRecording(chapterPaths, options.indexCachePath);
+  auto recording = openRecording(chapterPaths, options.indexCachePath, options.onProblem);
   if (!recording) return Error{recording.error()};
   return create(std::move(*recording), options, std::move(*info));
 }

@@ -82,13 +82,14 @@ std::string chapterIndexCachePath(const std::string& cachePath, int chapter) {
 }
 
 Result<Recording> openRecording(const std::vector<std::string>& chapterPaths,
-                                const std::string& cachePath) {
+                                const std::string& cachePath, const ProblemCallback& onProblem) {
   if (chapterPaths.empty()) return Error{"recording: no video file"};
   std::vector<std::pair<std::string, FrameIndex>> chapters;
   for (size_t c = 0; c < chapterPaths.size(); ++c) {
     const std::string& path = chapterPaths[c];
     const std::string cache = chapterIndexCachePath(cachePath, static_cast<int>(c));
-    auto index = cache.empty() ? buildFrameIndex(path) : loadOrBuildFrameIndex(path, cache);
+    auto index = cache.empty() ? buildFrameIndex(path)
+                               : loadOrBuildFrameIndex(path, cache, nullptr, onProblem);
     if (!index) return Error{index.error()};
     chapters.emplace_back(path, std::move(*index));
   }

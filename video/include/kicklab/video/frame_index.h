@@ -8,6 +8,7 @@
 // A FrameIndex is an immutable value; share it freely between threads.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -58,11 +59,22 @@ class FrameIndex {
 /// Errors: missing/unreadable file, no video stream, packets without timestamps.
 Result<FrameIndex> buildFrameIndex(const std::string& path);
 
-/// Loads the index for `videoPath` from `cachePath` when that cache was written for a file of the
-/// same size and modification time; otherwise builds it and (re)writes the cache atomically.
-/// A damaged or stale cache is rebuilt, never an error; failing to write the cache is not an
-/// error either (the built index is returned). `fromCache`, when given, says which happened.
+/// Receives one line per recoverable problem (naming the file and the cause); reading goes on.
+using ProblemCallback = std::function<void(const std::string&)>;
+
+/// Loads the index for `videoPath` from the cache FILE `cachePath` when that cache was written
+/// for a file of the same size and modification time; otherwise builds it and (re)writes the
+/// cache atomically ("<cachePath>.tmp", then renamed). Never an error because of the cache:
+/// - absent, empty, or stale (the video changed): rebuilt and rewritten silently;
+/// - truncated or damaged (size, count, checksum): never trusted, rebuilt, rewritten, and one
+///   line to `onProblem`;
+/// - not a regular file (directory, pipe, device), unreadable, or not a KickLab cache: not read
+///   (a pipe is never waited on), not overwritten, the index built, one line to `onProblem`;
+/// - failing to write the cache: the built index is returned, one line to `onProblem`.
+/// The reader reads at most the size a cache of its frame count has (frames <= video bytes).
+/// `fromCache`, when given, says whether the cache was used.
 Result<FrameIndex> loadOrBuildFrameIndex(const std::string& videoPath, const std::string& cachePath,
-                                         bool* fromCache = nullptr);
+                                         bool* fromCache = nullptr,
+                                         const ProblemCallback& onProblem = {});
 
 }  // namespace kicklab::video

@@ -50,6 +50,8 @@ struct ReaderOptions {
   /// Frame index cache file; empty = build the index in memory. For chapters, one file per
   /// chapter (recording.h, chapterIndexCachePath). Not used by open(Recording).
   std::string indexCachePath;
+  /// Receives the index cache's problems while opening (frame_index.h); none when empty.
+  ProblemCallback onProblem;
   /// Skip decoding non-reference frames before a target (identical output, faster seeks).
   /// false decodes every frame from the keyframe: only for measuring the gain.
   bool skipNonReference = true;

@@ -77,8 +77,10 @@ std::string chapterIndexCachePath(const std::string& cachePath, int chapter);
 
 /// Indexes every chapter (in the given order) and joins them. With a `cachePath`, each chapter's
 /// index is loaded from / written to chapterIndexCachePath(cachePath, c) (frame_index.h,
-/// loadOrBuildFrameIndex). Errors: no file, or one chapter that cannot be indexed (named).
+/// loadOrBuildFrameIndex; its cache problems go to `onProblem`). Errors: no file, or one chapter
+/// that cannot be indexed (named).
 Result<Recording> openRecording(const std::vector<std::string>& chapterPaths,
-                                const std::string& cachePath = "");
+                                const std::string& cachePath = "",
+                                const ProblemCallback& onProblem = {});
 
 }  // namespace kicklab::video
