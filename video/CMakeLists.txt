@@ -19,6 +19,7 @@ add_library(kicklab_video
   src/whistle_detector.cpp
   src/whistle_refine.cpp
   src/image_file.cpp
+  src/video_check.cpp
 )
 target_include_directories(kicklab_video PUBLIC include)
 target_link_libraries(kicklab_video PRIVATE PkgConfig::FFMPEG Threads::Threads)
