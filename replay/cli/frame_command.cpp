@@ -32,14 +32,30 @@ void addFrameCommand(CLI::App& app, int& exitCode) {
   auto* byTime = cmd->add_option("--time", opt->time, "Video time in seconds from the first frame");
   byFrame->excludes(byTime);
   cmd->add_option("--out", opt->out, "Output image, .png or .ppm")->required();
-  cmd->add_option("--index-cache", opt->indexCache, "Frame index cache file (built if stale)");
+  cmd->add_option("--index-cache", opt->indexCache,
+                  "Frame index cache FILE (built if missing, stale or damaged; chapters 2.. use "
+                  "FILE-2, ...)");
   cmd->callback([opt, &exitCode] {
     if (!opt->frame && !opt->time) {
       std::cerr << "replay frame: give --frame N or --time SECONDS\n";
       exitCode = 2;
       return;
     }
-    video::setLibavLog(video::LibavLog::kErrors);
+    std::error_code ec;
+    if (!opt->indexCache.empty() && std::filesystem::is_directory(opt->indexCache, ec)) {
+      std::cerr << "replay frame: --index-cache " << opt->indexCache
+                << ": is a directory; give the cache FILE (e.g. " << opt->indexCache
+                << "/clip.kvidx)\n";
+      exitCode = 2;
+      return;
+    }
+    // What libav logs meanwhile is summarised in this command's own lines (libav_log.h).
+    video::LibavCapture libavLog;
+    const auto withLog = [&libavLog](const std::string& line) {
+      const std::string said = libavLog.summary();
+      return said.empty() || line.find("(libav: ") != std::string::npos ? line
+                                                                        : line + " (" + said + ")";
+    };
     std::vector<std::string> chapters = opt->videos;
     if (chapters.size() > 1) {
       const auto recordings = video::findRecordings(chapters);
@@ -57,15 +73,18 @@ void addFrameCommand(CLI::App& app, int& exitCode) {
     }
     video::ReaderOptions options;
     options.indexCachePath = opt->indexCache;
+    options.onProblem = [](const std::string& line) {
+      std::cerr << "replay frame: warning: " << line << "\n";
+    };
     auto reader = video::FrameReader::openChapters(chapters, options);
     if (!reader) {
-      std::cerr << "replay frame: " << reader.error() << "\n";
+      std::cerr << "replay frame: " << withLog(reader.error()) << "\n";
       exitCode = 1;
       return;
     }
     auto frame = opt->frame ? reader->frame(*opt->frame) : reader->frameAtTime(*opt->time);
     if (!frame) {
-      std::cerr << "replay frame: " << frame.error() << "\n";
+      std::cerr << "replay frame: " << withLog(frame.error()) << "\n";
       exitCode = 1;
       return;
     }
@@ -74,6 +93,9 @@ void addFrameCommand(CLI::App& app, int& exitCode) {
       exitCode = 1;
       return;
     }
+    if (libavLog.count() > 0)
+      std::cerr << "replay frame: warning: " << chapters.front() << ": damaged video data skipped ("
+                << libavLog.summary() << ")\n";
     const video::Recording& recording = reader->recording();
     const video::ChapterFrame at = recording.locate(frame->number);
     const video::Chapter& chapter = recording.chapters()[static_cast<size_t>(at.chapter)];

@@ -11,6 +11,7 @@
 #include "kicklab/log/log_analysis.h"
 #include "kicklab/replay/presets.h"
 #include "kicklab/video/chapters.h"
+#include "kicklab/video/video_check.h"
 
 namespace kicklab::replay {
 namespace fs = std::filesystem;
@@ -301,8 +302,22 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
     ++summary.games;
     // Chapter files of one camera take are one video (video/chapters.h: GoPro names, or
     // creation time + duration).
+    // Only a usable video is stored: it opens, is indexed and its first frame decodes
+    // (video_check.h). An unusable one is skipped and named; a truncated one that still plays
+    // in part is stored with a problem naming how much of it is usable.
     std::vector<std::string> files;
-    for (const fs::path& v : g.videos) files.push_back(v.string());
+    for (const fs::path& v : g.videos) {
+      auto check = video::checkVideo(v.string());
+      if (!check) {
+        skip(check.error());
+        continue;
+      }
+      if (!check->warning.empty()) {
+        summary.problems.push_back(check->warning);
+        if (options.report) options.report(check->warning);
+      }
+      files.push_back(v.string());
+    }
     const auto recordings = video::findRecordings(files);
     if (options.report) {
       std::string line = "game " + g.name + ": " + std::to_string(g.robotLogs.size()) +
@@ -343,8 +358,10 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
           readable = false;
           break;
         }
-        c.mtimeNs =
-            std::chrono::duration_cast<std::chrono::nanoseconds>(mtime.time_since_epoch()).count();
+        // Unix time: the file clock's epoch is the library's own.
+        c.mtimeNs = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        std::chrono::file_clock::to_sys(mtime).time_since_epoch())
+                        .count();
         video.chapters.push_back(std::move(c));
       }
       if (!readable) continue;

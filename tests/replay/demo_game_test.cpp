@@ -602,8 +602,15 @@ TEST(ChapterImport, AMissingGoProChapterIsReported) {
   fs::remove_all(dir);
   fs::create_directories(dir / "game" / "game_logs");
   fs::create_directories(dir / "game" / "videos");
-  for (const char* name : {"GH010042.MP4", "GH030042.MP4"})
-    std::ofstream(dir / "game" / "videos" / name) << "not really a video";
+  // Import stores only videos that decode (video_check.h): two real, tiny chapters.
+  if (std::system("ffmpeg -version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no ffmpeg CLI";
+  const fs::path first = dir / "game" / "videos" / "GH010042.MP4";
+  const std::string make =
+      "ffmpeg -y -loglevel error -f lavfi -i testsrc=size=64x48:rate=10 -t 1 "
+      "-c:v libx264 -preset ultrafast -pix_fmt yuv420p -f mp4 '" +
+      first.string() + "' < /dev/null";
+  ASSERT_EQ(std::system(make.c_str()), 0);
+  fs::copy_file(first, dir / "game" / "videos" / "GH030042.MP4");
   auto db = db::Database::open(":memory:");
   ASSERT_TRUE(db);
   auto summary = importGames(dir / "game", *db, {"", "", {}});
