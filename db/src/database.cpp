@@ -1,5 +1,7 @@
 #include "kicklab/db/database.h"
 
+#include <cctype>
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -19,15 +21,29 @@ std::int64_t systemNowMs() {
       .count();
 }
 
-// A non-empty file that does not start with the SQLite header is refused before SQLite sees it,
-// so SQLite never gets a chance to write to it.
-Status checkHeader(const std::string& path) {
+// What must hold of the file before SQLite sees it. A non-empty file that does not start with
+// the SQLite header is refused here, so SQLite never gets a chance to write to it; only kCreate
+// may make a new file or initialise a 0-byte one.
+Status checkFile(const std::string& path, OpenMode mode) {
+  if (path == ":memory:") return Ok{};
   std::error_code ec;
-  if (path == ":memory:" || !std::filesystem::exists(path, ec)) return Ok{};
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) {
+    if (mode == OpenMode::kCreate) return Ok{};
+    return Error{"db: " + path + ": no such database (create it with replay import)"};
+  }
+  if (!std::filesystem::is_regular_file(status))
+    return Error{"db: " + path + ": not a regular file; left unchanged"};
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) return Error{"db: " + path + ": cannot read file size: " + ec.message()};
-  if (size == 0) return Ok{};
+  if (size == 0) {
+    if (mode == OpenMode::kCreate) return Ok{};
+    return Error{"db: " + path +
+                 ": empty file (0 bytes), not a KickLab database (create one with replay "
+                 "import); left unchanged"};
+  }
   std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{"db: " + path + ": cannot open for reading: " + std::strerror(errno)};
   char header[16] = {};
   in.read(header, sizeof header);
   if (!in || std::memcmp(header, "SQLite format 3", 16) != 0) {
@@ -35,6 +51,46 @@ Status checkHeader(const std::string& path) {
                  ": not a SQLite database (corrupt or foreign file); left unchanged"};
   }
   return Ok{};
+}
+
+// A URI for sqlite3_open_v2 naming `path` exactly: every byte other than letters and digits is
+// percent-encoded, so '?', '#' and '%' in a file name stay part of it.
+std::string fileUri(const std::string& path, const std::string& query) {
+  static const char* const kHex = "0123456789ABCDEF";
+  std::string uri = "file:";
+  for (unsigned char c : path) {
+    if (std::isalnum(c)) {
+      uri += static_cast<char>(c);
+    } else {
+      uri += '%';
+      uri += kHex[c >> 4];
+      uri += kHex[c & 15];
+    }
+  }
+  return uri + "?" + query;
+}
+
+// SQLite's rules for a WAL database opened read-only (https://sqlite.org/wal.html, "Read-Only
+// Databases"): it can be read if the -shm and -wal files exist, or can be created, or the file
+// is opened immutable. A plain read-only open creates -wal and -shm when they are missing (and
+// leaves them), and fails in a read-only folder. So:
+// - a -wal file exists: another connection is open, or a crash left committed pages in it; both
+//   must be seen, so the file is opened read-only the ordinary way (with locks).
+// - no -wal file: no connection is open and every committed page is in the main file, which is
+//   then opened immutable (no locks, no -wal/-shm). A writer that opens the file while we read
+//   writes its pages to its own new -wal; only a checkpoint of >1000 pages during our short read
+//   could be seen half done, and then the read reports a problem instead of wrong numbers
+//   (quick_check below) -- accepted for a command that only reads.
+std::string readOnlyUri(const std::string& path) {
+  std::error_code ec;
+  const bool wal = std::filesystem::exists(path + "-wal", ec);
+  return fileUri(path, wal ? "mode=ro" : "mode=ro&immutable=1");
+}
+
+// SQLite says a file is damaged or not a database (as opposed to: locked, read-only, missing).
+bool corruptOrForeign(sqlite3* conn) {
+  const int code = sqlite3_errcode(conn) & 0xff;
+  return code == SQLITE_CORRUPT || code == SQLITE_NOTADB;
 }
 
 Result<std::int64_t> pragmaInt(Database::Impl& impl, const std::string& name) {
@@ -106,33 +162,51 @@ Result<Database> Database::open(const std::string& path, const OpenOptions& opti
                  std::to_string(options.schemaVersion) + " (this build knows 1.." +
                  std::to_string(kSchemaVersion) + ")"};
   }
-  if (auto header = checkHeader(path); !header) return Error{header.error()};
+  if (auto file = checkFile(path, options.mode); !file) return Error{file.error()};
+  const bool readOnly = options.mode == OpenMode::kReadOnly;
+  if (readOnly && path == ":memory:") {
+    return Error{"db: :memory: cannot be opened read-only (it would be empty)"};
+  }
 
   auto impl = std::make_unique<Impl>();
   impl->path = path;
   impl->nowMs = options.nowMs ? options.nowMs : systemNowMs;
   sqlite3* raw = nullptr;
-  const int rc =
-      sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+  const int rc = readOnly ? sqlite3_open_v2(readOnlyUri(path).c_str(), &raw,
+                                            SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr)
+                          : sqlite3_open_v2(path.c_str(), &raw,
+                                            SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
   impl->conn.reset(raw);
   if (rc != SQLITE_OK) return impl->error("open");
   sqlite3_extended_result_codes(raw, 1);
   sqlite3_busy_timeout(raw, options.busyTimeoutMs);
+  // Only a file SQLite itself calls damaged is called corrupt: a valid file in a read-only
+  // folder, or a locked one, is not.
+  const auto readError = [&](const std::string& e) {
+    return Error{e + (corruptOrForeign(impl->conn.get()) ? " (corrupt or foreign file; left "
+                                                           "unchanged)"
+                                                         : " (left unchanged)")};
+  };
 
   // Validate before changing anything: application id, schema version, integrity.
   auto appId = pragmaInt(*impl, "application_id");
-  if (!appId) return Error{appId.error() + " (corrupt or foreign file; left unchanged)"};
+  if (!appId) return readError(appId.error());
   auto version = pragmaInt(*impl, "user_version");
-  if (!version) return Error{version.error()};
+  if (!version) return readError(version.error());
   auto objects = [&]() -> Result<std::int64_t> {
     auto s = impl->prepare("SELECT count(*) FROM sqlite_schema", "read schema");
-    if (!s) return Error{s.error() + " (corrupt file; left unchanged)"};
+    if (!s) return readError(s.error());
     detail::Query q(*s);
-    if (q.step() != SQLITE_ROW) return impl->error("read schema", "corrupt file; left unchanged");
+    if (q.step() != SQLITE_ROW) return readError(impl->error("read schema").message);
     return q.i64(0);
   }();
   if (!objects) return Error{objects.error()};
   const bool fresh = *appId == 0 && *version == 0 && *objects == 0;
+  if (fresh && options.mode != OpenMode::kCreate) {
+    return impl->error("open",
+                       "an empty SQLite file, not a KickLab database (create one with replay "
+                       "import); left unchanged");
+  }
   if (!fresh && *appId != detail::kApplicationId) {
     return impl->error("open", "not a KickLab database (foreign SQLite file, application_id " +
                                    std::to_string(*appId) + "); left unchanged");
@@ -142,6 +216,13 @@ Result<Database> Database::open(const std::string& path, const OpenOptions& opti
                                    " is newer than this build supports (" +
                                    std::to_string(options.schemaVersion) +
                                    "); upgrade KickLab; left unchanged");
+  }
+  if (readOnly && *version < options.schemaVersion) {
+    return impl->error("open", "schema version " + std::to_string(*version) +
+                                   " is older than this build's (" +
+                                   std::to_string(options.schemaVersion) +
+                                   "); a command that writes (e.g. replay sync) migrates it; left "
+                                   "unchanged");
   }
   if (!fresh) {
     auto s = impl->prepare("PRAGMA quick_check", "check integrity");
@@ -154,17 +235,19 @@ Result<Database> Database::open(const std::string& path, const OpenOptions& opti
     }
   }
 
-  if (path != ":memory:") {
+  if (path != ":memory:" && !readOnly) {
     if (auto s = impl->run("PRAGMA journal_mode=WAL", "enable WAL"); !s) return Error{s.error()};
   }
   if (auto s = impl->run("PRAGMA foreign_keys=ON", "enable foreign keys"); !s) {
     return Error{s.error()};
   }
-  if (auto s = impl->run(
-          options.syncEveryCommit ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL",
-          "set synchronous");
-      !s) {
-    return Error{s.error()};
+  if (!readOnly) {
+    if (auto s = impl->run(
+            options.syncEveryCommit ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL",
+            "set synchronous");
+        !s) {
+      return Error{s.error()};
+    }
   }
 
   Database database(std::move(impl));

@@ -372,11 +372,17 @@ Result<std::int64_t> Database::upsertLabelScheme(const LabelScheme& scheme) {
 }
 
 Result<std::int64_t> Database::addSyncResult(const SyncResult& s) {
+  auto version = schemaVersion();
+  if (!version) return Error{version.error()};
   auto tx = begin();
   if (!tx) return Error{tx.error()};
   auto st = impl_->prepare(
-      "INSERT INTO sync_results(robot_log_id, offset_ms, drift, method, residual_ms, "
-      "anchors_json, created_ms) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7) RETURNING id",
+      *version >= 5
+          ? "INSERT INTO sync_results(robot_log_id, offset_ms, drift, method, residual_ms, "
+            "anchors_json, created_ms, basis, uncertainty_ms, video_whistles) "
+            "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10) RETURNING id"
+          : "INSERT INTO sync_results(robot_log_id, offset_ms, drift, method, residual_ms, "
+            "anchors_json, created_ms) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7) RETURNING id",
       "add sync result");
   if (!st) return Error{st.error()};
   std::int64_t id = 0;
@@ -385,6 +391,7 @@ Result<std::int64_t> Database::addSyncResult(const SyncResult& s) {
     q.bind(1, s.robotLogId).bind(2, s.offsetMs).bind(3, s.drift).bind(4, s.method);
     q.bind(5, s.residualMs).bind(6, s.anchorsJson);
     q.bind(7, s.createdMs != 0 ? s.createdMs : impl_->nowMs());
+    if (*version >= 5) q.bind(8, s.basis).bind(9, s.uncertaintyMs).bind(10, s.videoWhistles);
     if (q.step() != SQLITE_ROW) return impl_->error("add sync result");
     id = q.i64(0);
     while (q.step() == SQLITE_ROW) {
@@ -459,6 +466,13 @@ Result<std::optional<RobotLog>> Database::findRobotLog(std::int64_t gameId,
       [](const Query& q) { return readRobotLog(q, 0); }));
 }
 
+Result<std::optional<RobotLog>> Database::robotLog(std::int64_t id) {
+  return first(readAll<RobotLog>(
+      *impl_, std::string("SELECT ") + kRobotLogColumns + " FROM robot_logs WHERE id = ?1",
+      [&](Query& q) { q.bind(1, id); }, "find robot log",
+      [](const Query& q) { return readRobotLog(q, 0); }));
+}
+
 Result<std::vector<KickEvent>> Database::kickEvents(std::int64_t robotLogId) {
   return readAll<KickEvent>(
       *impl_,
@@ -479,14 +493,19 @@ Result<std::optional<KickEvent>> Database::findKickEvent(std::int64_t robotLogId
 }
 
 Result<std::optional<SyncResult>> Database::latestSync(std::int64_t robotLogId) {
+  auto version = schemaVersion();
+  if (!version) return Error{version.error()};
+  const bool v5 = *version >= 5;
   return first(readAll<SyncResult>(
       *impl_,
-      "SELECT id, robot_log_id, offset_ms, drift, method, residual_ms, anchors_json, created_ms "
-      "FROM sync_results WHERE robot_log_id = ?1 ORDER BY id DESC LIMIT 1",
+      std::string("SELECT id, robot_log_id, offset_ms, drift, method, residual_ms, anchors_json, "
+                  "created_ms, ") +
+          (v5 ? "basis, uncertainty_ms, video_whistles" : "'', 0.0, -1") +
+          " FROM sync_results WHERE robot_log_id = ?1 ORDER BY id DESC LIMIT 1",
       [&](Query& q) { q.bind(1, robotLogId); }, "read sync result",
       [](const Query& q) {
-        return SyncResult{q.i64(0),  q.i64(1), q.f64(2),  q.f64(3),
-                          q.text(4), q.f64(5), q.text(6), q.i64(7)};
+        return SyncResult{q.i64(0),  q.i64(1), q.f64(2),  q.f64(3), q.text(4), q.f64(5),
+                          q.text(6), q.i64(7), q.text(8), q.f64(9), q.i32(10)};
       }));
 }
 

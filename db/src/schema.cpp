@@ -137,11 +137,19 @@ const std::vector<std::string_view> kVersion4 = {
        SELECT id, 0, path, size_bytes, mtime_ns FROM videos)",
 };
 
+// Version 5: what a sync result rests on, so that a later, worse automatic result does not
+// supersede it unasked (issue 14). Rows stored before: basis unknown, whistles unknown (-1).
+const std::vector<std::string_view> kVersion5 = {
+    R"(ALTER TABLE sync_results ADD COLUMN basis TEXT NOT NULL DEFAULT '')",
+    R"(ALTER TABLE sync_results ADD COLUMN uncertainty_ms REAL NOT NULL DEFAULT 0)",
+    R"(ALTER TABLE sync_results ADD COLUMN video_whistles INTEGER NOT NULL DEFAULT -1)",
+};
+
 }  // namespace
 
 const std::vector<std::vector<std::string_view>>& migrationSteps() {
   static const std::vector<std::vector<std::string_view>> steps = {kVersion1, kVersion2, kVersion3,
-                                                                   kVersion4};
+                                                                   kVersion4, kVersion5};
   return steps;
 }
 

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include "kicklab/db/database.h"
+
 namespace kicklab::replay::cli {
 
 /// Exit code of a usage error (bad option, bad value): documented as 2.
@@ -28,6 +30,13 @@ inline CLI::Validator finiteRange(double min, double max) {
         return {};
       },
       "NUMBER in " + range.str());
+}
+
+/// Open options with `mode` (see db::OpenMode: which commands may create or write a database).
+inline db::OpenOptions openMode(db::OpenMode mode) {
+  db::OpenOptions options;
+  options.mode = mode;
+  return options;
 }
 
 void addDecideCommand(CLI::App& app, int& exitCode);

@@ -1,10 +1,37 @@
+#include <filesystem>
 #include <iostream>
+#include <vector>
 
 #include "commands.h"
 #include "kicklab/db/database.h"
 #include "kicklab/replay/import.h"
 
 namespace kicklab::replay::cli {
+namespace {
+
+// A database file that did not exist before this run, with its -wal/-shm/-journal companions:
+// a run that fails removes exactly these. When the database existed, nothing is removed (its
+// -wal may belong to another process that has it open).
+class CreatedFiles {
+ public:
+  explicit CreatedFiles(const std::string& db) {
+    std::error_code ec;
+    if (db == ":memory:" || std::filesystem::exists(std::filesystem::symlink_status(db, ec)))
+      return;
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) files_.emplace_back(db + suffix);
+  }
+  void remove() const {
+    for (const auto& p : files_) {
+      std::error_code ec;
+      std::filesystem::remove(p, ec);
+    }
+  }
+
+ private:
+  std::vector<std::filesystem::path> files_;
+};
+
+}  // namespace
 
 void addImportCommand(CLI::App& app, int& exitCode) {
   struct Options {
@@ -15,23 +42,32 @@ void addImportCommand(CLI::App& app, int& exitCode) {
   auto* cmd =
       app.add_subcommand("import", "Import a game folder (logs, videos, GameController logs)");
   cmd->add_option("GAME_DIR", opt->dir, "A game folder, or a folder of games")->required();
-  cmd->add_option("--db", opt->db, "KickLab database (created when missing)")->required();
+  cmd->add_option("--db", opt->db,
+                  "KickLab database (created when missing; a 0-byte file is initialised)")
+      ->required();
   cmd->add_option("--group", opt->group, "Group tag for reports, e.g. old/new or GO15/RC15");
   cmd->add_option("--event", opt->event, "Competition name (default: guessed from the name)");
   cmd->add_flag("--quiet,-q", opt->quiet, "No progress lines on stderr");
   cmd->callback([opt, &exitCode] {
-    auto db = db::Database::open(opt->db);
-    if (!db) {
-      std::cerr << "replay import: " << db.error() << "\n";
+    // The game folder is checked before the database is touched: a wrong folder never leaves
+    // a new, empty database behind.
+    if (auto games = discoverGames(opt->dir); !games) {
+      std::cerr << "replay import: " << games.error() << "\n";
       exitCode = 1;
       return;
     }
-    ImportOptions options;
-    options.group = opt->group;
-    options.event = opt->event;
-    if (!opt->quiet) options.report = [](const std::string& line) { std::cerr << line << "\n"; };
-    auto summary = importGames(opt->dir, *db, options);
+    const CreatedFiles created(opt->db);
+    auto summary = [&]() -> core::Result<ImportSummary> {
+      auto db = db::Database::open(opt->db);
+      if (!db) return core::Error{db.error()};
+      ImportOptions options;
+      options.group = opt->group;
+      options.event = opt->event;
+      if (!opt->quiet) options.report = [](const std::string& line) { std::cerr << line << "\n"; };
+      return importGames(opt->dir, *db, options);
+    }();  // the database is closed here, before a failed run removes what it created
     if (!summary) {
+      created.remove();
       std::cerr << "replay import: " << summary.error() << "\n";
       exitCode = 1;
       return;

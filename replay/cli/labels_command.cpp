@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "kicklab/db/database.h"
 #include "kicklab/replay/labels_io.h"
 
 namespace kicklab::replay::cli {
@@ -41,7 +42,7 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
       }
       options.groups.push_back(*m);
     }
-    auto db = db::Database::open(in->db);
+    auto db = db::Database::open(in->db, openMode(db::OpenMode::kExisting));
     if (!db) {
       std::cerr << "replay labels import: " << db.error() << "\n";
       exitCode = 1;
@@ -78,7 +79,7 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
       exitCode = 2;
       return;
     }
-    auto db = db::Database::open(ex->db);
+    auto db = db::Database::open(ex->db, openMode(db::OpenMode::kReadOnly));
     if (!db) {
       std::cerr << "replay labels export: " << db.error() << "\n";
       exitCode = 1;

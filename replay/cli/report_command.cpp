@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "kicklab/db/database.h"
 #include "kicklab/replay/report.h"
 
 namespace kicklab::replay::cli {
@@ -39,7 +40,7 @@ void addReportCommand(CLI::App& app, int& exitCode) {
       options.compareA = opt->compare[0];
       options.compareB = opt->compare[1];
     }
-    auto db = db::Database::open(opt->db);
+    auto db = db::Database::open(opt->db, openMode(db::OpenMode::kReadOnly));
     if (!db) {
       std::cerr << "replay report: " << db.error() << "\n";
       exitCode = 1;

@@ -13,7 +13,8 @@ namespace kicklab::replay::cli {
 
 void addRunCommand(CLI::App& app, int& exitCode) {
   struct Options {
-    std::string db, preset = "rc15", params, events = "kicks", out, game, field = "spl2015";
+    std::string db, preset = "rc15", params, name, events = "kicks", out, game, field = "spl2015";
+    bool overwrite = false;
     int threads = 0;
     std::uint64_t seed = 1;
   };
@@ -31,6 +32,10 @@ void addRunCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--game", opt->game, "Only this game");
   cmd->add_option("--field", opt->field, "Field geometry name or JSON file")->capture_default_str();
   cmd->add_option("--out", opt->out, "Also write every replayed state to FILE.csv or FILE.json");
+  cmd->add_option("--name", opt->name,
+                  "Store the results under this parameter-set name (default: the preset's)");
+  cmd->add_flag("--overwrite", opt->overwrite,
+                "Replace stored results of the same name that this run changes");
   cmd->callback([opt, &exitCode] {
     const auto fail = [&exitCode](const std::string& m) {
       std::cerr << "replay run: " << m << "\n";
@@ -38,9 +43,10 @@ void addRunCommand(CLI::App& app, int& exitCode) {
     };
     auto params = loadPreset(opt->params.empty() ? opt->preset : opt->params);
     if (!params) return fail(params.error());
+    if (!opt->name.empty()) params->name = opt->name;
     auto field = loadField(opt->field);
     if (!field) return fail(field.error());
-    auto db = db::Database::open(opt->db);
+    auto db = db::Database::open(opt->db, openMode(db::OpenMode::kExisting));
     if (!db) return fail(db.error());
     RunOptions o;
     o.params = *params;
@@ -53,6 +59,7 @@ void addRunCommand(CLI::App& app, int& exitCode) {
                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     o.seed = opt->seed;
     o.game = opt->game;
+    o.overwrite = opt->overwrite;
     if (isatty(fileno(stderr)))
       o.progress = [](std::size_t done, std::size_t total) {
         std::fprintf(stderr, "\rreplaying %zu/%zu", done, total);

@@ -29,6 +29,7 @@ nlohmann::json toJson(const RobotSync& r) {
   j["basis"] = s.basis;
   j["anchors_used"] = used;
   j["anchors"] = nlohmann::json::parse(anchorsToJson(s));
+  if (!r.kept.empty()) j["kept_stored"] = r.kept;
   return j;
 }
 
@@ -57,7 +58,7 @@ void printTable(const std::vector<RobotSync>& rows) {
 void addSyncCommand(CLI::App& app, int& exitCode) {
   struct Options {
     std::string db, game;
-    bool json = false;
+    bool json = false, replaceBetter = false;
     double latency = 0.067;
     double operatorDelay = 0.65;
     std::int64_t log = 0;
@@ -82,37 +83,46 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
                   "Manual sync point LOG_SECONDS=VIDEO_SECONDS (repeat: 1 fixes the offset, 2+ "
                   "also the drift)")
       ->needs(log);
-  cmd->callback([opt, &exitCode] {
-    const auto fail = [&exitCode](const std::string& m) {
+  cmd->add_flag("--replace-better", opt->replaceBetter,
+                "Store every new automatic result, even where the stored one is better or manual");
+  cmd->callback([opt, log, &exitCode] {
+    const auto fail = [&exitCode](const std::string& m, int code = 1) {
       std::cerr << "replay sync: " << m << "\n";
-      exitCode = 1;
+      exitCode = code;
     };
-    auto db = db::Database::open(opt->db);
+    // Manual points are checked before the database is opened: a usage error changes nothing.
+    std::vector<std::pair<double, double>> points;
+    for (const auto& p : opt->points) {
+      double l = 0, v = 0;
+      char rest = 0;
+      if (std::sscanf(p.c_str(), "%lf=%lf%c", &l, &v, &rest) != 2)
+        return fail("--point " + p + ": expected LOG_SECONDS=VIDEO_SECONDS", kUsageExit);
+      points.emplace_back(l, v);
+    }
+    const bool manual = log->count() > 0;
+    if (manual && points.empty()) return fail("--log needs at least one --point", kUsageExit);
+    if (auto bad = checkManualPoints(points); !bad.empty())
+      return fail("--point: " + bad + "; nothing stored", kUsageExit);
+    auto db = db::Database::open(opt->db, openMode(db::OpenMode::kExisting));
     if (!db) return fail(db.error());
     std::vector<RobotSync> rows;
-    if (opt->log != 0) {
-      std::vector<std::pair<double, double>> points;
-      for (const auto& p : opt->points) {
-        double l = 0, v = 0;
-        char rest = 0;
-        if (std::sscanf(p.c_str(), "%lf=%lf%c", &l, &v, &rest) != 2)
-          return fail("--point " + p + ": expected LOG_SECONDS=VIDEO_SECONDS");
-        points.emplace_back(l, v);
-      }
-      if (points.empty()) return fail("--log needs at least one --point");
+    if (manual) {
       auto r = syncManually(*db, opt->log, points);
       if (!r) return fail(r.error());
-      rows.push_back({opt->log, "", "", 0, *r, ""});
+      rows.push_back({opt->log, "", "", 0, *r, "", ""});
     } else {
       SyncOptions o;
       o.game = opt->game;
       o.whistleLatency = opt->latency;
       o.operatorDelay = opt->operatorDelay;
+      o.replaceBetter = opt->replaceBetter;
       if (!opt->json) o.report = [](const std::string& line) { std::cerr << line << "\n"; };
       auto r = syncGames(*db, o);
       if (!r) return fail(r.error());
       rows = std::move(*r);
     }
+    for (const auto& r : rows)
+      if (!r.kept.empty()) std::cerr << "replay sync: " << r.kept << "\n";
     if (opt->json) {
       nlohmann::json all = nlohmann::json::array();
       for (const auto& r : rows) all.push_back(toJson(r));
@@ -120,8 +130,9 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
     } else {
       printTable(rows);
     }
+    // A log that failed, or whose new result was not stored: an input problem reported.
     for (const auto& r : rows)
-      if (!r.result) exitCode = 3;
+      if (!r.result || !r.kept.empty()) exitCode = 3;
   });
 }
 

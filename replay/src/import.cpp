@@ -1,7 +1,10 @@
 #include "kicklab/replay/import.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <fstream>
 
@@ -16,6 +19,18 @@ namespace kicklab::replay {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The file's modification time in ns since the Unix epoch, from stat(2) (issue 14):
+// fs::last_write_time counts from libstdc++'s file clock epoch, not the Unix one.
+std::int64_t unixMtimeNs(const std::string& file, std::error_code& ec) {
+  struct stat st {};
+  if (::stat(file.c_str(), &st) != 0) {
+    ec.assign(errno, std::generic_category());
+    return 0;
+  }
+  ec.clear();
+  return static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1'000'000'000 + st.st_mtim.tv_nsec;
+}
 
 bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
   std::string e = p.extension().string();
@@ -337,14 +352,13 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
         db::VideoChapter c;
         c.path = fs::absolute(file).lexically_normal().string();
         c.sizeBytes = static_cast<std::int64_t>(fs::file_size(file, ec));
-        const auto mtime = fs::last_write_time(file, ec);
+        const auto mtime = unixMtimeNs(file, ec);
         if (ec) {
           skip(file + ": " + ec.message());
           readable = false;
           break;
         }
-        c.mtimeNs =
-            std::chrono::duration_cast<std::chrono::nanoseconds>(mtime.time_since_epoch()).count();
+        c.mtimeNs = mtime;
         video.chapters.push_back(std::move(c));
       }
       if (!readable) continue;

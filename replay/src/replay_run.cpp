@@ -122,6 +122,7 @@ core::Result<std::vector<ReplayedState>> replayRun(db::Database& db, const RunOp
 
   auto tx = db.begin();
   if (!tx) return core::Error{tx.error()};
+  std::size_t changed = 0;  // stored results of this parameter set that this run would change
   for (const ReplayedState& s : states) {
     const std::string replayed(core::actionName(s.decision.action));
     ++summary.states;
@@ -144,8 +145,23 @@ core::Result<std::vector<ReplayedState>> replayRun(db::Database& db, const RunOp
     d.chosenAction = replayed;
     d.perActionJson = decisionToJson(s.decision, true).dump();
     d.seed = s.seed;
+    if (!o.overwrite) {
+      auto stored = db.replayedDecisions(s.eventId);
+      if (!stored) return core::Error{stored.error()};
+      for (const auto& x : *stored)
+        changed += x.parameterSet == d.parameterSet &&
+                   (x.chosenAction != d.chosenAction || x.perActionJson != d.perActionJson ||
+                    x.seed != d.seed);
+    }
     if (auto id = db.upsertReplayedDecision(d); !id) return core::Error{id.error()};
   }
+  // The transaction rolls back: a refused run changes nothing stored.
+  if (changed > 0)
+    return core::Error{db.path() + ": parameter set '" + o.params.name +
+                       "': " + std::to_string(changed) +
+                       " stored results would change (this run's values or seed differ from "
+                       "the stored run's); --overwrite replaces them, --name NAME stores these "
+                       "under another name; nothing stored"};
   if (auto c = tx->commit(); !c) return core::Error{c.error()};
   return collected;
 }

@@ -1,6 +1,8 @@
 #include "kicklab/replay/sync.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -20,7 +22,8 @@ namespace {
 
 constexpr int kAudioRate = 16000;  // enough for the 2–4 kHz whistle band
 
-core::Status store(db::Database& db, std::int64_t robotLogId, const SyncResult& r) {
+core::Status store(db::Database& db, std::int64_t robotLogId, const SyncResult& r,
+                   int videoWhistles) {
   db::SyncResult s;
   s.robotLogId = robotLogId;
   s.offsetMs = r.offset * 1000.0;
@@ -28,8 +31,24 @@ core::Status store(db::Database& db, std::int64_t robotLogId, const SyncResult& 
   s.method = r.method;
   s.residualMs = r.rms * 1000.0;
   s.anchorsJson = anchorsToJson(r);
+  s.basis = r.basis;
+  s.uncertaintyMs = r.uncertainty * 1000.0;
+  s.videoWhistles = videoWhistles;
   if (auto id = db.addSyncResult(s); !id) return core::Error{id.error()};
   return core::Ok{};
+}
+
+int usedAnchors(const std::vector<SyncAnchor>& anchors) {
+  return static_cast<int>(
+      std::count_if(anchors.begin(), anchors.end(), [](const SyncAnchor& a) { return a.used; }));
+}
+
+// "residual 0.5 ms, 4 anchors, 2 video whistles" (whistles left out when unknown).
+std::string describe(double residualMs, int anchors, int whistles) {
+  char text[96];
+  std::snprintf(text, sizeof text, "residual %.1f ms, %d anchors", residualMs, anchors);
+  return std::string(text) +
+         (whistles >= 0 ? ", " + std::to_string(whistles) + " video whistles" : std::string());
 }
 
 }  // namespace
@@ -67,6 +86,54 @@ std::vector<SyncAnchor> anchorsFromJson(const std::string& text) {
 }
 
 namespace {
+
+// Whistles heard in the video that `fit` rests on: its used whistle anchors, and the whistles
+// that placed the GameController log on the video when GameController anchors are used.
+int videoWhistlesOf(const SyncResult& fit, const std::optional<GcPlacement>& gc) {
+  int whistles = 0;
+  bool usesGc = false;
+  for (const auto& a : fit.anchors) {
+    if (!a.used) continue;
+    whistles += a.kind == "whistle";
+    usesGc = usesGc || a.kind.rfind("gc:", 0) == 0;
+  }
+  return whistles + (usesGc && gc ? gc->whistlesPaired : 0);
+}
+
+// Why the stored result is clearly better than the new automatic one (issue 14), or "" when it
+// is not. In order: a manual sync is kept; then more video whistles win (the evidence that ties
+// the log to the video), then more used anchors; with equal evidence a residual less than half
+// (and 1 ms) of the new one's wins. Anything else lets the new result in.
+std::string storedIsBetter(const db::SyncResult& stored, const SyncResult& fresh,
+                           int freshWhistles) {
+  const int storedAnchors = usedAnchors(anchorsFromJson(stored.anchorsJson));
+  const int freshAnchors = usedAnchors(fresh.anchors);
+  const std::string versus =
+      " (" + describe(stored.residualMs, storedAnchors, stored.videoWhistles) + " against " +
+      describe(fresh.rms * 1000.0, freshAnchors, freshWhistles) + ")";
+  if (stored.method == "manual") return "the stored manual sync" + versus;
+  if (stored.videoWhistles >= 0 && stored.videoWhistles != freshWhistles)
+    return stored.videoWhistles > freshWhistles ? "the stored sync, on more video whistles" + versus
+                                                : "";
+  if (storedAnchors != freshAnchors)
+    return storedAnchors > freshAnchors ? "the stored sync, on more anchors" + versus : "";
+  if (stored.residualMs + 1.0 < fresh.rms * 1000.0 / 2.0)
+    return "the stored sync, with a much smaller residual" + versus;
+  return "";
+}
+
+// A stored result as the model's SyncResult (what `sync` reports when it keeps it).
+SyncResult fromStored(const db::SyncResult& stored) {
+  SyncResult r;
+  r.offset = stored.offsetMs / 1000.0;
+  r.drift = stored.drift;
+  r.method = stored.method;
+  r.rms = stored.residualMs / 1000.0;
+  r.uncertainty = stored.uncertaintyMs / 1000.0;
+  r.basis = "stored result kept" + (stored.basis.empty() ? "" : ": " + stored.basis);
+  r.anchors = anchorsFromJson(stored.anchorsJson);
+  return r;
+}
 
 core::Result<std::vector<LogMoment>> logMoments(const fs::path& path, const log::KickRules& rules) {
   auto reader = log::LogReader::open(path);
@@ -176,7 +243,7 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
     }
 
     for (const auto& l : *logs) {
-      RobotSync rs{l.id, game.name, l.path, l.playerNumber, std::nullopt, ""};
+      RobotSync rs{l.id, game.name, l.path, l.playerNumber, std::nullopt, "", ""};
       auto moments = logMoments(l.path, *rules);
       if (!moments) {
         rs.error = moments.error();
@@ -190,10 +257,21 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
         }
         if (!fit) {
           rs.error = l.path + ": " + fit.error();
-        } else if (auto s = store(db, l.id, *fit); !s) {
-          rs.error = s.error();
         } else {
-          rs.result = std::move(*fit);
+          const int whistles = videoWhistlesOf(*fit, gcPlacement);
+          auto stored = db.latestSync(l.id);
+          if (!stored) return core::Error{stored.error()};
+          const std::string better =
+              *stored && !options.replaceBetter ? storedIsBetter(**stored, *fit, whistles) : "";
+          if (!better.empty()) {
+            rs.kept = l.path + " (robot " + std::to_string(l.playerNumber) + "): kept " + better +
+                      "; --replace-better stores the new one";
+            rs.result = fromStored(**stored);
+          } else if (auto s = store(db, l.id, *fit, whistles); !s) {
+            rs.error = s.error();
+          } else {
+            rs.result = std::move(*fit);
+          }
         }
       }
       if (!rs.error.empty() && options.report) options.report(rs.error);
@@ -205,8 +283,41 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
   return out;
 }
 
+std::string checkManualPoints(const std::vector<std::pair<double, double>>& points) {
+  const auto text = [](double l, double v) {
+    char t[64];
+    std::snprintf(t, sizeof t, "%g=%g", l, v);
+    return std::string(t);
+  };
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto [l, v] = points[i];
+    if (!std::isfinite(l) || !std::isfinite(v) || l < 0 || v < 0 || l > kMaxPointSeconds ||
+        v > kMaxPointSeconds)
+      return "sync point " + text(l, v) + ": times must be finite seconds in [0, " +
+             std::to_string(static_cast<long>(kMaxPointSeconds)) + "]";
+    for (std::size_t j = 0; j < i; ++j) {
+      const auto [l0, v0] = points[j];
+      if (l == l0 && v == v0) return "sync point " + text(l, v) + " is given twice";
+      if (l == l0)
+        return "sync points " + text(l0, v0) + " and " + text(l, v) +
+               " contradict: one log time, two video times";
+      if (v == v0)
+        return "sync points " + text(l0, v0) + " and " + text(l, v) +
+               " contradict: two log times, one video time";
+    }
+  }
+  return "";
+}
+
 core::Result<SyncResult> syncManually(db::Database& db, std::int64_t robotLogId,
                                       const std::vector<std::pair<double, double>>& points) {
+  // Checked here, not left to the foreign key: the user gets the id, not SQLite's words.
+  auto log = db.robotLog(robotLogId);
+  if (!log) return core::Error{log.error()};
+  if (!*log)
+    return core::Error{db.path() + ": no robot log with id " + std::to_string(robotLogId) +
+                       " (replay sync --json lists the ids)"};
+  if (auto bad = checkManualPoints(points); !bad.empty()) return core::Error{bad};
   std::vector<SyncAnchor> anchors;
   for (const auto& [logTime, videoTime] : points)
     anchors.push_back({logTime, videoTime, "manual", 1.0});
@@ -214,7 +325,7 @@ core::Result<SyncResult> syncManually(db::Database& db, std::int64_t robotLogId,
   auto fit = fitSync(std::move(anchors), 1e9);
   if (!fit) return fit;
   fit->method = "manual";
-  if (auto s = store(db, robotLogId, *fit); !s) return core::Error{s.error()};
+  if (auto s = store(db, robotLogId, *fit, -1); !s) return core::Error{s.error()};
   return fit;
 }
 

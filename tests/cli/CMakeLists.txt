@@ -7,3 +7,11 @@ kicklab_add_test(kicklab_cli_tests
 target_include_directories(kicklab_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/logparsing)
 target_compile_definitions(kicklab_cli_tests PRIVATE KICKLAB_REPLAY="$<TARGET_FILE:replay>")
 add_dependencies(kicklab_cli_tests replay)
+
+# Issue 14's database rules (create / existing / read-only, sync and run never replace stored
+# results unasked): the binary runs, the db library reads back what it stored.
+kicklab_add_test(kicklab_cli_db_rules_tests
+  SOURCES db_rules_test.cpp
+  LIBS kicklab_db nlohmann_json::nlohmann_json)
+target_compile_definitions(kicklab_cli_db_rules_tests PRIVATE KICKLAB_REPLAY="$<TARGET_FILE:replay>")
+add_dependencies(kicklab_cli_db_rules_tests replay)

@@ -3,9 +3,10 @@
 // access. No SQLite type appears here.
 //
 // Contracts
-// - open() creates a new file or migrates an older KickLab schema (PRAGMA user_version) in one
-//   transaction, keeping all data. A newer schema version, a foreign SQLite database or a
-//   corrupt file is refused with a one-line error and left byte-for-byte unchanged.
+// - open() creates a new file (OpenMode::kCreate only) or migrates an older KickLab schema
+//   (PRAGMA user_version) in one transaction, keeping all data (not kReadOnly). A newer schema
+//   version, a foreign SQLite database or a corrupt file is refused with a one-line error and left
+//   byte-for-byte unchanged.
 // - Every label change (setLabel, setComment, putAnnotation) is its own committed transaction
 //   with audit rows, durable before the call returns (synchronous=FULL unless
 //   OpenOptions::syncEveryCommit is false). Called inside an open
@@ -31,9 +32,26 @@
 namespace kicklab::db {
 
 /// The schema version this build writes.
-inline constexpr int kSchemaVersion = 4;
+inline constexpr int kSchemaVersion = 5;
+
+/// Who may create a database, and who may write it (issue 14: only the commands that fill a
+/// database create one; commands that only read never write).
+enum class OpenMode {
+  /// Opens or creates the file; a 0-byte file is initialised as a new database (it holds
+  /// nothing to lose). Migrates an older schema. For `replay import` and tests.
+  kCreate,
+  /// The file must already be a KickLab database: a missing path, a 0-byte file or an empty
+  /// SQLite file is refused ("no such database (create it with replay import)"). Migrates an
+  /// older schema. For commands that add to a database (sync, run, labels import).
+  kExisting,
+  /// As kExisting, but opened read-only (SQLITE_OPEN_READONLY): never writes the file and, when
+  /// no -wal file exists, creates no -wal/-shm either (works in a read-only folder). An older
+  /// schema is refused (migrating would write). For report and labels export.
+  kReadOnly,
+};
 
 struct OpenOptions {
+  OpenMode mode = OpenMode::kCreate;
   /// Milliseconds to wait for another process's lock before failing with "database is locked".
   int busyTimeoutMs = 10000;
   /// Schema version to create or migrate to; lower than kSchemaVersion only for migration tests
@@ -88,6 +106,8 @@ class Database {
   Result<std::optional<Game>> findGame(const std::string& name, int half);
   Result<std::vector<Video>> videos(std::int64_t gameId);
   Result<std::vector<RobotLog>> robotLogs(std::int64_t gameId);
+  /// The robot log with this row id; empty when there is none.
+  Result<std::optional<RobotLog>> robotLog(std::int64_t id);
   Result<std::vector<GameFile>> gameFiles(std::int64_t gameId);
   Result<std::optional<RobotLog>> findRobotLog(std::int64_t gameId, const std::string& path);
   Result<std::vector<KickEvent>> kickEvents(std::int64_t robotLogId);

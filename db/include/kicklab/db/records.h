@@ -75,6 +75,12 @@ struct SyncResult {
   double residualMs = 0.0;
   std::string anchorsJson = "[]";  ///< per-anchor residuals, JSON text (opaque to db)
   std::int64_t createdMs = 0;      ///< wall clock, ms since the Unix epoch; 0 = now
+  // Schema v5 (issue 14: how good a stored result is, so a worse one does not replace it).
+  std::string basis;         ///< one line: what the fit rests on; "" before v5
+  double uncertaintyMs = 0;  ///< how far the mapping may be off (ms); 0 when unknown
+  /// Whistles heard in the video that the mapping rests on (directly or through the
+  /// GameController log's placement); -1 when unknown (stored before v5, or manual).
+  int videoWhistles = -1;
 };
 
 /// A kick (or turn) interval extracted from a robot log. Natural key: (robotLogId, beginFrame).

@@ -33,6 +33,10 @@ struct RunOptions {
   std::uint64_t seed = 1;
   std::string game;                                                   ///< only this game; "" = all
   std::function<void(std::size_t done, std::size_t total)> progress;  ///< from the calling thread
+  /// false: when stored results of this parameter set (by name) differ from this run's (other
+  /// values under the same name, or another seed), replayRun stores nothing and fails; an
+  /// identical re-run is idempotent. true: this run's results replace the stored ones.
+  bool overwrite = false;
 };
 
 /// One replayed state.
@@ -58,7 +62,8 @@ struct RunSummary {
   double seconds = 0.0;  ///< wall time of the decisions
 };
 
-/// Replays and, for events, stores each decision (ReplayedDecision keyed by event × preset name).
+/// Replays and, for events, stores each decision (ReplayedDecision keyed by event × preset name),
+/// all in one transaction (see RunOptions::overwrite).
 /// Results do not depend on the thread count: each state's seed is derived from `seed` and its
 /// event id (or log and frame).
 core::Result<std::vector<ReplayedState>> replayRun(db::Database& db, const RunOptions& options,

@@ -36,6 +36,10 @@ struct SyncOptions {
   /// s from a whistle to the operator's GameController entry (PLAYING, goal), on average
   double operatorDelay = 0.65;
   std::function<void(const std::string&)> report;  ///< progress and problems, one line each
+  /// false: a log whose stored result is clearly better (a manual sync, or one resting on more
+  /// video whistles or anchors, or with a far smaller residual) keeps it (RobotSync::kept).
+  /// true: every new result is stored.
+  bool replaceBetter = false;
 };
 
 struct RobotSync {
@@ -43,16 +47,29 @@ struct RobotSync {
   std::string gameName;
   std::string logPath;
   int playerNumber = 0;
-  std::optional<SyncResult> result;  ///< empty when it failed
+  std::optional<SyncResult> result;  ///< empty when it failed; the stored one when kept
   std::string error;                 ///< why it failed, one line
+  /// Not empty when the new result was not stored because the stored one is better: one line
+  /// naming the log and both results' figures.
+  std::string kept;
 };
 
 /// Synchronises every robot log of the selected games and stores each result in the database.
 /// A log that cannot be synchronised is reported in its RobotSync and does not stop the others.
 core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptions& options);
 
+/// Largest log or video time of a manual sync point (s).
+inline constexpr double kMaxPointSeconds = 1e6;
+
+/// Why manual sync points cannot be used ("" when they can): a time that is not finite or not in
+/// [0, kMaxPointSeconds], a point given twice, or two points that share a log time or a video
+/// time (contradictory: no clock mapping passes through both). The line names the points.
+std::string checkManualPoints(const std::vector<std::pair<double, double>>& points);
+
 /// Manual sync points (log seconds, video seconds) for one robot log: one fixes the offset, two
-/// or more also the drift. Stored with method "manual".
+/// or more also the drift. Stored with method "manual" (it replaces any stored result). Error
+/// when the log id is not in the database or checkManualPoints() refuses the points; nothing is
+/// stored then.
 core::Result<SyncResult> syncManually(db::Database& db, std::int64_t robotLogId,
                                       const std::vector<std::pair<double, double>>& points);
 
