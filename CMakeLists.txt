@@ -33,6 +33,7 @@ file(CREATE_LINK ${KICKLAB_DATA_DIR} ${CMAKE_BINARY_DIR}/share/kicklab SYMBOLIC)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+add_subdirectory(base)
 add_subdirectory(core)
 add_subdirectory(logparsing)
 add_subdirectory(video)

@@ -15,5 +15,5 @@ add_library(kicklab_core
   sim/score_time.cpp
 )
 target_include_directories(kicklab_core PUBLIC include)
-target_link_libraries(kicklab_core PUBLIC Eigen3::Eigen)
+target_link_libraries(kicklab_core PUBLIC kicklab_base Eigen3::Eigen)
 kicklab_configure_target(kicklab_core)

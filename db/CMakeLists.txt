@@ -7,5 +7,5 @@ add_library(kicklab_db
   src/schema.cpp
 )
 target_include_directories(kicklab_db PUBLIC include)
-target_link_libraries(kicklab_db PRIVATE SQLite::SQLite3)
+target_link_libraries(kicklab_db PUBLIC kicklab_base PRIVATE SQLite::SQLite3)
 kicklab_configure_target(kicklab_db)

@@ -22,5 +22,5 @@ add_library(kicklab_video
   src/video_check.cpp
 )
 target_include_directories(kicklab_video PUBLIC include)
-target_link_libraries(kicklab_video PRIVATE PkgConfig::FFMPEG Threads::Threads)
+target_link_libraries(kicklab_video PUBLIC kicklab_base PRIVATE PkgConfig::FFMPEG Threads::Threads)
 kicklab_configure_target(kicklab_video)

@@ -1,6 +1,6 @@
 // Killing the real kicklab process right after a hotkey leaves the label in the database
-// (issue 8). kicklab-scripted's --test-hotkey hook presses the key once everything is loaded and prints
-// the event it labeled; the test then sends SIGKILL at once.
+// (issue 8). kicklab-scripted's --test-hotkey hook presses the key once everything is loaded and
+// prints the event it labeled; the test then sends SIGKILL at once.
 #include <gtest/gtest.h>
 
 #include <QProcess>
@@ -22,7 +22,7 @@ TEST(Crash, SigkillRightAfterAHotkeyKeepsTheLabel) {
   env.insert("XDG_CONFIG_HOME", config.path());
   app.setProcessEnvironment(env);
   app.start(KICKLAB_SCRIPTED_EXE, {QString::fromStdString(db), "--annotator", "killtest",
-                              "--test-hotkey", "W", "--event", "1"});
+                                   "--test-hotkey", "W", "--event", "1"});
   ASSERT_TRUE(app.waitForStarted(10000));
   QByteArray out;
   while (!out.contains('\n') && app.waitForReadyRead(30000)) out += app.readAllStandardOutput();
