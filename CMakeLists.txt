@@ -5,6 +5,7 @@ option(KICKLAB_WERROR "Treat compiler warnings as errors" OFF)
 option(KICKLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KICKLAB_BUILD_APP "Build the Qt labeling app" ON)
 option(KICKLAB_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(KICKLAB_FUZZ "Build the libFuzzer targets (clang only; instruments every KickLab library)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -9,6 +9,13 @@ function(kicklab_configure_target target)
                                               -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
+  # The fuzz build instruments every KickLab target for coverage, ASan and UBSan (UB aborts, so
+  # that libFuzzer reports it as a crash with the input).
+  if(KICKLAB_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                                              -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
 endfunction()
 
 # kicklab_add_test(<name> SOURCES ... LIBS ...): one GoogleTest binary, registered with ctest.
@@ -22,4 +29,19 @@ function(kicklab_add_test name)
   include(GoogleTest)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR}")
+endfunction()
+
+# kicklab_add_fuzz(<name> SOURCES ... LIBS ...): one libFuzzer binary (clang with KICKLAB_FUZZ=ON
+# only; not registered with ctest, scripts/test runs each briefly). Seeds: tests/fuzz-seeds/<name>.
+function(kicklab_add_fuzz name)
+  if(NOT (KICKLAB_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang"))
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  kicklab_configure_target(${name})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${name} PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}")
 endfunction()

@@ -1,6 +1,5 @@
 # kicklab_logparsing: NaoTH game.log reader/writer, behavior reconstruction, kick events,
 # GameController log readers (DESIGN.md §3, §4).
-option(KICKLAB_FUZZ "Build libFuzzer targets (clang only)" OFF)
 
 find_package(Protobuf REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -29,6 +28,3 @@ target_include_directories(kicklab_logparsing PUBLIC include)
 target_link_libraries(kicklab_logparsing PUBLIC kicklab_core
                       PRIVATE kicklab_logparsing_proto nlohmann_json::nlohmann_json yaml-cpp)
 kicklab_configure_target(kicklab_logparsing)
-if(KICKLAB_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  target_compile_options(kicklab_logparsing PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
-endif()

@@ -2,11 +2,9 @@ kicklab_add_test(kicklab_logparsing_tests
   SOURCES log_reader_test.cpp behavior_fixture_test.cpp naoth_conformance_test.cpp writer_roundtrip_test.cpp corruption_test.cpp kick_events_test.cpp gc_log_test.cpp
   LIBS kicklab_logparsing)
 
-# libFuzzer target for the reader (clang only; not part of ctest).
-if(KICKLAB_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_executable(kicklab_log_reader_fuzz log_reader_fuzz.cpp)
-  target_link_libraries(kicklab_log_reader_fuzz PRIVATE kicklab_logparsing)
-  target_compile_options(kicklab_log_reader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(kicklab_log_reader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-  kicklab_configure_target(kicklab_log_reader_fuzz)
-endif()
+# libFuzzer targets (clang only; not part of ctest): the log reader and the GameController log
+# readers (YAML and text) and the kick-rule table.
+kicklab_add_fuzz(kicklab_log_reader_fuzz SOURCES log_reader_fuzz.cpp LIBS kicklab_logparsing)
+kicklab_add_fuzz(kicklab_gc_yaml_fuzz SOURCES gc_yaml_fuzz.cpp LIBS kicklab_logparsing)
+kicklab_add_fuzz(kicklab_gc_text_fuzz SOURCES gc_text_fuzz.cpp LIBS kicklab_logparsing)
+kicklab_add_fuzz(kicklab_kick_rules_fuzz SOURCES kick_rules_fuzz.cpp LIBS kicklab_logparsing)

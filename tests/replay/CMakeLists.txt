@@ -32,3 +32,10 @@ if(TARGET replay)
   add_dependencies(kicklab_replay_tests replay)
   target_compile_definitions(kicklab_replay_tests PRIVATE KICKLAB_REPLAY_EXE="$<TARGET_FILE:replay>")
 endif()
+
+# libFuzzer targets (clang only; not part of ctest): label JSON and CSV import, presets, field
+# geometry and grid potential files.
+kicklab_add_fuzz(kicklab_labels_json_fuzz SOURCES labels_json_fuzz.cpp LIBS kicklab_replay)
+kicklab_add_fuzz(kicklab_labels_csv_fuzz SOURCES labels_csv_fuzz.cpp LIBS kicklab_replay)
+kicklab_add_fuzz(kicklab_presets_fuzz SOURCES presets_fuzz.cpp LIBS kicklab_replay)
+kicklab_add_fuzz(kicklab_field_files_fuzz SOURCES field_files_fuzz.cpp LIBS kicklab_replay)
