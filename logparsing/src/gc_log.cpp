@@ -50,6 +50,11 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
 
+// An editor on Windows may begin a file with a UTF-8 byte order mark; it is not content.
+std::string withoutBom(const std::string& text) {
+  return text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
+}
+
 const std::vector<std::string>& stateNames() {
   static const std::vector<std::string> names = {"INITIAL",  "READY",   "SET",    "PLAYING",
                                                  "FINISHED", "STANDBY", "TIMEOUT"};
@@ -136,7 +141,8 @@ std::optional<double> parseRfc3339(const std::string& text) {
   return std::nullopt;
 }
 
-core::Result<GcLog> parseGc3Log(const std::string& text, const std::string& source) {
+core::Result<GcLog> parseGc3Log(const std::string& content, const std::string& source) {
+  const std::string text = withoutBom(content);
   GcLog log;
   log.format = GcLogFormat::GameController3Yaml;
   std::optional<std::string> lastState;
@@ -150,8 +156,12 @@ core::Result<GcLog> parseGc3Log(const std::string& text, const std::string& sour
     try {
       node = YAML::Load(chunk.text);
     } catch (const YAML::Exception& e) {
-      problem(chunk.line + static_cast<std::size_t>(std::max(0, e.mark.line)),
-              "cannot parse entry: " + e.msg);
+      // yaml-cpp's mark is 0-based and relative to the entry's text.
+      log.problems.push_back(
+          source + ": line " +
+          std::to_string(chunk.line + static_cast<std::size_t>(std::max(0, e.mark.line))) +
+          ", column " + std::to_string(std::max(0, e.mark.column) + 1) +
+          ": cannot parse entry (YAML syntax error): " + e.msg);
       continue;
     }
     if (node.IsSequence() && node.size() == 1) node = node[0];
@@ -220,11 +230,16 @@ core::Result<GcLog> parseGc3Log(const std::string& text, const std::string& sour
       problem(chunk.line, "unexpected entry content: " + e.msg);
     }
   }
-  if (entries == 0) return Error{source + ": no GameController 3 entry found"};
+  if (entries == 0) {
+    // The first problem names the place; without one the text held no entry at all.
+    if (log.problems.empty()) return Error{source + ": no GameController 3 entry found"};
+    return Error{log.problems.front() + " (no GameController 3 entry read)"};
+  }
   return log;
 }
 
-core::Result<GcLog> parseJavaGcLog(const std::string& text, const std::string& source) {
+core::Result<GcLog> parseJavaGcLog(const std::string& content, const std::string& source) {
+  const std::string text = withoutBom(content);
   GcLog log;
   log.format = GcLogFormat::JavaText;
   std::istringstream in(text);
@@ -286,7 +301,7 @@ core::Result<GcLog> readGcLog(const std::filesystem::path& path) {
   if (!in) return Error{path.string() + ": cannot open file"};
   std::ostringstream text;
   text << in.rdbuf();
-  const std::string content = text.str();
+  const std::string content = withoutBom(text.str());
   // Java logs start every line with a digit; GC3 logs with "- " or "---" or "timestamp:".
   const auto firstChar = content.find_first_not_of(" \t\r\n");
   if (firstChar != std::string::npos &&

@@ -11,8 +11,10 @@ using nlohmann::json;
 core::Result<KickRules> KickRules::parse(const std::string& text, const std::string& source) {
   json doc;
   try {
+    // A UTF-8 byte order mark (Windows editors) is skipped by the parser. A number literal too
+    // large for a double ("1e999") is json::out_of_range, not a parse_error: catch both.
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     return Error{source + ": " + e.what()};
   }
   if (!doc.is_object() || !doc.contains("rules") || !doc["rules"].is_array()) {

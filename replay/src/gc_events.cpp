@@ -112,7 +112,13 @@ core::Result<GcPlacement> gameControllerMoments(const std::filesystem::path& gcL
     }
   }
   auto mapped = mapGcEvents(events, whistles, operatorDelay);
-  if (!mapped) return core::Error{gcLog.string() + ": " + mapped.error()};
+  if (!mapped) {
+    // Skipped entries may be why nothing places the log: name the first one.
+    if (parsed->problems.empty()) return core::Error{gcLog.string() + ": " + mapped.error()};
+    return core::Error{parsed->problems.front() + " (" + std::to_string(parsed->problems.size()) +
+                       " malformed entries skipped; " + mapped.error() + ")"};
+  }
+  mapped->problems = std::move(parsed->problems);
   return mapped;
 }
 

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "json_fields.h"
+
 namespace kicklab::replay {
 using core::Error;
 using nlohmann::json;
@@ -30,18 +32,22 @@ core::Result<GridData> parseGrid(const std::string& text, const std::string& sou
   try {
     const json j = json::parse(text);
     if (!j.is_object()) return Error{source + ": a grid potential must be a JSON object"};
-    if (j.value("format", std::string()) != kFormat)
+    namespace jf = json_fields;
+    if (jf::optional(j, "format", "", std::string(), jf::string) != kFormat)
       return Error{source + ": format: expected \"" + kFormat + "\""};
-    if (j.value("version", 0) != 1) return Error{source + ": version: only version 1 is known"};
+    if (jf::optional(j, "version", "", 0, jf::integer) != 1)
+      return Error{source + ": version: only version 1 is known"};
     GridData g;
-    g.x0 = j.at("x0").get<double>();
-    g.y0 = j.at("y0").get<double>();
-    g.step = j.at("step").get<double>();
-    g.nx = j.at("nx").get<int>();
-    g.ny = j.at("ny").get<int>();
+    g.x0 = jf::required(j, "x0", "", jf::number);
+    g.y0 = jf::required(j, "y0", "", jf::number);
+    g.step = jf::required(j, "step", "", jf::number);
+    g.nx = jf::required(j, "nx", "", jf::integer);
+    g.ny = jf::required(j, "ny", "", jf::integer);
     if (g.nx < 2 || g.ny < 2) return Error{source + ": nx and ny must be >= 2"};
     if (!(g.step > 0.0) || !std::isfinite(g.step)) return Error{source + ": step must be > 0"};
-    const json& values = j.at("values");
+    const auto valuesIt = j.find("values");
+    if (valuesIt == j.end()) return Error{source + ": values: missing"};
+    const json& values = *valuesIt;
     if (!values.is_array() || values.size() != size_t(g.nx) * size_t(g.ny))
       return Error{source + ": values: need nx*ny = " + std::to_string(size_t(g.nx) * g.ny) +
                    " numbers"};
@@ -54,6 +60,8 @@ core::Result<GridData> parseGrid(const std::string& text, const std::string& sou
         return Error{source + ": values[" + std::to_string(i) + "]: not finite"};
     }
     return g;
+  } catch (const json_fields::JsonFieldError& e) {
+    return Error{source + ": " + e.what()};
   } catch (const json::exception& e) {
     return Error{source + ": " + e.what()};
   }

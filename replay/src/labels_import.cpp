@@ -417,9 +417,11 @@ core::Status importPerLog(db::Database& db, const db::LabelScheme& scheme,
 
 }  // namespace
 
-core::Result<LabelImportSummary> importLabelsText(db::Database& db, const std::string& text,
+core::Result<LabelImportSummary> importLabelsText(db::Database& db, const std::string& content,
                                                   const fs::path& source,
                                                   const LabelImportOptions& options) {
+  // A UTF-8 byte order mark (as editors on Windows write it) is not content.
+  const std::string text = content.starts_with("\xEF\xBB\xBF") ? content.substr(3) : content;
   if (source.extension() == ".csv") return labels_detail::importCsv(db, text, source, options);
   const std::string file = source.string();
   const auto firstBrace = text.find_first_not_of(" \t\r\n");

@@ -30,6 +30,12 @@ const std::set<std::string> kFrameTypes = {"turn", "kick_short", "kick_long", "s
   throw std::invalid_argument(where + ": " + what);
 }
 
+// The value as JSON text for messages, cut to 40 characters.
+std::string shown(const json& v) {
+  std::string s = v.dump();
+  return s.size() > 40 ? s.substr(0, 37) + "..." : s;
+}
+
 void checkKeys(const json& obj, std::initializer_list<const char*> allowed,
                const std::string& where) {
   for (const auto& [key, value] : obj.items()) {
@@ -43,11 +49,14 @@ std::vector<std::string> stringList(const json& labels, const char* key, const s
   std::vector<std::string> out;
   const auto it = labels.find(key);
   if (it == labels.end()) return out;
-  if (!it->is_array()) fail(where + ".labels." + key, "not an array of label keys");
+  if (!it->is_array()) {
+    fail(where + ".labels." + key, "not an array of label keys (" + shown(*it) + ")");
+  }
   for (std::size_t k = 0; k < it->size(); ++k) {
     const json& v = (*it)[k];
     if (!v.is_string()) {
-      fail(where + ".labels." + key + "[" + std::to_string(k) + "]", "not a string");
+      fail(where + ".labels." + key + "[" + std::to_string(k) + "]",
+           "not a string (" + shown(v) + ")");
     }
     out.push_back(v.get<std::string>());
   }
@@ -57,7 +66,7 @@ std::vector<std::string> stringList(const json& labels, const char* key, const s
 double finite(const json& obj, const char* key, double limit, const std::string& where) {
   const auto it = obj.find(key);
   if (it == obj.end()) return 0.0;
-  if (!it->is_number()) fail(where + "." + key, "not a number");
+  if (!it->is_number()) fail(where + "." + key, "not a number (" + shown(*it) + ")");
   const double v = it->get<double>();
   if (!std::isfinite(v) || std::abs(v) > limit) {
     fail(where + "." + key, "out of range (" + it->dump() + ")");
@@ -66,18 +75,20 @@ double finite(const json& obj, const char* key, double limit, const std::string&
 }
 
 LabeledInterval parseInterval(const json& j, const std::string& where) {
-  if (!j.is_object()) fail(where, "not an object");
+  if (!j.is_object()) fail(where, shown(j) + " is not an object {type, begin, end, ...}");
   checkKeys(j, {"type", "begin", "end", "pose", "ball", "labels"}, where);
   LabeledInterval i;
   const auto type = j.find("type");
-  if (type == j.end() || !type->is_string()) fail(where, "type: missing or not a string");
+  if (type == j.end()) fail(where + ".type", "missing");
+  if (!type->is_string()) fail(where + ".type", "not a string (" + shown(*type) + ")");
   i.type = type->get<std::string>();
   const auto begin = j.find("begin");
-  if (begin == j.end() || !begin->is_number()) fail(where, "begin: missing or not a number");
+  if (begin == j.end()) fail(where + ".begin", "missing");
+  if (!begin->is_number()) fail(where + ".begin", "not a number (" + shown(*begin) + ")");
   i.begin = begin->get<double>();
   i.end = i.begin;
   if (const auto end = j.find("end"); end != j.end()) {
-    if (!end->is_number()) fail(where, "end: not a number");
+    if (!end->is_number()) fail(where + ".end", "not a number (" + shown(*end) + ")");
     i.end = end->get<double>();
   }
   if (!std::isfinite(i.begin) || i.begin < 0.0 || i.begin > kMaxFrame) {
@@ -88,27 +99,27 @@ LabeledInterval parseInterval(const json& j, const std::string& where) {
   }
   if (i.end < i.begin) fail(where, "end before begin");
   if (const auto p = j.find("pose"); p != j.end()) {
-    if (!p->is_object()) fail(where + ".pose", "not an object {x, y, r}");
+    if (!p->is_object()) fail(where + ".pose", shown(*p) + " is not an object {x, y, r}");
     checkKeys(*p, {"x", "y", "r"}, where + ".pose");
     i.poseX = finite(*p, "x", kMaxMm, where + ".pose");
     i.poseY = finite(*p, "y", kMaxMm, where + ".pose");
     i.poseR = finite(*p, "r", kTwoPi, where + ".pose");
   }
   if (const auto b = j.find("ball"); b != j.end()) {
-    if (!b->is_object()) fail(where + ".ball", "not an object {x, y}");
+    if (!b->is_object()) fail(where + ".ball", shown(*b) + " is not an object {x, y}");
     checkKeys(*b, {"x", "y"}, where + ".ball");
     i.ballX = finite(*b, "x", kMaxMm, where + ".ball");
     i.ballY = finite(*b, "y", kMaxMm, where + ".ball");
   }
   if (const auto l = j.find("labels"); l != j.end()) {
-    if (!l->is_object()) fail(where + ".labels", l->dump() + " is not an object");
+    if (!l->is_object()) fail(where + ".labels", shown(*l) + " is not an object");
     checkKeys(*l, {"basisLabels", "situationLabels", "resultLabels", "comment"}, where + ".labels");
     i.hasLabels = true;
     i.basis = stringList(*l, "basisLabels", where);
     i.situation = stringList(*l, "situationLabels", where);
     i.result = stringList(*l, "resultLabels", where);
     if (const auto c = l->find("comment"); c != l->end()) {
-      if (!c->is_string()) fail(where + ".labels.comment", "not a string");
+      if (!c->is_string()) fail(where + ".labels.comment", "not a string (" + shown(*c) + ")");
       i.comment = c->get<std::string>();
     }
   }
@@ -163,7 +174,7 @@ IntervalList parseIntervalArray(const json& j, const std::string& where) {
   }
   checkKeys(j, {"intervals"}, where);
   const json& list = j.at("intervals");
-  if (!list.is_array()) fail(where + ".intervals", "not an array");
+  if (!list.is_array()) fail(where + ".intervals", "not an array (" + shown(list) + ")");
   IntervalList out;
   for (std::size_t k = 0; k < list.size(); ++k) {
     out.intervals.push_back(

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "json_fields.h"
+
 namespace kicklab::replay {
 namespace fs = std::filesystem;
 using core::Error;
@@ -27,11 +29,24 @@ fs::path resolve(const std::string& nameOrPath, const char* folder) {
   return dataDir() / folder / (nameOrPath + ".json");
 }
 
-// Reads `key` of `obj` as T, or `fallback` when absent; throws json::exception on a wrong type.
-template <typename T>
-T get(const json& obj, const char* key, T fallback) {
-  const auto it = obj.find(key);
-  return it == obj.end() ? fallback : it->get<T>();
+namespace jf = json_fields;
+
+// Reads member `key` of `obj` (at key path `parent`), or `fallback` when absent; a wrong type or
+// an out-of-range integer throws jf::JsonFieldError naming the key path.
+double num(const json& obj, const char* key, double fallback, const std::string& parent = {}) {
+  return jf::optional(obj, key, parent, fallback, jf::number);
+}
+int integer(const json& obj, const char* key, int fallback, const std::string& parent = {}) {
+  return jf::optional(obj, key, parent, fallback, jf::integer);
+}
+std::string str(const json& obj, const char* key, const std::string& fallback,
+                const std::string& parent = {}) {
+  return jf::optional(obj, key, parent, fallback, jf::string);
+}
+
+// An editor on Windows may begin a file with a UTF-8 byte order mark; it is not content.
+std::string withoutBom(const std::string& text) {
+  return text.starts_with("\xEF\xBB\xBF") ? text.substr(3) : text;
 }
 
 // Error text when `obj` has a key outside `known` (a misspelled key must not be ignored).
@@ -74,7 +89,7 @@ fs::path dataDir() {
 
 core::Result<core::DecisionParams> parsePreset(const std::string& text, const std::string& source) {
   try {
-    const json j = json::parse(text);
+    const json j = json::parse(withoutBom(text));
     if (!j.is_object()) return Error{source + ": a preset must be a JSON object"};
     if (auto e = unknownKey(
             j,
@@ -84,15 +99,16 @@ core::Result<core::DecisionParams> parsePreset(const std::string& text, const st
         !e.empty())
       return Error{e};
     core::DecisionParams p;
-    p.name = get<std::string>(j, "name", fs::path(source).stem().string());
-    p.algorithm = parseAlgorithm(get<std::string>(j, "algorithm", "simulation"), source);
-    p.rollingResistance = get<double>(j, "rolling_resistance", p.rollingResistance);
-    p.samples = get<int>(j, "samples", p.samples);
-    p.t0 = get<double>(j, "t0", p.t0);
-    p.t1 = get<double>(j, "t1", p.t1);
-    p.minGoalSamples = get<int>(j, "min_goal_samples", p.minGoalSamples);
-    p.minGoalLikelihood = get<double>(j, "min_goal_likelihood", p.minGoalLikelihood);
-    const std::string averaging = get<std::string>(j, "averaging", "in_play");
+    p.name = str(j, "name", fs::path(source).stem().string());
+    (void)str(j, "description", "");
+    p.algorithm = parseAlgorithm(str(j, "algorithm", "simulation"), source);
+    p.rollingResistance = num(j, "rolling_resistance", p.rollingResistance);
+    p.samples = integer(j, "samples", p.samples);
+    p.t0 = num(j, "t0", p.t0);
+    p.t1 = num(j, "t1", p.t1);
+    p.minGoalSamples = integer(j, "min_goal_samples", p.minGoalSamples);
+    p.minGoalLikelihood = num(j, "min_goal_likelihood", p.minGoalLikelihood);
+    const std::string averaging = str(j, "averaging", "in_play");
     if (averaging == "all")
       p.averaging = core::Averaging::All;
     else if (averaging == "in_play")
@@ -106,11 +122,11 @@ core::Result<core::DecisionParams> parsePreset(const std::string& text, const st
                          source + ": turn");
           !e.empty())
         return Error{e};
-      p.turn.particles = get<int>(*t, "particles", p.turn.particles);
-      p.turn.iterations = get<int>(*t, "iterations", p.turn.iterations);
-      p.turn.jitter = core::degToRad(get<double>(*t, "jitter_deg", core::radToDeg(p.turn.jitter)));
+      p.turn.particles = integer(*t, "particles", p.turn.particles, "turn");
+      p.turn.iterations = integer(*t, "iterations", p.turn.iterations, "turn");
+      p.turn.jitter = core::degToRad(num(*t, "jitter_deg", core::radToDeg(p.turn.jitter), "turn"));
       p.turn.executeThreshold = core::degToRad(
-          get<double>(*t, "execute_threshold_deg", core::radToDeg(p.turn.executeThreshold)));
+          num(*t, "execute_threshold_deg", core::radToDeg(p.turn.executeThreshold), "turn"));
     }
     for (const std::string& e :
          {p.rollingResistance > 0 ? outside(p.rollingResistance, 0, 1, "rolling_resistance")
@@ -137,17 +153,18 @@ core::Result<core::DecisionParams> parsePreset(const std::string& text, const st
               unknownKey(k, {"type", "speed", "speed_std", "angle_deg", "angle_std_deg"}, where);
           !e.empty())
         return Error{e};
-      const auto type = core::parseActionType(k.at("type").get<std::string>());
+      const std::string at = "kicks[" + std::to_string(i) + "]";
+      const auto type = core::parseActionType(jf::required(k, "type", at, jf::string));
       if (!type || *type == core::ActionType::None || *type == core::ActionType::Turn)
         return Error{where +
                      ": type: not a kick (kick_short, kick_long, sidekick_left, "
                      "sidekick_right)"};
       core::KickAction a;
       a.type = *type;
-      a.speed = k.at("speed").get<double>();
-      a.speedStd = get<double>(k, "speed_std", 0.0);
-      a.angle = core::degToRad(get<double>(k, "angle_deg", 0.0));
-      a.angleStd = core::degToRad(get<double>(k, "angle_std_deg", 0.0));
+      a.speed = jf::required(k, "speed", at, jf::number);
+      a.speedStd = num(k, "speed_std", 0.0, at);
+      a.angle = core::degToRad(num(k, "angle_deg", 0.0, at));
+      a.angleStd = core::degToRad(num(k, "angle_std_deg", 0.0, at));
       for (const std::string& e :
            {outside(a.speed, 0, 20, "speed"), outside(a.speedStd, 0, 10, "speed_std"),
             outside(core::radToDeg(a.angle), -360, 360, "angle_deg"),
@@ -156,6 +173,8 @@ core::Result<core::DecisionParams> parsePreset(const std::string& text, const st
       p.kicks.push_back(a);
     }
     return p;
+  } catch (const jf::JsonFieldError& e) {
+    return Error{source + ": " + e.what()};
   } catch (const json::exception& e) {
     return Error{source + ": " + e.what()};
   } catch (const std::invalid_argument& e) {
@@ -185,19 +204,35 @@ std::vector<std::string> presetNames() {
 
 core::Result<core::FieldGeometry> parseField(const std::string& text, const std::string& source) {
   try {
-    const json j = json::parse(text);
+    const json j = json::parse(withoutBom(text));
+    if (!j.is_object()) return Error{source + ": a field geometry must be a JSON object"};
+    if (auto e = unknownKey(j,
+                            {"name", "description", "x_opponent_goal", "y_sideline",
+                             "goal_half_width", "goal_depth", "post_radius", "ball_radius"},
+                            source);
+        !e.empty())
+      return Error{e};
     core::FieldGeometry f;
-    f.name = get<std::string>(j, "name", fs::path(source).stem().string());
-    f.xOpponentGoal = j.at("x_opponent_goal").get<double>();
-    f.ySideline = j.at("y_sideline").get<double>();
-    f.goalHalfWidth = j.at("goal_half_width").get<double>();
-    f.goalDepth = j.at("goal_depth").get<double>();
-    f.postRadius = get<double>(j, "post_radius", f.postRadius);
-    f.ballRadius = get<double>(j, "ball_radius", f.ballRadius);
+    f.name = str(j, "name", fs::path(source).stem().string());
+    (void)str(j, "description", "");
+    f.xOpponentGoal = jf::required(j, "x_opponent_goal", "", jf::number);
+    f.ySideline = jf::required(j, "y_sideline", "", jf::number);
+    f.goalHalfWidth = jf::required(j, "goal_half_width", "", jf::number);
+    f.goalDepth = jf::required(j, "goal_depth", "", jf::number);
+    f.postRadius = num(j, "post_radius", f.postRadius);
+    f.ballRadius = num(j, "ball_radius", f.ballRadius);
     if (f.xOpponentGoal <= 0 || f.ySideline <= 0 || f.goalHalfWidth <= 0 ||
         f.goalHalfWidth >= f.ySideline || f.goalDepth <= 0)
       return Error{source + ": field dimensions must be positive, goal narrower than the field"};
+    // A field is at most a few tens of metres; posts and ball a few centimetres.
+    for (const std::string& e :
+         {outside(f.xOpponentGoal, 0, 100, "x_opponent_goal"),
+          outside(f.ySideline, 0, 100, "y_sideline"), outside(f.goalDepth, 0, 10, "goal_depth"),
+          outside(f.postRadius, 0, 1, "post_radius"), outside(f.ballRadius, 0, 1, "ball_radius")})
+      if (!e.empty()) return Error{source + ": " + e};
     return f;
+  } catch (const jf::JsonFieldError& e) {
+    return Error{source + ": " + e.what()};
   } catch (const json::exception& e) {
     return Error{source + ": " + e.what()};
   }

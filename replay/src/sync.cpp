@@ -167,6 +167,14 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
         if (options.report) options.report(gc.error());
         continue;
       }
+      if (options.report && !gc->problems.empty()) {
+        // One line, not one per malformed entry: the first with its place, and the count.
+        options.report(gc->problems.front() +
+                       (gc->problems.size() > 1
+                            ? " (and " + std::to_string(gc->problems.size() - 1) +
+                                  " more malformed entries, skipped)"
+                            : " (skipped)"));
+      }
       if (options.report)
         options.report("game " + game.name + ": " + std::to_string(gc->moments.size()) +
                        " GameController events on the video clock from " + f.path + " (" +

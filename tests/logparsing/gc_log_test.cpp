@@ -181,7 +181,10 @@ entry: !gameState
 
 TEST(Gc3Log, TextWithoutEntriesIsAnError) {
   EXPECT_EQ(parseGc3Log("just: a map\n", "x.yaml").error(),
-            "x.yaml: no GameController 3 entry found");
+            "x.yaml: line 1: not a GameController 3 entry (no 'entry') (no GameController 3 entry "
+            "read)");
+  EXPECT_EQ(parseGc3Log("\n\n", "blank.yaml").error(),
+            "blank.yaml: no GameController 3 entry found");
   EXPECT_FALSE(parseGc3Log("", "empty.yaml").ok());
   EXPECT_FALSE(parseGc3Log("\x01\x02: [\n", "bin.yaml").ok());
 }

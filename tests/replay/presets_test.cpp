@@ -58,7 +58,14 @@ TEST(Presets, BadFilesGiveOneLineErrors) {
   expectOneLineError(R"({"averaging": "median", "kicks": [)" + kick + "]}", "averaging");
   expectOneLineError(R"({"samples": 0, "kicks": [)" + kick + "]}", "samples");
   expectOneLineError(R"({"rolling_resistance": 0, "kicks": [)" + kick + "]}", "rolling_resistance");
-  expectOneLineError(R"({"samples": "many", "kicks": [)" + kick + "]}", "type");
+  // Issue 14: type errors name the key path; a float too large for an int was UB (a cast).
+  expectOneLineError(R"({"samples": "many", "kicks": [)" + kick + "]}",
+                     "samples: not a number (\"many\")");
+  expectOneLineError(R"({"samples": 1e300, "kicks": [)" + kick + "]}", "samples: not an integer");
+  expectOneLineError(R"({"turn": {"iterations": -1e12}, "kicks": [)" + kick + "]}",
+                     "turn.iterations: not an integer");
+  expectOneLineError(R"({"kicks": [{"speed": 1}]})", "kicks[0].type: missing");
+  expectOneLineError("\xEF\xBB\xBF{\"kicks\": 5}", "kicks: need a non-empty array");
 }
 
 TEST(Presets, MissingPresetNamesTheKnownOnes) {

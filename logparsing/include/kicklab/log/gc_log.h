@@ -7,7 +7,8 @@
 //   (`goal`, `freeSetPlay` = the "Playing" whistle, ...). Unknown tags are skipped.
 // - Older Java GameController: text lines `yyyy.M.dd-kk.mm.ss: <message>` (1 s resolution).
 //
-// A malformed entry or line is reported (source and line) and skipped; the rest is kept.
+// A malformed entry or line is reported (source and line; for a YAML syntax error also the
+// column) and skipped; the rest is kept. A UTF-8 byte order mark at the start is skipped.
 
 #include <cstdint>
 #include <filesystem>
@@ -47,7 +48,8 @@ struct GcLog {
 
 std::string_view gcEventKindName(GcEventKind kind);
 
-/// Parses GameController 3 YAML text. Error only when nothing in it is a GC3 entry.
+/// Parses GameController 3 YAML text. Error only when nothing in it is a GC3 entry; the error
+/// is then the first problem (with its line) when there was one.
 core::Result<GcLog> parseGc3Log(const std::string& text, const std::string& source);
 /// Parses Java GameController text. Error only when no line has the timestamp format.
 core::Result<GcLog> parseJavaGcLog(const std::string& text, const std::string& source);

@@ -28,6 +28,8 @@ struct GcPlacement {
   /// reaction over the paired whistles / sqrt(n); 0 when the placement rests on READY only.
   double uncertainty = 0.0;
   std::string basis;  ///< one line: what the placement rests on
+  /// The GameController log's malformed entries or lines (skipped), one line each with its place.
+  std::vector<std::string> problems;
 };
 
 /// The operator's mean reaction from a whistle to the click on PLAYING, goal or FINISHED (s).

@@ -45,7 +45,7 @@
 // that is not stored fails the whole import with one line naming the file and the place
 // (interval index, CSV line); nothing stored changes. Merging (default) only adds labels and
 // replaces a comment with a non-empty one; `replace` makes the file authoritative for the
-// annotations it names.
+// annotations it names. A UTF-8 byte order mark at the start of a file is skipped.
 
 #include <cstdint>
 #include <filesystem>
