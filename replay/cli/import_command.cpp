@@ -3,36 +3,11 @@
 #include <vector>
 
 #include "commands.h"
+#include "created_files.h"
 #include "kicklab/db/database.h"
 #include "kicklab/replay/import.h"
 
 namespace kicklab::replay::cli {
-namespace {
-
-// A database file that did not exist before this run, with its -wal/-shm/-journal companions:
-// a run that fails removes exactly these. When the database existed, nothing is removed (its
-// -wal may belong to another process that has it open).
-class CreatedFiles {
- public:
-  explicit CreatedFiles(const std::string& db) {
-    std::error_code ec;
-    if (db == ":memory:" || std::filesystem::exists(std::filesystem::symlink_status(db, ec)))
-      return;
-    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) files_.emplace_back(db + suffix);
-  }
-  void remove() const {
-    for (const auto& p : files_) {
-      std::error_code ec;
-      std::filesystem::remove(p, ec);
-    }
-  }
-
- private:
-  std::vector<std::filesystem::path> files_;
-};
-
-}  // namespace
-
 void addImportCommand(CLI::App& app, int& exitCode) {
   struct Options {
     std::string dir, db, group, event;

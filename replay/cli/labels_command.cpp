@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "created_files.h"
 #include "kicklab/db/database.h"
 #include "kicklab/replay/labels_io.h"
 
@@ -23,7 +24,7 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
   auto* imp = labels->add_subcommand(
       "import", "Import labels-<annotator>.json, the merged label archive, or CSV");
   imp->add_option("FILE", in->file, "Label file")->required();
-  imp->add_option("--db", in->db, "Database file")->required();
+  imp->add_option("--db", in->db, "Database file (created when missing)")->required();
   imp->add_option("--group", in->groups, "GAME_PATTERN=TAG (glob on <game>-<half>), repeatable");
   imp->add_option("--annotator", in->annotator, "Annotator name (overrides the file's)");
   imp->add_option("--scheme", in->scheme, "Label scheme of JSON imports")->capture_default_str();
@@ -42,7 +43,10 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
       }
       options.groups.push_back(*m);
     }
-    auto db = db::Database::open(in->db, openMode(db::OpenMode::kExisting));
+    // It fills a database (games, logs and events named in the file are created), so it may
+    // create one; a failed import removes the database it created.
+    const CreatedFiles created(in->db);
+    auto db = db::Database::open(in->db, openMode(db::OpenMode::kCreate));
     if (!db) {
       std::cerr << "replay labels import: " << db.error() << "\n";
       exitCode = 1;
@@ -51,6 +55,8 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
     auto summary = importLabels(*db, in->file, options);
     if (!summary) {
       std::cerr << "replay labels import: " << summary.error() << " (nothing imported)\n";
+      db = db::Error{"closed"};
+      created.remove();
       exitCode = 1;
       return;
     }

@@ -95,7 +95,7 @@ TEST(DbRules, ReadersAndAddersNeedAnExistingDatabase) {
   const std::vector<std::string> commands = {
       "report --db ", "labels export --format csv --db ",
       "sync --db ",   "sync --log 1 --point 5=1 --db ",
-      "run --db ",    "labels import " + q(dir / "labels.csv") + " --db ",
+      "run --db ",
   };
   for (const auto& c : commands) {
     SCOPED_TRACE(c);
@@ -124,6 +124,24 @@ TEST(DbRules, FailedImportLeavesNoNewDatabase) {
   importDemo(dir, db);
   const std::string before = cli_test::slurp(db);
   EXPECT_EQ(cli_test::replay("import " + q(dir / "nosuchdir") + " --db " + q(db), dir).exitCode, 1);
+  EXPECT_EQ(cli_test::slurp(db), before);
+}
+
+// `labels import` fills a database (games, logs and events named in the file), so it may create
+// one; a failed one leaves no new database behind and an existing one as it was.
+TEST(DbRules, FailedLabelImportLeavesNoNewDatabase) {
+  const fs::path dir = scratch("failed-label-import");
+  const fs::path db = dir / "new.db";
+  std::ofstream(dir / "bad.csv") << "game\n";
+  const auto bad = cli_test::replay("labels import " + q(dir / "bad.csv") + " --db " + q(db), dir);
+  EXPECT_EQ(bad.exitCode, 1) << bad.err;
+  EXPECT_NE(bad.err.find("bad.csv"), std::string::npos) << bad.err;
+  expectNoDatabaseFiles(db);
+
+  importDemo(dir, db);
+  const std::string before = cli_test::slurp(db);
+  EXPECT_EQ(
+      cli_test::replay("labels import " + q(dir / "bad.csv") + " --db " + q(db), dir).exitCode, 1);
   EXPECT_EQ(cli_test::slurp(db), before);
 }
 

@@ -174,11 +174,20 @@ CacheState readCache(const std::string& cachePath, const FileStamp& stamp, Frame
     why = "damaged (time base " + std::to_string(num) + "/" + std::to_string(den) + ")";
     return CacheState::kDamaged;
   }
+  // Entries as buildFrameIndex makes them: presentation order (pts never decreasing) and
+  // timestamps far from the int64 limits, so differences of them cannot overflow.
+  constexpr std::int64_t kMaxTimestamp = std::int64_t{1} << 52;
   std::vector<FrameIndexEntry> entries(count);
-  for (auto& e : entries) {
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    auto& e = entries[i];
     std::uint8_t key = 0;
     r.get(e.pts), r.get(e.dts), r.get(e.pos), r.get(e.size), r.get(e.decodeOrder), r.get(key);
     e.keyframe = key != 0;
+    if (e.pts < -kMaxTimestamp || e.pts > kMaxTimestamp || e.dts < -kMaxTimestamp ||
+        e.dts > kMaxTimestamp || (i > 0 && e.pts < entries[i - 1].pts) || e.size < 0) {
+      why = "damaged (frame " + std::to_string(i) + ": timestamps out of order or out of range)";
+      return CacheState::kDamaged;
+    }
   }
   out = FrameIndex(stream, num, den, std::move(entries));
   return CacheState::kUsed;

@@ -38,11 +38,12 @@ inline constexpr int kSchemaVersion = 5;
 /// database create one; commands that only read never write).
 enum class OpenMode {
   /// Opens or creates the file; a 0-byte file is initialised as a new database (it holds
-  /// nothing to lose). Migrates an older schema. For `replay import` and tests.
+  /// nothing to lose). Migrates an older schema. For the commands that fill a database
+  /// (`replay import`, `replay labels import`) and tests.
   kCreate,
   /// The file must already be a KickLab database: a missing path, a 0-byte file or an empty
   /// SQLite file is refused ("no such database (create it with replay import)"). Migrates an
-  /// older schema. For commands that add to a database (sync, run, labels import).
+  /// older schema. For commands that add to a database's games (sync, run).
   kExisting,
   /// As kExisting, but opened read-only (SQLITE_OPEN_READONLY): never writes the file and, when
   /// no -wal file exists, creates no -wal/-shm either (works in a read-only folder). An older
