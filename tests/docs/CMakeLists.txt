@@ -1,0 +1,10 @@
+# Issue 15: the documentation is checked against the code and the real `replay` binary, so it
+# cannot drift (schema version and tables, subcommands and options, README length, links).
+find_package(SQLite3 REQUIRED)
+kicklab_add_test(kicklab_docs_tests
+  SOURCES docs_drift_test.cpp
+  LIBS kicklab_db SQLite::SQLite3)
+target_include_directories(kicklab_docs_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+target_compile_definitions(kicklab_docs_tests PRIVATE KICKLAB_REPLAY="$<TARGET_FILE:replay>"
+                                                      KICKLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(kicklab_docs_tests replay)
