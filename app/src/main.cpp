@@ -1,4 +1,4 @@
-// kicklab: the labeling app. `kicklab [DB]` opens a database; see README.md, "The labeling app".
+// kicklab: the labeling app. `kicklab [DB]` opens a database; see docs/labeling-app.md.
 // Test and benchmark hooks live in the separate `kicklab-scripted` (app/scripted/), not here.
 #include <QApplication>
 #include <QCommandLineParser>

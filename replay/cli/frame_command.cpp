@@ -65,7 +65,7 @@ void addFrameCommand(CLI::App& app, int& exitCode) {
           std::cerr << (i ? "; " : "")
                     << std::filesystem::path(recordings[i].front()).filename().string()
                     << (recordings[i].size() > 1 ? " + chapters" : "");
-        std::cerr << "); see README, Video chapters\n";
+        std::cerr << "); see docs/formats.md, Video chapters\n";
         exitCode = 2;
         return;
       }

@@ -1,7 +1,7 @@
 #pragma once
 // Import and export of labels: the labeling tool's JSON (VideoLogLabeling, DESIGN.md §8) and CSV.
 //
-// The labeling tool's JSON, as its sources write and read it (README "The labeling tool's
+// The labeling tool's JSON, as its sources write and read it (docs/formats.md "The labeling tool's
 // format" cites file and commit of each convention):
 // - Per robot log and annotator: `labels-<annotator>.json` = {"intervals": [{"type", "begin",
 //   "end", "pose": {x, y, r}, "ball": {x, y}, "labels": {"basisLabels": [...],
