@@ -3,8 +3,8 @@
 // so that the demo generator and the benchmarks log what the robots logged. The reader never
 // uses these tables (it maps by name, enum_names.h); hand-written fixtures check it apart.
 //
-// Sources, repository BerlinUnited/NaoTH (README and docs/formats.md, "Real-log conventions", list them with their
-// versions):
+// Sources, repository BerlinUnited/NaoTH (README and docs/formats.md, "Real-log conventions", list
+// them with their versions):
 // - enum elements: .../XABSLBehaviorControl/Symbols/GameSymbols.cpp and StrategySymbols.cpp;
 //   2015 numbering from Framework/.../Infrastructure/GameData.h (GameState) and
 //   NaoTHSoccer/Source/Representations/Modeling/ActionModel.h (ActionId, the value logged);
