@@ -6,9 +6,14 @@ export CCACHE_BASEDIR="$root"
 # Debug info then names paths relative to the build folder; needed for hits across folders.
 export CCACHE_NOHASHDIR=1
 
-# kicklab_build <build-dir> [cmake -D options...]: configures (once) and builds everything.
-kicklab_build() {
+# kicklab_configure <build-dir> [cmake -D options...]: configures (options persist in the cache).
+kicklab_configure() {
   local dir="$1"; shift
   cmake -S "$root" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
-  cmake --build "$dir" -j "$jobs"
+}
+
+# kicklab_build <build-dir> [cmake -D options...]: configures and builds everything.
+kicklab_build() {
+  kicklab_configure "$@"
+  cmake --build "$1" -j "$jobs"
 }

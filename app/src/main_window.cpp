@@ -20,6 +20,7 @@
 #include "field_view.h"
 #include "hotkey_focus.h"
 #include "kicklab/db/database.h"
+#include "kicklab/replay/defaults.h"
 #include "kicklab/replay/import.h"
 #include "kicklab/replay/presets.h"
 #include "kicklab/replay/replay_run.h"
@@ -386,7 +387,7 @@ void MainWindow::runReplay() {
         if (!db) return core::Error{db.error()};
         auto params = replay::loadPreset(preset);
         if (!params) return core::Error{params.error()};
-        auto field = replay::loadField("spl2015");
+        auto field = replay::loadField(replay::kDefaultField);
         if (!field) return core::Error{field.error()};
         replay::RunOptions options;
         options.params = std::move(*params);

@@ -13,6 +13,8 @@
 #include <memory>
 #include <vector>
 
+#include "kicklab/replay/defaults.h"
+
 class QAction;
 class QDockWidget;
 class QLabel;
@@ -25,8 +27,8 @@ class Workspace;
 
 struct WindowOptions {
   QString annotator;  ///< empty: from QSettings, else the user name
-  QString scheme = QStringLiteral("default15");
-  QString preset = QStringLiteral("rc15");
+  QString scheme = QString::fromLatin1(replay::kDefaultLabelScheme);
+  QString preset = QString::fromLatin1(replay::kDefaultPreset);
 };
 
 class MainWindow : public QMainWindow {

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "kicklab/replay/defaults.h"
 #include "workspace.h"
 
 namespace kicklab::app {
@@ -9,8 +10,13 @@ namespace kicklab::app {
 StartCommandLine::StartCommandLine(QCommandLineParser& cli)
     : cli_(cli),
       annotator_("annotator", "Annotator name (default: from settings)", "name"),
-      scheme_("scheme", "Label scheme (default: default15)", "name", "default15"),
-      preset_("preset", "Decision preset the field view shows (default: rc15)", "name", "rc15"),
+      scheme_("scheme",
+              QStringLiteral("Label scheme (default: %1)").arg(replay::kDefaultLabelScheme), "name",
+              replay::kDefaultLabelScheme),
+      preset_("preset",
+              QStringLiteral("Decision preset the field view shows (default: %1)")
+                  .arg(replay::kDefaultPreset),
+              "name", replay::kDefaultPreset),
       event_("event", "Start at this event (index in time order)", "n", "0") {
   cli.addPositionalArgument("db", "KickLab database to open");
   for (const auto& o : {annotator_, scheme_, preset_, event_}) cli.addOption(o);

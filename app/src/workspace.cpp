@@ -1,6 +1,7 @@
 #include "workspace.h"
 
 #include "field_view.h"
+#include "kicklab/replay/defaults.h"
 #include "kicklab/replay/presets.h"
 #include "label_panel.h"
 #include "sync_panel.h"
@@ -19,7 +20,7 @@ Workspace::Workspace(std::unique_ptr<Session> session, const std::string& preset
     params_ = std::move(*p);
   else
     problems_ << QString::fromStdString(p.error());
-  if (auto f = replay::loadField("spl2015"))
+  if (auto f = replay::loadField(replay::kDefaultField))
     field_ = std::move(*f);
   else
     problems_ << QString::fromStdString(f.error());

@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "kicklab/core/decision.h"
 #include "kicklab/replay/decision_report.h"
+#include "kicklab/replay/defaults.h"
 #include "kicklab/replay/presets.h"
 
 namespace kicklab::replay::cli {
@@ -10,7 +11,7 @@ namespace kicklab::replay::cli {
 void addDecideCommand(CLI::App& app, int& exitCode) {
   struct Options {
     std::vector<double> pose, ball;
-    std::string preset = "rc15", field = "spl2015";
+    std::string preset = kDefaultPreset, field = kDefaultField;
     std::uint64_t seed = 1;
     bool json = false, samples = false;
   };

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "kicklab/replay/defaults.h"
 #include "kicklab/replay/demo_game.h"
 #include "kicklab/replay/offscreen_gui.h"
 #include "kicklab/replay/presets.h"
@@ -17,7 +18,7 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
     std::uint64_t seed = 1;
     double minutes = 3.0;
     std::string size = "1280x720";
-    std::string home, away = "legacy";
+    std::string home, away = kBaselinePreset;
     std::string x264Preset = "ultrafast";
     std::string logStyle = "2015";
     int chapters = 1;

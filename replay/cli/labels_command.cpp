@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "created_files.h"
 #include "kicklab/db/database.h"
+#include "kicklab/replay/defaults.h"
 #include "kicklab/replay/labels_io.h"
 
 namespace kicklab::replay::cli {
@@ -16,7 +17,7 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
   labels->require_subcommand(1);
 
   struct ImportOptions {
-    std::string file, db, annotator, scheme = "default15";
+    std::string file, db, annotator, scheme = kDefaultLabelScheme;
     std::vector<std::string> groups;
     bool replace = false;
   };

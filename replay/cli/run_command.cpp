@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "kicklab/db/database.h"
+#include "kicklab/replay/defaults.h"
 #include "kicklab/replay/presets.h"
 #include "kicklab/replay/replay_run.h"
 
@@ -13,7 +14,8 @@ namespace kicklab::replay::cli {
 
 void addRunCommand(CLI::App& app, int& exitCode) {
   struct Options {
-    std::string db, preset = "rc15", params, name, events = "kicks", out, game, field = "spl2015";
+    std::string db, preset = kDefaultPreset, params, name, events = "kicks", out, game,
+                    field = kDefaultField;
     bool overwrite = false;
     int threads = 0;
     std::uint64_t seed = 1;

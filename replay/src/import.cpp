@@ -45,16 +45,25 @@ bool isVideo(const fs::path& p) {
   return hasExtension(p, {".mp4", ".mov", ".mkv", ".avi", ".mts", ".m2ts", ".ts"});
 }
 
+// Every entry that is not a folder (regular files, but also dangling symlinks, FIFOs, devices),
+// and a folder named game.log: what looks like a log, video or GameController log is listed
+// whatever its kind, so that the import reports one that cannot be read instead of skipping it
+// without a word.
 std::vector<fs::path> sortedFiles(const fs::path& dir, bool recursive) {
   std::vector<fs::path> out;
   std::error_code ec;
+  const auto take = [&out](const fs::directory_entry& e) {
+    std::error_code kind;
+    if (!e.is_directory(kind) || e.path().filename() == "game.log") out.push_back(e.path());
+  };
   if (recursive) {
     for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
-         it.increment(ec))
-      if (it->is_regular_file(ec)) out.push_back(it->path());
+         it.increment(ec)) {
+      take(*it);
+      if (it->path().filename() == "game.log") it.disable_recursion_pending();
+    }
   } else {
-    for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.is_regular_file(ec)) out.push_back(e.path());
+    for (const auto& e : fs::directory_iterator(dir, ec)) take(e);
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -384,6 +393,13 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
       ++summary.videos;
     }
     for (const fs::path& gc : g.gcLogs) {
+      if (std::error_code ec; !fs::is_regular_file(gc, ec)) {
+        skip(gc.string() + ": " +
+             (fs::exists(fs::symlink_status(gc, ec)) && !fs::exists(gc, ec)
+                  ? std::string("dangling symbolic link")
+                  : std::string("not a regular file")));
+        continue;
+      }
       if (auto id = db.upsertGameFile(
               {0, *gameId, "gc_log", fs::absolute(gc).lexically_normal().string()});
           !id)

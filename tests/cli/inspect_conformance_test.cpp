@@ -2,6 +2,7 @@
 // reports every game-state change, every kick with its logged best action, and the whistles.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <nlohmann/json.hpp>
 
@@ -54,6 +55,42 @@ TEST(InspectConformance, Naoth2016Log) {
   const auto j = inspect(naothGameLog(Naoth2016{}), "naoth2016");
   expectTheSameGame(j);
   EXPECT_EQ(j["whistles_ms"], (nlohmann::json{at(720).timeMs, at(1000).timeMs}));
+}
+
+}  // namespace
+}  // namespace kicklab
+
+namespace kicklab {
+namespace {
+
+// Issue 14: what stands in a game folder where a game.log should be — a folder, a dangling
+// symbolic link, a named pipe — is named as a problem (exit 3), not skipped without a word;
+// the readable log beside them is imported.
+TEST(ImportConformance, WhatIsNotAReadableGameLogIsNamedNotSkipped) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(KICKLAB_BINARY_DIR) / "cli-tests" / "not-a-log";
+  fs::remove_all(dir);
+  const fs::path logs = dir / "RC15-test-half1" / "game_logs";
+  for (const char* robot : {"Anna_1_Nao0221_150720-1400", "Bert_2_Nao0222_150720-1400",
+                            "Carl_3_Nao0223_150720-1400", "Dora_4_Nao0224_150720-1400"})
+    fs::create_directories(logs / robot);
+  std::ofstream(logs / "Anna_1_Nao0221_150720-1400" / "game.log", std::ios::binary)
+      << log::naothfixture::naothGameLog(log::naothfixture::Naoth2015{});
+  fs::create_directories(logs / "Bert_2_Nao0222_150720-1400" / "game.log");
+  fs::create_symlink(dir / "nowhere.log", logs / "Carl_3_Nao0223_150720-1400" / "game.log");
+  ASSERT_EQ(::mkfifo((logs / "Dora_4_Nao0224_150720-1400" / "game.log").c_str(), 0644), 0);
+  fs::create_directories(dir / "RC15-test-half1" / "gc_logs");
+  ASSERT_EQ(::mkfifo((dir / "RC15-test-half1" / "gc_logs" / "gc.yaml").c_str(), 0644), 0);
+
+  const auto r = cli_test::replay(
+      "import '" + (dir / "RC15-test-half1").string() + "' --db '" + (dir / "k.db").string() + "'",
+      dir);
+  EXPECT_EQ(r.exitCode, 3) << r.err;
+  for (const char* robot : {"Bert_2", "Carl_3", "Dora_4"})
+    EXPECT_NE(r.err.find(std::string(robot) + "_Nao022"), std::string::npos) << robot << r.err;
+  EXPECT_NE(r.err.find("gc.yaml"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("1 robot logs"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err.find("terminate"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "kicklab/replay/demo_game.h"
+#include "kicklab/replay/defaults.h"
 
 #include <QImage>
 #include <algorithm>
@@ -304,9 +305,9 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
 
 core::Result<std::vector<DemoGameSpec>> defaultDemoGames(std::uint64_t seed, double minutes,
                                                          const std::string& style) {
-  auto legacy = loadPreset("legacy");
+  auto legacy = loadPreset(kBaselinePreset);
   if (!legacy) return core::Error{legacy.error()};
-  auto rc15 = loadPreset("rc15");
+  auto rc15 = loadPreset(kDefaultPreset);
   if (!rc15) return core::Error{rc15.error()};
   std::vector<DemoGameSpec> games;
   games.push_back({"GO15-demo-half1", "old", *legacy, *legacy, seed, minutes, style});

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "kicklab/core/result.h"
+#include "kicklab/replay/defaults.h"
 
 namespace kicklab::replay {
 
@@ -18,8 +19,8 @@ struct ExperimentOptions {
   std::filesystem::path outDir = "experiments";  ///< created when missing
   int threads = 0;                               ///< 0: all hardware threads
   std::uint64_t seed = 1;
-  std::string preset;             ///< empty: the experiment's default (thesis)
-  std::string field = "spl2015";  ///< field geometry name or file
+  std::string preset;                 ///< empty: the experiment's default (thesis)
+  std::string field = kDefaultField;  ///< field geometry name or file
   /// Progress messages (one line each); may be empty. Called from the calling thread only.
   std::function<void(const std::string&)> progress;
 };

@@ -55,6 +55,7 @@
 
 #include "kicklab/core/result.h"
 #include "kicklab/db/database.h"
+#include "kicklab/replay/defaults.h"
 
 namespace kicklab::replay {
 
@@ -132,8 +133,8 @@ core::Result<GroupMapping> parseGroupMapping(const std::string& text);
 struct LabelImportOptions {
   std::vector<GroupMapping> groups;  ///< first match wins
   std::string annotator;  ///< overrides the annotator a file names; required for labels.json
-  std::string scheme = "default15";  ///< label scheme of the imported annotations
-  bool replace = false;              ///< file is authoritative (labels not in it are cleared)
+  std::string scheme = kDefaultLabelScheme;  ///< label scheme of the imported annotations
+  bool replace = false;  ///< file is authoritative (labels not in it are cleared)
 };
 
 struct LabelImportSummary {

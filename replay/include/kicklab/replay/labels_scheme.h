@@ -7,10 +7,9 @@
 
 #include "kicklab/core/result.h"
 #include "kicklab/db/database.h"
+#include "kicklab/replay/defaults.h"
 
 namespace kicklab::replay {
-
-inline constexpr const char* kDefaultLabelScheme = "default15";
 
 /// Parses scheme JSON; `source` names it in errors ("<source>: labels[2]: key: empty"). Keys
 /// must be unique and non-empty; labels come out sorted by their order.
