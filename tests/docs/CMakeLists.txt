@@ -8,3 +8,8 @@ target_include_directories(kicklab_docs_tests PRIVATE ${PROJECT_SOURCE_DIR}/test
 target_compile_definitions(kicklab_docs_tests PRIVATE KICKLAB_REPLAY="$<TARGET_FILE:replay>"
                                                       KICKLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(kicklab_docs_tests replay)
+# GCC 12's -Wmaybe-uninitialized misfires inside libstdc++'s <regex> when built with the
+# sanitizers at -O2 (std::function in _State's move); the warning is about library code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(kicklab_docs_tests PRIVATE -Wno-maybe-uninitialized)
+endif()
