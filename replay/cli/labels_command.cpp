@@ -47,17 +47,16 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
     // It fills a database (games, logs and events named in the file are created), so it may
     // create one; a failed import removes the database it created.
     const CreatedFiles created(in->db);
-    auto db = db::Database::open(in->db, openMode(db::OpenMode::kCreate));
-    if (!db) {
-      std::cerr << "replay labels import: " << db.error() << "\n";
-      exitCode = 1;
-      return;
-    }
-    auto summary = importLabels(*db, in->file, options);
+    auto summary = [&]() -> core::Result<LabelImportSummary> {
+      auto db = db::Database::open(in->db, openMode(db::OpenMode::kCreate));
+      if (!db) return core::Error{db.error()};
+      auto imported = importLabels(*db, in->file, options);
+      if (!imported) return core::Error{imported.error() + " (nothing imported)"};
+      return imported;
+    }();  // the database is closed here, before a failed run removes what it created
     if (!summary) {
-      std::cerr << "replay labels import: " << summary.error() << " (nothing imported)\n";
-      db = db::Error{"closed"};
       created.remove();
+      std::cerr << "replay labels import: " << summary.error() << "\n";
       exitCode = 1;
       return;
     }
