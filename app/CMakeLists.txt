@@ -26,7 +26,8 @@ add_library(kicklab_app STATIC
 set_target_properties(kicklab_app PROPERTIES AUTOMOC ON)
 target_include_directories(kicklab_app PUBLIC src)
 target_link_libraries(kicklab_app
-  PUBLIC Qt5::Core Qt5::Gui Qt5::Widgets kicklab_db kicklab_video kicklab_core kicklab_replay
+  PUBLIC Qt5::Core Qt5::Gui Qt5::Widgets kicklab_db kicklab_video kicklab_core kicklab_config
+         kicklab_pipeline kicklab_labels kicklab_report
   PRIVATE kicklab_logparsing)
 kicklab_configure_target(kicklab_app)
 

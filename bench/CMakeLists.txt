@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-foreach(module core logparsing video db replay app)
+foreach(module core logparsing video db pipeline demo app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     if(module STREQUAL "app" AND NOT KICKLAB_BUILD_APP)
       continue()

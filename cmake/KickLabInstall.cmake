@@ -1,6 +1,6 @@
 # `cmake --install` and the Debian package (cpack -G DEB).
 # Layout under the prefix: bin/replay, bin/kicklab, share/kicklab/ (the data folder, which the
-# executables find relative to themselves, see replay/include/kicklab/replay/data_dir.h),
+# executables find relative to themselves, see config/include/kicklab/config/data_dir.h),
 # share/doc/kicklab/.
 set(CMAKE_INSTALL_DOCDIR share/doc/kicklab)
 include(GNUInstallDirs)

@@ -9,10 +9,10 @@ add_library(kicklab_core
   src/potential.cpp
   src/rng.cpp
   src/turn_strategy.cpp
-  # sim/: the abstract 2D simulator (game halves for the demo, time to score for experiments)
-  sim/game.cpp
-  sim/kick_record.cpp
-  sim/score_time.cpp
+  # src/sim/: the abstract 2D simulator (game halves for the demo, time to score for experiments)
+  src/sim/game.cpp
+  src/sim/kick_record.cpp
+  src/sim/score_time.cpp
 )
 target_include_directories(kicklab_core PUBLIC include)
 target_link_libraries(kicklab_core PUBLIC kicklab_base Eigen3::Eigen)

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 
+#include "kicklab/config/presets.h"
 #include "kicklab/log/kick_rules.h"
 #include "kicklab/log/log_analysis.h"
 #include "kicklab/log/log_reader.h"
-#include "kicklab/replay/presets.h"
 
 namespace kicklab::app {
 
@@ -20,7 +20,7 @@ const TrackSample* LogTrack::at(std::int64_t timeMs) const {
 core::Result<LogTrack> loadLogTrack(const std::filesystem::path& path) {
   auto reader = log::LogReader::open(path);
   if (!reader) return core::Error{reader.error()};
-  auto rules = log::KickRules::load(replay::dataDir() / "kick_rules.json");
+  auto rules = log::KickRules::load(config::dataDir() / "kick_rules.json");
   const log::KickRules table = rules ? *rules : log::KickRules::naoth2015();
   const log::LogAnalysis analysis = log::analyzeLog(*reader, table);
   LogTrack track;

@@ -19,13 +19,13 @@
 #include "background_job.h"
 #include "field_view.h"
 #include "hotkey_focus.h"
+#include "kicklab/config/defaults.h"
+#include "kicklab/config/presets.h"
 #include "kicklab/db/database.h"
-#include "kicklab/replay/defaults.h"
-#include "kicklab/replay/import.h"
-#include "kicklab/replay/presets.h"
-#include "kicklab/replay/replay_run.h"
-#include "kicklab/replay/report.h"
-#include "kicklab/replay/sync.h"
+#include "kicklab/pipeline/import.h"
+#include "kicklab/pipeline/replay_run.h"
+#include "kicklab/pipeline/sync.h"
+#include "kicklab/report/report.h"
 #include "label_panel.h"
 #include "sync_panel.h"
 #include "timeline_view.h"
@@ -351,10 +351,10 @@ void MainWindow::importFolder() {
       [dbPath, dir = dir.toStdString()](const JobProgress& progress) -> core::Result<std::string> {
         auto db = db::Database::open(dbPath);
         if (!db) return core::Error{db.error()};
-        replay::ImportOptions options;
+        pipeline::ImportOptions options;
         int lines = 0;
         options.report = [&](const std::string& line) { progress(++lines, 0, line); };
-        auto summary = replay::importGames(dir, *db, options);
+        auto summary = pipeline::importGames(dir, *db, options);
         if (!summary) return core::Error{summary.error()};
         return "imported " + std::to_string(summary->games) + " games, " +
                std::to_string(summary->events) + " events, " +
@@ -373,7 +373,7 @@ void MainWindow::importFolder() {
 void MainWindow::runReplay() {
   if (!workspace_) return;
   QStringList presets;
-  for (const auto& p : replay::presetNames()) presets << QString::fromStdString(p);
+  for (const auto& p : config::presetNames()) presets << QString::fromStdString(p);
   bool chosen = false;
   const QString preset = QInputDialog::getItem(this, tr("Replay"), tr("Preset:"), presets,
                                                presets.indexOf(options_.preset), false, &chosen);
@@ -385,21 +385,21 @@ void MainWindow::runReplay() {
        preset = preset.toStdString()](const JobProgress& progress) -> core::Result<std::string> {
         auto db = db::Database::open(dbPath);
         if (!db) return core::Error{db.error()};
-        auto params = replay::loadPreset(preset);
+        auto params = config::loadPreset(preset);
         if (!params) return core::Error{params.error()};
-        auto field = replay::loadField(replay::kDefaultField);
+        auto field = config::loadField(config::kDefaultField);
         if (!field) return core::Error{field.error()};
-        replay::RunOptions options;
+        pipeline::RunOptions options;
         options.params = std::move(*params);
         options.field = std::move(*field);
         options.threads = 2;
         options.progress = [&](std::size_t done, std::size_t total) {
           progress(static_cast<int>(done), static_cast<int>(total), {});
         };
-        replay::RunSummary summary;
-        auto run = replay::replayRun(*db, options, summary);
+        pipeline::RunSummary summary;
+        auto run = pipeline::replayRun(*db, options, summary);
         if (!run) return core::Error{run.error()};
-        return replay::formatRunSummary(summary);
+        return pipeline::formatRunSummary(summary);
       },
       [this](bool ok, const QString& text) {
         if (!ok) return showProblem(text);
@@ -416,10 +416,10 @@ void MainWindow::runAutoSync() {
       [dbPath](const JobProgress& progress) -> core::Result<std::string> {
         auto db = db::Database::open(dbPath);
         if (!db) return core::Error{db.error()};
-        replay::SyncOptions options;
+        pipeline::SyncOptions options;
         int lines = 0;
         options.report = [&](const std::string& line) { progress(++lines, 0, line); };
-        auto synced = replay::syncGames(*db, options);
+        auto synced = pipeline::syncGames(*db, options);
         if (!synced) return core::Error{synced.error()};
         int failed = 0;
         for (const auto& r : *synced) failed += !r.result;
@@ -443,14 +443,14 @@ void MainWindow::exportReport() {
       tr("HTML report (*.html);;Markdown (*.md);;CSV (*.csv);;JSON (*.json)"));
   if (path.isEmpty()) return;
   const QString suffix = QFileInfo(path).suffix().toLower();
-  auto format = replay::parseReportFormat(suffix == "markdown" ? "md" : suffix.toStdString());
+  auto format = report::parseReportFormat(suffix == "markdown" ? "md" : suffix.toStdString());
   if (!format) return showProblem(QString::fromStdString(format.error()));
   // The report is quick (tens of ms) and paints charts: it runs here, on the GUI thread.
   auto db = db::Database::open(workspace_->session().dbPath());
   if (!db) return showProblem(QString::fromStdString(db.error()));
-  auto report = replay::buildReport(*db, {});
+  auto report = report::buildReport(*db, {});
   if (!report) return showProblem(QString::fromStdString(report.error()));
-  auto text = replay::formatReport(*report, *format);
+  auto text = report::formatReport(*report, *format);
   if (!text) return showProblem(QString::fromStdString(text.error()));
   QFile file(path);
   if (!file.open(QIODevice::WriteOnly) ||

@@ -13,7 +13,7 @@
 #include <memory>
 #include <vector>
 
-#include "kicklab/replay/defaults.h"
+#include "kicklab/config/defaults.h"
 
 class QAction;
 class QDockWidget;
@@ -27,8 +27,8 @@ class Workspace;
 
 struct WindowOptions {
   QString annotator;  ///< empty: from QSettings, else the user name
-  QString scheme = QString::fromLatin1(replay::kDefaultLabelScheme);
-  QString preset = QString::fromLatin1(replay::kDefaultPreset);
+  QString scheme = QString::fromLatin1(config::kDefaultLabelScheme);
+  QString preset = QString::fromLatin1(config::kDefaultPreset);
 };
 
 class MainWindow : public QMainWindow {

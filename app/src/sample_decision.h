@@ -13,6 +13,7 @@
 #include "kicklab/core/field.h"
 #include "kicklab/core/result.h"
 #include "kicklab/db/records.h"
+#include "kicklab/pipeline/decision_report.h"
 
 namespace kicklab::db {
 class Database;
@@ -20,28 +21,12 @@ class Database;
 
 namespace kicklab::app {
 
-struct SamplePoint {
-  double x = 0.0, y = 0.0;  ///< final ball position (field, m)
-  std::string label;        ///< "INFIELD", "GOALOPP", ...
-};
+using pipeline::ActionSamples;
+using pipeline::EventDecision;
+using pipeline::fromDecision;
+using pipeline::parseDecisionJson;
+using pipeline::SamplePoint;
 
-struct ActionSamples {
-  std::string action;  ///< "kick_short", ...
-  bool acceptable = false;
-  std::vector<SamplePoint> samples;
-};
-
-struct EventDecision {
-  std::string source;  ///< e.g. "stored rc15" or "simulated rc15"
-  std::string chosen;  ///< chosen action
-  std::vector<ActionSamples> actions;
-  std::size_t sampleCount() const;
-};
-
-/// Parses the JSON of replay/decision_report decisionToJson(d, true).
-core::Result<EventDecision> parseDecisionJson(const std::string& json, const std::string& source);
-/// Converts a core decision.
-EventDecision fromDecision(const core::Decision& d, const std::string& source);
 /// Simulates the event's logged state with `params` (deterministic: seed from the event id).
 EventDecision simulateEvent(const db::KickEvent& event, const core::DecisionParams& params,
                             const core::FieldGeometry& field);

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "kicklab/replay/labels_scheme.h"
-#include "kicklab/replay/sync.h"
+#include "kicklab/labels/scheme.h"
+#include "kicklab/pipeline/sync.h"
 
 namespace kicklab::app {
 
@@ -12,7 +12,7 @@ namespace {
 // The video times of a stored sync result's whistle anchors.
 std::vector<double> whistleAnchors(const std::string& anchorsJson) {
   std::vector<double> out;
-  for (const auto& a : replay::anchorsFromJson(anchorsJson))
+  for (const auto& a : pipeline::anchorsFromJson(anchorsJson))
     if (a.kind == "whistle") out.push_back(a.videoTime);
   return out;
 }
@@ -24,7 +24,7 @@ core::Result<std::unique_ptr<Session>> Session::open(const std::string& dbPath,
                                                      const std::string& scheme) {
   auto db = db::Database::open(dbPath);
   if (!db) return core::Error{db.error()};
-  auto labels = replay::ensureLabelScheme(*db, scheme);
+  auto labels = labels::ensureLabelScheme(*db, scheme);
   if (!labels) return core::Error{labels.error()};
   std::unique_ptr<Session> session(new Session(std::move(*db), std::move(*labels), annotator));
   if (auto s = session->reload(); !s) return core::Error{s.error()};

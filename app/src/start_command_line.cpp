@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "kicklab/replay/defaults.h"
+#include "kicklab/config/defaults.h"
 #include "workspace.h"
 
 namespace kicklab::app {
@@ -11,12 +11,12 @@ StartCommandLine::StartCommandLine(QCommandLineParser& cli)
     : cli_(cli),
       annotator_("annotator", "Annotator name (default: from settings)", "name"),
       scheme_("scheme",
-              QStringLiteral("Label scheme (default: %1)").arg(replay::kDefaultLabelScheme), "name",
-              replay::kDefaultLabelScheme),
+              QStringLiteral("Label scheme (default: %1)").arg(config::kDefaultLabelScheme), "name",
+              config::kDefaultLabelScheme),
       preset_("preset",
               QStringLiteral("Decision preset the field view shows (default: %1)")
-                  .arg(replay::kDefaultPreset),
-              "name", replay::kDefaultPreset),
+                  .arg(config::kDefaultPreset),
+              "name", config::kDefaultPreset),
       event_("event", "Start at this event (index in time order)", "n", "0") {
   cli.addPositionalArgument("db", "KickLab database to open");
   for (const auto& o : {annotator_, scheme_, preset_, event_}) cli.addOption(o);

@@ -8,7 +8,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include "kicklab/replay/sync.h"
+#include "kicklab/pipeline/sync.h"
 #include "session.h"
 #include "time_cursor.h"
 
@@ -147,7 +147,7 @@ bool SyncPanel::storeManualSync() {
     return false;
   }
   // The same library call as `replay sync --log ID --point L=V`.
-  auto fit = replay::syncManually(session_.db(), session_.logs()[pointsLog_].log.id, points_);
+  auto fit = pipeline::syncManually(session_.db(), session_.logs()[pointsLog_].log.id, points_);
   if (!fit) {
     status_->setText(QString::fromStdString(fit.error()));
     return false;

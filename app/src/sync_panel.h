@@ -2,7 +2,7 @@
 // The sync panel: each robot log's clock mapping (method, offset, drift, residual; "unsynced"
 // when no SyncResult is stored) and manual sync points: pick a logged game-state change (or the
 // log time at the cursor) and mark the video frame on screen as the same moment. One point fixes
-// the offset, two or more also the drift (replay::fitSync); stored with method "manual" through
+// the offset, two or more also the drift (pipeline::fitSync); stored with method "manual" through
 // db::Database::addSyncResult, after which every view follows the new mapping.
 // GUI thread only.
 

@@ -1,8 +1,8 @@
 #include "workspace.h"
 
 #include "field_view.h"
-#include "kicklab/replay/defaults.h"
-#include "kicklab/replay/presets.h"
+#include "kicklab/config/defaults.h"
+#include "kicklab/config/presets.h"
 #include "label_panel.h"
 #include "sync_panel.h"
 #include "timeline_view.h"
@@ -16,11 +16,11 @@ Workspace::Workspace(std::unique_ptr<Session> session, const std::string& preset
       annotations_(*session_),
       events_(*session_),
       video_(cursor_) {
-  if (auto p = replay::loadPreset(preset))
+  if (auto p = config::loadPreset(preset))
     params_ = std::move(*p);
   else
     problems_ << QString::fromStdString(p.error());
-  if (auto f = replay::loadField(replay::kDefaultField))
+  if (auto f = config::loadField(config::kDefaultField))
     field_ = std::move(*f);
   else
     problems_ << QString::fromStdString(f.error());

@@ -5,8 +5,8 @@
 
 #include <cstdlib>
 
-#include "kicklab/replay/labels_scheme.h"
-#include "kicklab/replay/report.h"
+#include "kicklab/labels/scheme.h"
+#include "kicklab/report/report.h"
 
 namespace {
 
@@ -15,7 +15,7 @@ using kicklab::db::Database;
 Database thesisSized() {
   auto db = Database::open(":memory:");
   if (!db) std::abort();
-  auto scheme = kicklab::replay::ensureLabelScheme(*db, "default15");
+  auto scheme = kicklab::labels::ensureLabelScheme(*db, "default15");
   if (!scheme) std::abort();
   const char* combos[][3] = {{"moved", "balldirection", "ballToOppGoal"},
                              {"moved", "balldirection", "sideOut"},
@@ -50,9 +50,9 @@ Database thesisSized() {
 void BM_ReportMarkdown(benchmark::State& state) {
   Database db = thesisSized();
   for (auto _ : state) {
-    auto r = kicklab::replay::buildReport(db, {});
+    auto r = kicklab::report::buildReport(db, {});
     if (!r) std::abort();
-    benchmark::DoNotOptimize(kicklab::replay::formatReportMarkdown(*r));
+    benchmark::DoNotOptimize(kicklab::report::formatReportMarkdown(*r));
   }
 }
 BENCHMARK(BM_ReportMarkdown)->Unit(benchmark::kMillisecond);
@@ -60,9 +60,9 @@ BENCHMARK(BM_ReportMarkdown)->Unit(benchmark::kMillisecond);
 void BM_ReportHtml(benchmark::State& state) {
   Database db = thesisSized();
   for (auto _ : state) {
-    auto r = kicklab::replay::buildReport(db, {});
+    auto r = kicklab::report::buildReport(db, {});
     if (!r) std::abort();
-    auto html = kicklab::replay::formatReportHtml(*r);
+    auto html = kicklab::report::formatReportHtml(*r);
     if (!html) std::abort();
     benchmark::DoNotOptimize(*html);
   }

@@ -12,7 +12,7 @@ add_executable(app_tests
   log_track_test.cpp
   command_line_test.cpp
 )
-target_link_libraries(app_tests PRIVATE kicklab_app Qt5::Test GTest::gtest)
+target_link_libraries(app_tests PRIVATE kicklab_app kicklab_demo kicklab_render Qt5::Test GTest::gtest)
 # The hand-written NaoTH conformance logs of tests/logparsing.
 target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/logparsing)
 target_compile_definitions(app_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
@@ -35,7 +35,7 @@ add_executable(app_real_input_tests
   x_input.cpp
   demo_fixture.cpp
 )
-target_link_libraries(app_real_input_tests PRIVATE kicklab_app Qt5::Test GTest::gtest)
+target_link_libraries(app_real_input_tests PRIVATE kicklab_app kicklab_demo kicklab_render Qt5::Test GTest::gtest)
 target_compile_definitions(app_real_input_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
                                                         KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                                         KICKLAB_APP_EXE="$<TARGET_FILE:kicklab>"

@@ -10,9 +10,9 @@
 #include <fstream>
 
 #include "app_fixture.h"
-#include "kicklab/replay/demo_game.h"
-#include "kicklab/replay/import.h"
-#include "kicklab/replay/presets.h"
+#include "kicklab/config/presets.h"
+#include "kicklab/demo/demo_game.h"
+#include "kicklab/pipeline/import.h"
 #include "kicklab/video/frame_reader.h"
 #include "time_cursor.h"
 #include "timeline_view.h"
@@ -30,15 +30,15 @@ fs::path chapteredDemoFolder() {
   if (fs::exists(dir / "complete")) return dir;
   fs::remove_all(dir);
   fs::create_directories(dir);
-  auto home = replay::loadPreset("rc15");
-  auto away = replay::loadPreset("legacy");
+  auto home = config::loadPreset("rc15");
+  auto away = config::loadPreset("legacy");
   if (!home || !away) return {};
-  replay::DemoGameSpec spec{"RC15-demo-half1", "new", *home, *away, 7, 0.5};
-  replay::DemoVideoSettings video;
+  demo::DemoGameSpec spec{"RC15-demo-half1", "new", *home, *away, 7, 0.5};
+  demo::DemoVideoSettings video;
   video.width = 320;
   video.height = 180;
   video.chapters = 2;
-  if (auto s = replay::generateDemoGame(spec, video, dir, {}); !s) {
+  if (auto s = demo::generateDemoGame(spec, video, dir, {}); !s) {
     ADD_FAILURE() << "demo: " << s.error();
     return {};
   }
@@ -58,7 +58,7 @@ class ChapteredPlayer : public ::testing::Test {
     {
       auto db = db::Database::open(dbPath);
       ASSERT_TRUE(db) << db.error();
-      auto imported = replay::importGames(demo, *db, {"new", "", {}});
+      auto imported = pipeline::importGames(demo, *db, {"new", "", {}});
       ASSERT_TRUE(imported) << imported.error();
       ASSERT_EQ(imported->videos, 1);
     }

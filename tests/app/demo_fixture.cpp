@@ -6,11 +6,11 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "kicklab/config/presets.h"
 #include "kicklab/db/database.h"
-#include "kicklab/replay/demo_game.h"
-#include "kicklab/replay/import.h"
-#include "kicklab/replay/presets.h"
-#include "kicklab/replay/replay_run.h"
+#include "kicklab/demo/demo_game.h"
+#include "kicklab/pipeline/import.h"
+#include "kicklab/pipeline/replay_run.h"
 
 namespace fs = std::filesystem;
 
@@ -27,13 +27,13 @@ fs::path demoGameFolder() {
   if (fs::exists(done)) return dir;
   fs::remove_all(dir);
   fs::create_directories(dir);
-  auto home = replay::loadPreset("rc15");
-  auto away = replay::loadPreset("legacy");
+  auto home = config::loadPreset("rc15");
+  auto away = config::loadPreset("legacy");
   if (!home || !away) {
     ADD_FAILURE() << "presets: " << (home ? away.error() : home.error());
     return {};
   }
-  replay::DemoGameSpec spec;
+  demo::DemoGameSpec spec;
   spec.name = "RC15-demo-half1";
   spec.group = "new";
   spec.home = *home;
@@ -41,10 +41,10 @@ fs::path demoGameFolder() {
   spec.seed = 7;
   spec.minutes = 0.5;
   spec.logStyle = "2019";  // robots log whistles: the timeline tests count their ticks
-  replay::DemoVideoSettings video;
+  demo::DemoVideoSettings video;
   video.width = 640;
   video.height = 360;
-  if (auto s = replay::generateDemoGame(spec, video, dir, {}); !s) {
+  if (auto s = demo::generateDemoGame(spec, video, dir, {}); !s) {
     ADD_FAILURE() << "demo: " << s.error();
     return {};
   }
@@ -72,18 +72,19 @@ DemoDatabase build() {
     ADD_FAILURE() << db.error();
     return d;
   }
-  replay::ImportOptions io;
+  pipeline::ImportOptions io;
   io.group = "new";
-  auto imported = replay::importGames(demo, *db, io);
+  auto imported = pipeline::importGames(demo, *db, io);
   if (!imported) {
     ADD_FAILURE() << "import: " << imported.error();
     return d;
   }
-  replay::RunOptions ro;
-  ro.params = *replay::loadPreset("rc15");
-  ro.field = *replay::loadField("spl2015");
-  replay::RunSummary summary;
-  if (auto run = replay::replayRun(*db, ro, summary); !run) ADD_FAILURE() << "run: " << run.error();
+  pipeline::RunOptions ro;
+  ro.params = *config::loadPreset("rc15");
+  ro.field = *config::loadField("spl2015");
+  pipeline::RunSummary summary;
+  if (auto run = pipeline::replayRun(*db, ro, summary); !run)
+    ADD_FAILURE() << "run: " << run.error();
   return d;
 }
 

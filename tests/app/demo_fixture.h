@@ -1,6 +1,6 @@
 #pragma once
 // The demo game the app tests run on: generated once per build tree (deterministic: seed 7,
-// 0.5 min, 640x360) by replay's generateDemoGame, then imported into a fresh database and
+// 0.5 min, 640x360) by demo/'s generateDemoGame, then imported into a fresh database and
 // replayed with rc15 for every test run. Needs the QApplication of test_main.cpp.
 
 #include <filesystem>

@@ -9,11 +9,11 @@
 
 #include "annotation_model.h"
 #include "demo_fixture.h"
+#include "kicklab/config/presets.h"
 #include "kicklab/core/potential.h"
 #include "kicklab/core/rng.h"
 #include "kicklab/db/database.h"
-#include "kicklab/replay/decision_report.h"
-#include "kicklab/replay/presets.h"
+#include "kicklab/pipeline/decision_report.h"
 #include "label_commands.h"
 #include "main_window.h"
 #include "sample_decision.h"
@@ -23,8 +23,8 @@ namespace kicklab::app::test {
 namespace {
 
 TEST(DecisionJson, RoundTripsDecisionToJsonWithSamples) {
-  auto params = replay::loadPreset("rc15");
-  auto field = replay::loadField("spl2015");
+  auto params = config::loadPreset("rc15");
+  auto field = config::loadField("spl2015");
   ASSERT_TRUE(params.ok() && field.ok());
   db::KickEvent e;
   e.id = 42;
@@ -41,7 +41,7 @@ TEST(DecisionJson, RoundTripsDecisionToJsonWithSamples) {
   core::Rng rng(core::Rng::deriveSeed(1, 42));
   const core::StrategicPotential potential(*field);
   const auto d = core::decide(state, *field, *params, potential, rng);
-  auto parsed = parseDecisionJson(replay::decisionToJson(d, true).dump(), "stored rc15");
+  auto parsed = parseDecisionJson(pipeline::decisionToJson(d, true).dump(), "stored rc15");
   ASSERT_TRUE(parsed.ok()) << parsed.error();
   EXPECT_EQ(parsed->sampleCount(), live.sampleCount());
   EXPECT_EQ(parsed->chosen, live.chosen);

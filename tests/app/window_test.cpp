@@ -17,8 +17,8 @@
 
 #include "app_fixture.h"
 #include "field_view.h"
-#include "kicklab/replay/presets.h"
-#include "kicklab/replay/sync.h"
+#include "kicklab/config/presets.h"
+#include "kicklab/pipeline/sync.h"
 #include "kicklab/video/frame_reader.h"
 #include "label_panel.h"
 #include "sync_panel.h"
@@ -257,8 +257,8 @@ TEST_F(WindowTest, FieldViewShowsOneItemPerSimulatedSample) {
     const auto& e = w().session().events()[i].event;
     if (e.action == "turn") continue;
     EXPECT_EQ(d.source, "stored rc15");
-    auto params = replay::loadPreset("rc15");
-    auto field = replay::loadField("spl2015");
+    auto params = config::loadPreset("rc15");
+    auto field = config::loadField("spl2015");
     const EventDecision live = simulateEvent(e, *params, *field);
     EXPECT_EQ(live.sampleCount(), d.sampleCount());
     EXPECT_EQ(live.chosen, d.chosen);
@@ -278,7 +278,7 @@ TEST_F(WindowTest, TimelineHasATickPerWhistle) {
   const auto& logs = w().session().logs();
   std::size_t heard = 0;
   for (int li = 0; li < static_cast<int>(logs.size()); ++li) {
-    auto moments = replay::readLogMoments(logs[li].log.path);
+    auto moments = pipeline::readLogMoments(logs[li].log.path);
     ASSERT_TRUE(moments.ok()) << moments.error();
     std::vector<double> want;
     for (const auto& m : *moments)
@@ -293,7 +293,7 @@ TEST_F(WindowTest, TimelineHasATickPerWhistle) {
 
   {
     auto db = readBack();  // as `replay sync` does it, from its own connection
-    auto synced = replay::syncGames(db, {});
+    auto synced = pipeline::syncGames(db, {});
     ASSERT_TRUE(synced.ok()) << synced.error();
   }
   ASSERT_TRUE(w().session().reloadSync().ok());

@@ -4,7 +4,7 @@ find_package(SQLite3 REQUIRED)
 kicklab_add_test(kicklab_docs_tests
   SOURCES docs_drift_test.cpp
   LIBS kicklab_db SQLite::SQLite3)
-target_include_directories(kicklab_docs_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+target_include_directories(kicklab_docs_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/replay)
 target_compile_definitions(kicklab_docs_tests PRIVATE KICKLAB_REPLAY="$<TARGET_FILE:replay>"
                                                       KICKLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(kicklab_docs_tests replay)

@@ -1,0 +1,51 @@
+#pragma once
+// GameController events on the video clock. The GameController log has its own clock; it is
+// mapped onto the video by pairing its whistled events (PLAYING starts, goals) with whistles
+// found in the video's audio (offset voting), or, without whistles, by "the video starts at
+// READY".
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "kicklab/core/result.h"
+#include "kicklab/pipeline/sync_model.h"
+
+namespace kicklab::pipeline {
+
+/// One GameController event on its own clock.
+struct GcEvent {
+  double time = 0.0;  ///< s since the GameController log's start
+  std::string kind;   ///< "ready", "set", "playing", "finished", "initial", "standby", "goal"
+};
+
+/// A GameController log placed on the video clock.
+struct GcPlacement {
+  /// Every event as "gc:<kind>" at the video time the operator entered it.
+  std::vector<VideoMoment> moments;
+  int whistlesPaired = 0;  ///< whistled events (PLAYING, goal, FINISHED) paired with a whistle
+  /// s, 1-sigma uncertainty of the GameController → video offset: the spread of the operator's
+  /// reaction over the paired whistles / sqrt(n); 0 when the placement rests on READY only.
+  double uncertainty = 0.0;
+  std::string basis;  ///< one line: what the placement rests on
+  /// The GameController log's malformed entries or lines (skipped), one line each with its place.
+  std::vector<std::string> problems;
+};
+
+/// The operator's mean reaction from a whistle to the click on PLAYING, goal or FINISHED (s).
+inline constexpr double kDefaultOperatorDelay = 0.65;
+
+/// Maps `events` onto the video clock. `whistles` are the video's whistle moments; a whistled
+/// event is entered `operatorDelay` s (on average) after its whistle. Without two paired
+/// whistles the video is taken to start at the first READY. Error when there is no
+/// GameController event at all.
+core::Result<GcPlacement> mapGcEvents(const std::vector<GcEvent>& events,
+                                      const std::vector<VideoMoment>& whistles,
+                                      double operatorDelay = kDefaultOperatorDelay);
+
+/// Reads a GameController log (GameController 3 YAML or the older text log) and maps it.
+core::Result<GcPlacement> gameControllerMoments(const std::filesystem::path& gcLog,
+                                                const std::vector<VideoMoment>& whistles,
+                                                double operatorDelay = kDefaultOperatorDelay);
+
+}  // namespace kicklab::pipeline

@@ -1,0 +1,415 @@
+#include "kicklab/pipeline/import.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <fstream>
+
+#include "kicklab/config/kick_rules_file.h"
+#include "kicklab/config/presets.h"
+#include "kicklab/db/database.h"
+#include "kicklab/db/transaction.h"
+#include "kicklab/log/log_analysis.h"
+#include "kicklab/video/chapters.h"
+#include "kicklab/video/video_check.h"
+
+namespace kicklab::pipeline {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The file's modification time in ns since the Unix epoch, from stat(2) (issue 14):
+// fs::last_write_time counts from libstdc++'s file clock epoch, not the Unix one.
+std::int64_t unixMtimeNs(const std::string& file, std::error_code& ec) {
+  struct stat st {};
+  if (::stat(file.c_str(), &st) != 0) {
+    ec.assign(errno, std::generic_category());
+    return 0;
+  }
+  ec.clear();
+  return static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1'000'000'000 + st.st_mtim.tv_nsec;
+}
+
+bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+  return std::any_of(exts.begin(), exts.end(), [&](const char* x) { return e == x; });
+}
+
+// Camera files as they come: MP4/MOV (action cameras, phones), MKV, AVI, and MPEG-TS as AVCHD
+// camcorders write it (.mts, .m2ts).
+bool isVideo(const fs::path& p) {
+  return hasExtension(p, {".mp4", ".mov", ".mkv", ".avi", ".mts", ".m2ts", ".ts"});
+}
+
+// Every entry that is not a folder (regular files, but also dangling symlinks, FIFOs, devices),
+// and a folder named game.log: what looks like a log, video or GameController log is listed
+// whatever its kind, so that the import reports one that cannot be read instead of skipping it
+// without a word.
+std::vector<fs::path> sortedFiles(const fs::path& dir, bool recursive) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  const auto take = [&out](const fs::directory_entry& e) {
+    std::error_code kind;
+    if (!e.is_directory(kind) || e.path().filename() == "game.log") out.push_back(e.path());
+  };
+  if (recursive) {
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+         it.increment(ec)) {
+      take(*it);
+      if (it->path().filename() == "game.log") it.disable_recursion_pending();
+    }
+  } else {
+    for (const auto& e : fs::directory_iterator(dir, ec)) take(e);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The half from a name ending in "half1", "h2", "_1", "-2" or just "1".
+int halfFromName(const std::string& name) {
+  if (name.empty()) return 0;
+  const char last = name.back();
+  if (last != '1' && last != '2') return 0;
+  if (name.size() >= 2 && std::isdigit(static_cast<unsigned char>(name[name.size() - 2]))) return 0;
+  const std::string before = name.substr(0, name.size() - 1);
+  std::string lower;
+  for (char c : before) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool marked = lower.empty() || lower.ends_with("half") || lower.ends_with("h") ||
+                      lower.ends_with("_") || lower.ends_with("-");
+  return marked ? last - '0' : 0;
+}
+
+// The competition from a token like "RC15" or "GO17" (two capitals and two digits).
+std::string eventFromName(const std::string& name) {
+  static const char* const kEvents[] = {"RC", "GO", "IO", "EO", "RO"};
+  for (size_t i = 0; i + 4 <= name.size(); ++i) {
+    const bool startsToken = i == 0 || !std::isalnum(static_cast<unsigned char>(name[i - 1]));
+    const bool endsToken =
+        i + 4 == name.size() || !std::isalnum(static_cast<unsigned char>(name[i + 4]));
+    if (!startsToken || !endsToken) continue;
+    if (!std::isdigit(static_cast<unsigned char>(name[i + 2])) ||
+        !std::isdigit(static_cast<unsigned char>(name[i + 3])))
+      continue;
+    for (const char* e : kEvents)
+      if (name.compare(i, 2, e) == 0) return name.substr(i, 4);
+  }
+  return "";
+}
+
+// The archive layout: <game>/game_logs/<robot>/game.log, <game>/videos, <game>/gc_logs.
+std::optional<DiscoveredGame> archiveGame(const fs::path& game) {
+  std::error_code ec;
+  if (!fs::is_directory(game / "game_logs", ec)) return std::nullopt;
+  DiscoveredGame g;
+  g.name = game.filename().string();
+  g.half = halfFromName(g.name);
+  for (const auto& f : sortedFiles(game / "game_logs", true))
+    if (f.filename() == "game.log") g.robotLogs.push_back(f);
+  for (const auto& f : sortedFiles(game / "videos", false))
+    if (isVideo(f)) g.videos.push_back(f);
+  for (const auto& f : sortedFiles(game / "gc_logs", false))
+    if (hasExtension(f, {".yaml", ".yml", ".txt", ".log"})) g.gcLogs.push_back(f);
+  return g;
+}
+
+std::vector<fs::path> sortedFolders(const fs::path& dir) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.is_directory(ec)) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The labeling-tool layout: log/<game>/<half>.mp4 and log/<game>/<half>/<robotlog>/game.log.
+// A half is a subfolder of `game` with robot folders holding game.log, named like a half
+// ("half1", "h2", ...) or with a video of its name next to it. No halves: not such a game.
+std::vector<DiscoveredGame> labelingToolGames(const fs::path& game) {
+  std::vector<DiscoveredGame> out;
+  const auto files = sortedFiles(game, false);
+  for (const auto& h : sortedFolders(game)) {
+    DiscoveredGame g;
+    const std::string halfName = h.filename().string();
+    for (const auto& f : files)
+      if (f.stem() == halfName && isVideo(f)) g.videos.push_back(f);
+    g.half = halfFromName(halfName);
+    if (g.half == 0 && g.videos.empty()) continue;
+    std::error_code ec;
+    if (fs::is_directory(h / "game_logs", ec)) return {};  // a folder of archive-layout games
+    for (const auto& robot : sortedFolders(h))
+      for (const auto& f : sortedFiles(robot, true))
+        if (f.filename() == "game.log") g.robotLogs.push_back(f);
+    if (g.robotLogs.empty()) continue;
+    // As the labeling tool names them: the game folder, and the half from its folder's name.
+    g.name = g.half != 0 ? game.filename().string() : game.filename().string() + "_" + halfName;
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+// Depth-first below `dir`: a folder that is a game (either layout) is not searched further.
+void findGames(const fs::path& dir, int depthLeft, std::vector<DiscoveredGame>& out) {
+  if (auto g = archiveGame(dir)) {
+    out.push_back(std::move(*g));
+    return;
+  }
+  auto halves = labelingToolGames(dir);
+  if (!halves.empty()) {
+    for (auto& g : halves) out.push_back(std::move(g));
+    return;
+  }
+  if (depthLeft == 0) return;
+  for (const auto& child : sortedFolders(dir)) findGames(child, depthLeft - 1, out);
+}
+
+std::string hex64(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+}  // namespace
+
+core::Result<std::vector<DiscoveredGame>> discoverGames(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return core::Error{dir.string() + ": not a folder"};
+  std::vector<DiscoveredGame> games;
+  // A game, a folder of games, or the labeling tool's root above log/<game>.
+  findGames(dir, 3, games);
+  if (games.empty())
+    return core::Error{dir.string() +
+                       ": no game found (expected <game>/game_logs/<robot>/game.log or "
+                       "log/<game>/<half>/<robot>/game.log)"};
+  return games;
+}
+
+void parseRobotFolder(const std::string& folder, int& number, std::string& robotName) {
+  number = 0;
+  robotName.clear();
+  // "<player>_<number>_<NaoXXXX>_<stamp>": the first field of one or two digits between '_'.
+  std::vector<std::string> fields;
+  size_t start = 0;
+  for (size_t i = 0; i <= folder.size(); ++i)
+    if (i == folder.size() || folder[i] == '_') {
+      fields.push_back(folder.substr(start, i - start));
+      start = i + 1;
+    }
+  for (size_t i = 1; i + 1 < fields.size() && number == 0; ++i) {
+    const std::string& f = fields[i];
+    if (!f.empty() && f.size() <= 2 &&
+        std::all_of(f.begin(), f.end(), [](unsigned char c) { return std::isdigit(c); }))
+      number = std::stoi(f);
+  }
+  for (const std::string& f : fields) {
+    if (f.size() > 3 && (f.compare(0, 3, "Nao") == 0 || f.compare(0, 3, "nao") == 0) &&
+        std::all_of(f.begin() + 3, f.end(), [](unsigned char c) { return std::isdigit(c); })) {
+      robotName = f;
+      break;
+    }
+  }
+}
+
+core::Result<std::string> fileFingerprint(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return core::Error{path.string() + ": cannot open file"};
+  std::error_code ec;
+  const std::uint64_t size = fs::file_size(path, ec);
+  if (ec) return core::Error{path.string() + ": " + ec.message()};
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto mix = [&h](const char* p, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+      h = (h ^ static_cast<unsigned char>(p[i])) * 1099511628211ULL;
+  };
+  mix(reinterpret_cast<const char*>(&size), sizeof size);
+  constexpr std::uint64_t kChunk = 1 << 20;
+  std::string buf(kChunk, '\0');
+  in.read(buf.data(), static_cast<std::streamsize>(std::min(size, kChunk)));
+  mix(buf.data(), static_cast<std::size_t>(in.gcount()));
+  if (size > kChunk) {
+    in.clear();
+    in.seekg(static_cast<std::streamoff>(size - std::min(size - kChunk, kChunk)));
+    in.read(buf.data(), static_cast<std::streamsize>(std::min(size - kChunk, kChunk)));
+    mix(buf.data(), static_cast<std::size_t>(in.gcount()));
+  }
+  if (in.bad()) return core::Error{path.string() + ": read error"};
+  return hex64(h);
+}
+
+namespace {
+
+// Imports one robot log in one transaction; problems go to `summary`, nothing half-done stays.
+core::Status importRobotLog(const fs::path& path, std::int64_t gameId, db::Database& db,
+                            const log::KickRules& rules, const ImportOptions& options,
+                            ImportSummary& summary) {
+  std::vector<std::string> problems;
+  auto reader =
+      log::LogReader::open(path, [&](const log::LogProblem& p) { problems.push_back(p.message); });
+  if (!reader) return core::Error{reader.error()};
+  const log::LogAnalysis analysis = log::analyzeLog(
+      *reader, rules, [&](const log::LogProblem& p) { problems.push_back(p.message); });
+  for (auto& p : problems) {
+    if (options.report) options.report(p);
+    summary.problems.push_back(p);
+  }
+  if (analysis.states.empty()) return core::Error{path.string() + ": no readable behavior frame"};
+
+  auto hash = fileFingerprint(path);
+  if (!hash) return core::Error{hash.error()};
+  db::RobotLog record;
+  record.gameId = gameId;
+  record.path = fs::absolute(path).lexically_normal().string();
+  record.contentHash = *hash;
+  parseRobotFolder(path.parent_path().filename().string(), record.playerNumber, record.robotName);
+  record.firstFrame = analysis.states.front().frame;
+  record.lastFrame = analysis.states.back().frame;
+  record.beginMs = analysis.states.front().timeMs;
+  record.endMs = analysis.states.back().timeMs;
+
+  auto tx = db.begin();
+  if (!tx) return core::Error{tx.error()};
+  auto logId = db.upsertRobotLog(record);
+  if (!logId) return core::Error{logId.error()};
+  for (const log::KickEvent& e : analysis.events) {
+    db::KickEvent k;
+    k.robotLogId = *logId;
+    k.beginFrame = e.beginFrame;
+    k.endFrame = e.endFrame;
+    k.beginMs = e.beginTimeMs;
+    k.endMs = e.endTimeMs;
+    k.action = std::string(core::actionName(e.action));
+    k.loggedBestAction =
+        e.loggedBestAction ? std::string(core::actionName(*e.loggedBestAction)) : "";
+    k.poseX = e.robotPose.translation.x();
+    k.poseY = e.robotPose.translation.y();
+    k.poseRot = e.robotPose.rotation;
+    k.ballX = e.ballField.x();
+    k.ballY = e.ballField.y();
+    if (auto id = db.upsertKickEvent(k); !id) return core::Error{id.error()};
+    ++summary.events;
+    if (e.action != core::ActionType::Turn) ++summary.kicks;
+  }
+  if (auto s = tx->commit(); !s) return core::Error{s.error()};
+  ++summary.robotLogs;
+  if (options.report)
+    options.report(path.string() + ": " + std::to_string(analysis.states.size()) + " frames, " +
+                   std::to_string(analysis.events.size()) + " events");
+  return core::Ok{};
+}
+
+}  // namespace
+
+core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
+                                        const ImportOptions& options) {
+  auto games = discoverGames(dir);
+  if (!games) return core::Error{games.error()};
+  auto rules = config::loadKickRules();
+  if (!rules) return core::Error{rules.error()};
+
+  ImportSummary summary;
+  const auto skip = [&](const std::string& problem) {
+    ++summary.skipped;
+    summary.problems.push_back(problem);
+    if (options.report) options.report(problem + " (skipped)");
+  };
+  for (const DiscoveredGame& g : *games) {
+    db::Game game;
+    game.name = g.name;
+    game.half = g.half;
+    game.event = options.event.empty() ? eventFromName(g.name) : options.event;
+    game.groupTag = options.group;
+    auto gameId = db.upsertGame(game);
+    if (!gameId) return core::Error{gameId.error()};
+    ++summary.games;
+    // Chapter files of one camera take are one video (video/chapters.h: GoPro names, or
+    // creation time + duration).
+    // Only a usable video is stored: it opens, is indexed and its first frame decodes
+    // (video_check.h). An unusable one is skipped and named; a truncated one that still plays
+    // in part is stored with a problem naming how much of it is usable.
+    std::vector<std::string> files;
+    for (const fs::path& v : g.videos) {
+      auto check = video::checkVideo(v.string());
+      if (!check) {
+        skip(check.error());
+        continue;
+      }
+      if (!check->warning.empty()) {
+        summary.problems.push_back(check->warning);
+        if (options.report) options.report(check->warning);
+      }
+      files.push_back(v.string());
+    }
+    const auto recordings = video::findRecordings(files);
+    if (options.report) {
+      std::string line = "game " + g.name + ": " + std::to_string(g.robotLogs.size()) +
+                         " robot logs, " + std::to_string(recordings.size()) + " videos";
+      for (const auto& r : recordings)
+        if (r.size() > 1)
+          line += ", " + fs::path(r.front()).filename().string() + " in " +
+                  std::to_string(r.size()) + " chapters";
+      options.report(line);
+    }
+    for (const auto& chapters : recordings) {
+      // A chapter not copied off the card shifts the clock of every later one: say so.
+      int expected = -1;
+      for (const std::string& file : chapters) {
+        const auto name = video::goproName(file);
+        if (!name) break;
+        if (expected < 0) expected = name->take.rfind("GOPR", 0) == 0 ? 0 : 1;
+        if (name->chapter != expected) {
+          const std::string problem = file + ": GoPro chapter " + std::to_string(expected) +
+                                      " of this take is missing; " +
+                                      "video times from here on are early by its length";
+          summary.problems.push_back(problem);
+          if (options.report) options.report(problem);
+        }
+        expected = name->chapter + 1;
+      }
+      db::Video video;
+      video.gameId = *gameId;
+      bool readable = true;
+      for (const std::string& file : chapters) {
+        std::error_code ec;
+        db::VideoChapter c;
+        c.path = fs::absolute(file).lexically_normal().string();
+        c.sizeBytes = static_cast<std::int64_t>(fs::file_size(file, ec));
+        const auto mtime = unixMtimeNs(file, ec);
+        if (ec) {
+          skip(file + ": " + ec.message());
+          readable = false;
+          break;
+        }
+        c.mtimeNs = mtime;
+        video.chapters.push_back(std::move(c));
+      }
+      if (!readable) continue;
+      video.path = video.chapters.front().path;
+      video.sizeBytes = video.chapters.front().sizeBytes;
+      video.mtimeNs = video.chapters.front().mtimeNs;
+      if (auto id = db.upsertVideo(video); !id) return core::Error{id.error()};
+      ++summary.videos;
+    }
+    for (const fs::path& gc : g.gcLogs) {
+      if (std::error_code ec; !fs::is_regular_file(gc, ec)) {
+        skip(gc.string() + ": " +
+             (fs::exists(fs::symlink_status(gc, ec)) && !fs::exists(gc, ec)
+                  ? std::string("dangling symbolic link")
+                  : std::string("not a regular file")));
+        continue;
+      }
+      if (auto id = db.upsertGameFile(
+              {0, *gameId, "gc_log", fs::absolute(gc).lexically_normal().string()});
+          !id)
+        return core::Error{id.error()};
+      ++summary.gcLogs;
+    }
+    for (const fs::path& l : g.robotLogs)
+      if (auto s = importRobotLog(l, *gameId, db, *rules, options, summary); !s) skip(s.error());
+  }
+  return summary;
+}
+
+}  // namespace kicklab::pipeline

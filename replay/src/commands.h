@@ -1,0 +1,53 @@
+#pragma once
+// Each `replay` subcommand registers itself on the CLI11 app; its callback runs the library
+// function and sets `exitCode` (0 ok, 1 failure, 2 usage).
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "kicklab/db/database.h"
+
+namespace kicklab::cli {
+
+/// Exit code of a usage error (bad option, bad value): documented as 2.
+inline constexpr int kUsageExit = 2;
+
+/// A number option's check: finite (not nan, not inf) and within [min, max]. CLI::Range alone
+/// lets nan through (every comparison with nan is false).
+inline CLI::Validator finiteRange(double min, double max) {
+  std::ostringstream range;
+  range << "[" << min << ", " << max << "]";
+  return CLI::Validator(
+      [min, max, text = range.str()](std::string& value) -> std::string {
+        double v = 0;
+        std::istringstream in(value);
+        if (!(in >> v) || !(in >> std::ws).eof()) return "'" + value + "' is not a number";
+        if (!std::isfinite(v) || v < min || v > max)
+          return "'" + value + "' is not a finite number in " + text;
+        return {};
+      },
+      "NUMBER in " + range.str());
+}
+
+/// Open options with `mode` (see db::OpenMode: which commands may create or write a database).
+inline db::OpenOptions openMode(db::OpenMode mode) {
+  db::OpenOptions options;
+  options.mode = mode;
+  return options;
+}
+
+void addDecideCommand(CLI::App& app, int& exitCode);
+void addDemoCommand(CLI::App& app, int& exitCode);
+void addImportCommand(CLI::App& app, int& exitCode);
+void addRunCommand(CLI::App& app, int& exitCode);
+void addSyncCommand(CLI::App& app, int& exitCode);
+void addFrameCommand(CLI::App& app, int& exitCode);
+void addLabelsCommand(CLI::App& app, int& exitCode);
+void addReportCommand(CLI::App& app, int& exitCode);
+void addExperimentCommand(CLI::App& app, int& exitCode);
+void addInspectCommand(CLI::App& app, int& exitCode);
+
+}  // namespace kicklab::cli

@@ -1,0 +1,44 @@
+// `replay`: the headless front end. Parses arguments and calls the kicklab_replay library.
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "commands.h"
+#include "kicklab/video/libav_log.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"KickLab headless tools: import, sync, replay and report SPL kick decisions"};
+  app.require_subcommand(1);
+  int exitCode = 0;
+  // libav reports through our own error values; its own chatter stays off the terminal.
+  kicklab::video::setLibavLog(kicklab::video::LibavLog::kErrors);
+  kicklab::cli::addDecideCommand(app, exitCode);
+  kicklab::cli::addDemoCommand(app, exitCode);
+  kicklab::cli::addImportCommand(app, exitCode);
+  kicklab::cli::addRunCommand(app, exitCode);
+  kicklab::cli::addSyncCommand(app, exitCode);
+  kicklab::cli::addFrameCommand(app, exitCode);
+  kicklab::cli::addLabelsCommand(app, exitCode);
+  kicklab::cli::addReportCommand(app, exitCode);
+  kicklab::cli::addExperimentCommand(app, exitCode);
+  kicklab::cli::addInspectCommand(app, exitCode);
+  if (argc > 1 && argv[1][0] != '-' &&
+      app.get_subcommands([&](const CLI::App* sub) { return sub->get_name() == argv[1]; })
+          .empty()) {
+    std::cerr << "replay: unknown subcommand '" << argv[1] << "' (replay --help lists them)\n";
+    return kicklab::cli::kUsageExit;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; every other parse error is a usage error.
+    return app.exit(e) == 0 ? 0 : kicklab::cli::kUsageExit;
+  } catch (const std::exception& e) {
+    // Library code reports expected failures as values; this is the last line of defence.
+    std::cerr << "replay: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return exitCode;
+}
