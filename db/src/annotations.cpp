@@ -44,6 +44,9 @@ Result<SchemeLabels> schemeLabels(Database::Impl& impl, const std::string& schem
 Result<std::int64_t> ensureAnnotation(Database::Impl& impl, const AnnotationRef& ref,
                                       std::int64_t schemeId) {
   if (ref.annotator.empty()) return impl.error("label change", "empty annotator name");
+  if (ref.annotator == kSuggestionAnnotator)
+    return impl.error("label change", std::string("annotator '") + kSuggestionAnnotator +
+                                          "' is reserved for suggestions (replay suggest)");
   {
     auto s = impl.prepare(
         "SELECT a.id, a.scheme_id, s.name FROM annotations a JOIN label_schemes s ON s.id = "

@@ -145,11 +145,23 @@ const std::vector<std::string_view> kVersion5 = {
     R"(ALTER TABLE sync_results ADD COLUMN video_whistles INTEGER NOT NULL DEFAULT -1)",
 };
 
+// Version 6: label suggestions from the evidence in the logs (issue 16), apart from annotations.
+const std::vector<std::string_view> kVersion6 = {
+    R"(CREATE TABLE suggestions(
+         event_id INTEGER NOT NULL REFERENCES kick_events(id),
+         label_key TEXT NOT NULL,
+         value TEXT NOT NULL CHECK(value IN ('yes', 'no', 'unknown')),
+         confidence REAL NOT NULL CHECK(confidence >= 0 AND confidence <= 1),
+         evidence TEXT NOT NULL DEFAULT '',
+         rules TEXT NOT NULL DEFAULT '',
+         PRIMARY KEY(event_id, label_key)) WITHOUT ROWID)",
+};
+
 }  // namespace
 
 const std::vector<std::vector<std::string_view>>& migrationSteps() {
   static const std::vector<std::vector<std::string_view>> steps = {kVersion1, kVersion2, kVersion3,
-                                                                   kVersion4, kVersion5};
+                                                                   kVersion4, kVersion5, kVersion6};
   return steps;
 }
 

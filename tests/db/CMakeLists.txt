@@ -6,7 +6,7 @@ target_link_libraries(kicklab_db_label_writer PRIVATE kicklab_db)
 kicklab_configure_target(kicklab_db_label_writer)
 
 kicklab_add_test(kicklab_db_tests
-  SOURCES database_test.cpp schema_file_test.cpp crash_safety_test.cpp
+  SOURCES database_test.cpp schema_file_test.cpp crash_safety_test.cpp suggestions_test.cpp
   LIBS kicklab_db SQLite::SQLite3)
 add_dependencies(kicklab_db_tests kicklab_db_label_writer)
 target_compile_definitions(kicklab_db_tests

@@ -1,5 +1,6 @@
 #pragma once
-// The shipped kick-event rule table (data/kick_rules.json) for import, sync, run and the labels' log runs.
+// The shipped kick-event rule table (data/kick_rules.json) for import, sync, run and the labels'
+// log runs.
 
 #include "kicklab/config/presets.h"
 #include "kicklab/core/result.h"

@@ -32,7 +32,7 @@
 namespace kicklab::db {
 
 /// The schema version this build writes.
-inline constexpr int kSchemaVersion = 5;
+inline constexpr int kSchemaVersion = 6;
 
 /// Who may create a database, and who may write it (issue 14: only the commands that fill a
 /// database create one; commands that only read never write).
@@ -135,6 +135,18 @@ class Database {
   Status putAnnotation(const AnnotationRef& ref, const std::vector<std::string>& labels,
                        const std::string& comment);
 
+  // --- Label suggestions (`replay suggest`), apart from people's annotations. ---
+  /// Makes the event's suggestions exactly `suggestions` (all of `eventId`; keys unique), in one
+  /// committed transaction with one audit row (actor kSuggestionAnnotator, action "suggest") per
+  /// changed, added or removed label; unchanged suggestions write nothing, so recomputing is
+  /// idempotent. A confidence outside 0..1, a duplicate key or an unknown event: error, nothing
+  /// changes. Never touches annotations.
+  Status putSuggestions(std::int64_t eventId, const std::vector<Suggestion>& suggestions);
+  /// The event's suggestions by label key.
+  Result<std::vector<Suggestion>> suggestions(std::int64_t eventId);
+  /// Every suggestion, by event id and label key.
+  Result<std::vector<Suggestion>> allSuggestions();
+
   struct Impl;
 
  private:
@@ -144,6 +156,10 @@ class Database {
 };
 
 std::string toString(LabelGroup group);
+/// "yes", "no" or "unknown".
+std::string toString(SuggestedValue value);
+/// The reverse; anything else is an error naming `text`.
+Result<SuggestedValue> parseSuggestedValue(const std::string& text);
 /// "basis", "situation" or "result"; anything else is an error naming `text`.
 Result<LabelGroup> parseLabelGroup(const std::string& text);
 

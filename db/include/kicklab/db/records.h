@@ -138,6 +138,25 @@ struct Annotation {
 };
 
 /// Names an annotation: one event, one annotator, the scheme its label keys belong to.
+/// A suggested label value: decided yes or no from the evidence, or unknown (the evidence cannot
+/// decide it; a person must).
+enum class SuggestedValue { kYes, kNo, kUnknown };
+
+/// What `replay suggest` proposes for one label of one kick event. Natural key: (eventId, key).
+/// Stored apart from people's annotations (table suggestions), under the reserved annotator
+/// name kSuggestionAnnotator in reports.
+struct Suggestion {
+  std::int64_t eventId = 0;
+  std::string key;  ///< label key of the scheme, e.g. "oppgoal"
+  SuggestedValue value = SuggestedValue::kUnknown;
+  double confidence = 0.0;  ///< 0..1: how sure the rule is of `value`
+  std::string evidence;     ///< one line: what the value rests on
+  std::string rules;        ///< the rule set that made it, "NAME vVERSION"
+};
+
+/// The annotator name of the suggestions; people cannot label under it.
+inline constexpr const char* kSuggestionAnnotator = "auto";
+
 struct AnnotationRef {
   std::int64_t eventId = 0;
   std::string annotator;
