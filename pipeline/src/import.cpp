@@ -178,8 +178,12 @@ core::Result<std::vector<DiscoveredGame>> discoverGames(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return core::Error{dir.string() + ": not a folder"};
   std::vector<DiscoveredGame> games;
-  // A game, a folder of games, or the labeling tool's root above log/<game>.
-  findGames(dir, 3, games);
+  // A game, a folder of games, or the labeling tool's root above log/<game>. Game names come
+  // from folder names, so "half1/" and "." name their folder, not "" or ".".
+  fs::path folder = fs::absolute(dir, ec).lexically_normal();
+  if (ec) folder = dir;
+  if (!folder.has_filename() && folder.has_parent_path()) folder = folder.parent_path();
+  findGames(folder, 3, games);
   if (games.empty())
     return core::Error{dir.string() +
                        ": no game found (expected <game>/game_logs/<robot>/game.log or "

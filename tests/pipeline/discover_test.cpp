@@ -71,6 +71,19 @@ TEST_F(Discover, FolderOfArchiveGames) {
   EXPECT_EQ((*games)[1].half, 2);
 }
 
+// A shell's tab completion ends a folder with '/', and "." names the folder one is in: the game
+// is still named for its folder.
+TEST_F(Discover, TrailingSlashAndDotNameTheFolder) {
+  touch("RC15-C-half1/game_logs/r1/game.log");
+  for (const fs::path& given : {root_ / "RC15-C-half1/", root_ / "RC15-C-half1" / "."}) {
+    auto games = discoverGames(given);
+    ASSERT_TRUE(games) << games.error();
+    ASSERT_EQ(games->size(), 1u) << given;
+    EXPECT_EQ((*games)[0].name, "RC15-C-half1") << given;
+    EXPECT_EQ((*games)[0].half, 1) << given;
+  }
+}
+
 TEST_F(Discover, LabelingToolLayoutFromItsRootLogFolderOrOneGame) {
   touch("tool/log/RC17-X/half1.mp4");
   touch("tool/log/RC17-X/half1/Nao0123_150719/game.log");
