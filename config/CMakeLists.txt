@@ -6,6 +6,7 @@ add_library(kicklab_config
   src/data_dir.cpp
   src/grid_potential_file.cpp
   src/presets.cpp
+  src/suggestion_rules.cpp
 )
 target_include_directories(kicklab_config PUBLIC include)
 target_link_libraries(kicklab_config

@@ -13,10 +13,11 @@ add_executable(replay
   src/labels_command.cpp
   src/report_command.cpp
   src/run_command.cpp
+  src/suggest_command.cpp
   src/sync_command.cpp
 )
 target_link_libraries(replay PRIVATE kicklab_config kicklab_pipeline kicklab_labels kicklab_report
-                                     kicklab_experiments kicklab_demo kicklab_render
+                                     kicklab_experiments kicklab_demo kicklab_render kicklab_suggest
                                      kicklab_logparsing kicklab_video kicklab_db
                                      nlohmann_json::nlohmann_json CLI11::CLI11)
 kicklab_configure_target(replay)

@@ -6,6 +6,7 @@ add_library(kicklab_report
   src/format.cpp
   src/html.cpp
   src/stats.cpp
+  src/suggestions.cpp
   src/table.cpp
 )
 target_include_directories(kicklab_report PUBLIC include)

@@ -5,10 +5,16 @@
 // so that a type error names its place instead of nlohmann's "[json.exception.type_error.302]".
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "kicklab/base/result.h"
 
 namespace kicklab::config::json_fields {
 
@@ -70,6 +76,35 @@ auto required(const nlohmann::json& obj, const char* key, const std::string& par
   const auto it = obj.find(key);
   if (it == obj.end()) fail(keyPath(parent, key), "missing");
   return read(*it, keyPath(parent, key));
+}
+
+/// The whole file; error "PATH: cannot open file".
+inline base::Result<std::string> readText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return base::Error{path.string() + ": cannot open file"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// An editor on Windows may begin a file with a UTF-8 byte order mark; it is not content.
+inline std::string withoutBom(const std::string& text) {
+  return text.starts_with("\xEF\xBB\xBF") ? text.substr(3) : text;
+}
+
+/// Error text when `obj` has a key outside `known` (a misspelled key must not be ignored), else "".
+inline std::string unknownKey(const nlohmann::json& obj, std::initializer_list<const char*> known,
+                              const std::string& where) {
+  for (const auto& [key, value] : obj.items()) {
+    bool ok = false;
+    for (const char* k : known) ok = ok || key == k;
+    if (!ok) {
+      std::string list;
+      for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+      return where + ": unknown key '" + key + "' (known: " + list + ")";
+    }
+  }
+  return {};
 }
 
 }  // namespace kicklab::config::json_fields

@@ -16,20 +16,15 @@ using nlohmann::json;
 
 namespace {
 
-core::Result<std::string> readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path.string() + ": cannot open file"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 fs::path resolve(const std::string& nameOrPath, const char* folder) {
   if (nameOrPath.find('/') != std::string::npos || nameOrPath.ends_with(".json")) return nameOrPath;
   return dataDir() / folder / (nameOrPath + ".json");
 }
 
 namespace jf = json_fields;
+using jf::readText;
+using jf::unknownKey;
+using jf::withoutBom;
 
 // Reads member `key` of `obj` (at key path `parent`), or `fallback` when absent; a wrong type or
 // an out-of-range integer throws jf::JsonFieldError naming the key path.
@@ -42,26 +37,6 @@ int integer(const json& obj, const char* key, int fallback, const std::string& p
 std::string str(const json& obj, const char* key, const std::string& fallback,
                 const std::string& parent = {}) {
   return jf::optional(obj, key, parent, fallback, jf::string);
-}
-
-// An editor on Windows may begin a file with a UTF-8 byte order mark; it is not content.
-std::string withoutBom(const std::string& text) {
-  return text.starts_with("\xEF\xBB\xBF") ? text.substr(3) : text;
-}
-
-// Error text when `obj` has a key outside `known` (a misspelled key must not be ignored).
-std::string unknownKey(const json& obj, std::initializer_list<const char*> known,
-                       const std::string& where) {
-  for (const auto& [key, value] : obj.items()) {
-    bool ok = false;
-    for (const char* k : known) ok = ok || key == k;
-    if (!ok) {
-      std::string list;
-      for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      return where + ": unknown key '" + key + "' (known: " + list + ")";
-    }
-  }
-  return {};
 }
 
 // Error text when `v` is not finite or outside [lo, hi].

@@ -49,5 +49,6 @@ void addLabelsCommand(CLI::App& app, int& exitCode);
 void addReportCommand(CLI::App& app, int& exitCode);
 void addExperimentCommand(CLI::App& app, int& exitCode);
 void addInspectCommand(CLI::App& app, int& exitCode);
+void addSuggestCommand(CLI::App& app, int& exitCode);
 
 }  // namespace kicklab::cli

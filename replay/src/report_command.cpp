@@ -22,7 +22,9 @@ void addReportCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--format", opt->format, "md, csv, json or html")->capture_default_str();
   cmd->add_option("--out", opt->out, "Output file (default: stdout)");
   cmd->add_option("--annotator", opt->annotator, "Count only this annotator's labels");
-  cmd->add_option("--compare", opt->compare, "A,B: the two groups the Fisher test compares")
+  cmd->add_option("--compare", opt->compare,
+                  "A,B: the two groups the Fisher test compares; auto,ANNOTATOR: the label "
+                  "suggestions (replay suggest) against ANNOTATOR's labels")
       ->delimiter(',')
       ->expected(2);
   cmd->callback([opt, &exitCode] {
@@ -37,8 +39,20 @@ void addReportCommand(CLI::App& app, int& exitCode) {
     options.groupBy = *groupBy;
     options.primaryAnnotator = opt->annotator;
     if (opt->compare.size() == 2) {
-      options.compareA = opt->compare[0];
-      options.compareB = opt->compare[1];
+      const std::string suggestions = db::kSuggestionAnnotator;
+      const auto& [a, b] = std::pair(opt->compare[0], opt->compare[1]);
+      if (a == suggestions && b == suggestions) {
+        std::cerr << "replay report: --compare auto,auto: compare the suggestions with a person "
+                     "(--compare auto,ANNOTATOR)\n";
+        exitCode = 2;
+        return;
+      }
+      if (a == suggestions || b == suggestions) {
+        options.suggestionsVersus = a == suggestions ? b : a;
+      } else {
+        options.compareA = a;
+        options.compareB = b;
+      }
     }
     auto db = db::Database::open(opt->db, openMode(db::OpenMode::kReadOnly));
     if (!db) {

@@ -48,6 +48,37 @@ std::string join(const std::vector<std::string>& v) {
   return out;
 }
 
+std::string optionalPercent(const std::optional<double>& v) {
+  return v ? formatPercent(100 * *v) : "n/a";
+}
+
+std::string suggestionsMarkdown(const SuggestionComparison& c) {
+  std::string out = "\n## Suggestions (auto) against " + c.annotator + "\n\n" +
+                    std::to_string(c.events) + " events; labels " + c.annotator +
+                    " set: " + std::to_string(c.labelsSet) +
+                    "; label changes left after accepting the "
+                    "suggestions: " +
+                    std::to_string(c.changesAfterAccept) +
+                    ".\n\n"
+                    "| Label | Events | Unknown | Agreement % | Precision % | Recall % | Kappa |\n"
+                    "|---|---:|---:|---:|---:|---:|---:|\n";
+  for (const SuggestionAgreement& a : c.labels) {
+    out += "| " + a.key + " | " + std::to_string(a.events) + " | " + std::to_string(a.unknown) +
+           " | " + optionalPercent(a.agreement()) + " | " + optionalPercent(a.precision()) + " | " +
+           optionalPercent(a.recall()) + " | " + kappaText(a.kappa) + " |\n";
+  }
+  if (!c.disagreements.empty()) {
+    out += "\nDisagreements:\n\n| Game | Robot | Begin frame | Label | Suggested | " + c.annotator +
+           " | Evidence |\n|---|---|---:|---|---|---|---|\n";
+    for (const SuggestionDisagreement& d : c.disagreements) {
+      out += "| " + d.game + " | " + d.robot + " | " + std::to_string(d.beginFrame) + " | " +
+             d.key + " | " + (d.suggested ? "yes" : "no") + " (" + fixed2(d.confidence) + ") | " +
+             (d.suggested ? "no" : "yes") + " | " + d.evidence + " |\n";
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string formatPercent(double percent) {
@@ -95,6 +126,7 @@ std::string formatReportMarkdown(const Report& r) {
       }
     }
   }
+  if (r.suggestions) out += suggestionsMarkdown(*r.suggestions);
   if (!r.actions.empty()) {
     out +=
         "\n## Logged vs replayed action\n\n| Group | Parameter set | Agree | Events | % "
@@ -122,6 +154,13 @@ std::string formatReportCsv(const Report& r) {
   for (const auto& a : r.agreement) {
     out += "agreement," + csvQuote(a.key) + "," + a.method + ",," + std::to_string(a.agreeing) +
            "," + std::to_string(a.events) + ",,,," + kappaText(a.kappa) + "\n";
+  }
+  if (r.suggestions) {
+    for (const SuggestionAgreement& a : r.suggestions->labels) {
+      out += "suggestions," + csvQuote(a.key) + "," + csvQuote(r.suggestions->annotator) + ",," +
+             std::to_string(a.truePositive + a.trueNegative) + "," + std::to_string(a.decided()) +
+             "," + optionalPercent(a.agreement()) + ",,," + kappaText(a.kappa) + "\n";
+    }
   }
   for (const auto& a : r.actions) {
     out += "actions," + csvQuote(a.parameterSet) + ",," + csvQuote(a.group) + "," +
@@ -177,6 +216,39 @@ std::string formatReportJson(const Report& r) {
          {"disagreements", disagreements},
          {"action_agreement", actions}};
   if (!r.compareA.empty()) j["compared"] = {r.compareA, r.compareB};
+  if (r.suggestions) {
+    const auto opt = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+    json labels = json::array();
+    for (const SuggestionAgreement& a : r.suggestions->labels) {
+      labels.push_back({{"label", a.key},
+                        {"events", a.events},
+                        {"unknown", a.unknown},
+                        {"true_positive", a.truePositive},
+                        {"false_positive", a.falsePositive},
+                        {"false_negative", a.falseNegative},
+                        {"true_negative", a.trueNegative},
+                        {"agreement", opt(a.agreement())},
+                        {"precision", opt(a.precision())},
+                        {"recall", opt(a.recall())},
+                        {"kappa", opt(a.kappa)}});
+    }
+    json disagreeing = json::array();
+    for (const SuggestionDisagreement& d : r.suggestions->disagreements) {
+      disagreeing.push_back({{"game", d.game},
+                             {"robot", d.robot},
+                             {"begin_frame", d.beginFrame},
+                             {"label", d.key},
+                             {"suggested", d.suggested},
+                             {"confidence", d.confidence},
+                             {"evidence", d.evidence}});
+    }
+    j["suggestions"] = {{"annotator", r.suggestions->annotator},
+                        {"events", r.suggestions->events},
+                        {"labels_set", r.suggestions->labelsSet},
+                        {"changes_after_accept", r.suggestions->changesAfterAccept},
+                        {"labels", labels},
+                        {"disagreements", disagreeing}};
+  }
   return j.dump(2) + "\n";
 }
 

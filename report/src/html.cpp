@@ -91,6 +91,43 @@ render::FieldDots fieldMap(const Report& r, const std::string& group) {
   return map;
 }
 
+std::string share(const std::optional<double>& v) {
+  return v ? formatPercent(100 * *v) : "n/a";
+}
+
+// How far the suggestions agree with one person, per label, and where they differ.
+std::string suggestionsHtml(const SuggestionComparison& c) {
+  std::string html = "<h2>Suggestions (auto) against " + escape(c.annotator) + "</h2>\n<p>" +
+                     std::to_string(c.events) + " events; labels " + escape(c.annotator) +
+                     " set: " + std::to_string(c.labelsSet) +
+                     "; label changes left after accepting the suggestions: " +
+                     std::to_string(c.changesAfterAccept) +
+                     ".</p>\n<table><tr><th>Label</th><th>Events</th><th>Unknown</th><th>"
+                     "Agreement %</th><th>Precision %</th><th>Recall %</th><th>Kappa</th></tr>\n";
+  for (const SuggestionAgreement& a : c.labels) {
+    char k[32] = "n/a";
+    if (a.kappa) std::snprintf(k, sizeof k, "%.3f", *a.kappa);
+    html += "<tr><td>" + escape(a.key) + "</td><td class=\"n\">" + std::to_string(a.events) +
+            "</td><td class=\"n\">" + std::to_string(a.unknown) + "</td><td class=\"n\">" +
+            share(a.agreement()) + "</td><td class=\"n\">" + share(a.precision()) +
+            "</td><td class=\"n\">" + share(a.recall()) + "</td><td class=\"n\">" + k +
+            "</td></tr>\n";
+  }
+  html += "</table>\n";
+  if (c.disagreements.empty()) return html;
+  html +=
+      "<table><tr><th>Game</th><th>Robot</th><th>Begin frame</th><th>Label</th><th>Suggested"
+      "</th><th>" +
+      escape(c.annotator) + "</th><th>Evidence</th></tr>\n";
+  for (const SuggestionDisagreement& d : c.disagreements) {
+    html += "<tr><td>" + escape(d.game) + "</td><td>" + escape(d.robot) + "</td><td class=\"n\">" +
+            std::to_string(d.beginFrame) + "</td><td>" + escape(d.key) + "</td><td>" +
+            (d.suggested ? "yes" : "no") + " (" + fixed2(d.confidence) + ")</td><td>" +
+            (d.suggested ? "no" : "yes") + "</td><td>" + escape(d.evidence) + "</td></tr>\n";
+  }
+  return html + "</table>\n";
+}
+
 }  // namespace
 
 core::Result<std::string> formatReportHtml(const Report& r) {
@@ -157,6 +194,7 @@ core::Result<std::string> formatReportHtml(const Report& r) {
       html += "</table>\n";
     }
   }
+  if (r.suggestions) html += suggestionsHtml(*r.suggestions);
   if (!r.actions.empty()) {
     html +=
         "<h2>Logged vs replayed action</h2>\n<table><tr><th>Group</th><th>Parameter set</th>"

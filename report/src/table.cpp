@@ -317,6 +317,11 @@ core::Result<Report> buildReport(db::Database& db, const ReportOptions& options)
     cell.ci = wilsonInterval(cell.count, cell.base);
     report.actions.push_back({key.first, key.second, cell});
   }
+  if (!options.suggestionsVersus.empty()) {
+    auto c = compareSuggestions(db, options.suggestionsVersus);
+    if (!c) return Error{c.error()};
+    report.suggestions = std::move(*c);
+  }
   return report;
 }
 

@@ -13,5 +13,7 @@ inline constexpr const char* kBaselinePreset = "legacy";
 inline constexpr const char* kDefaultField = "spl2015";
 /// Label scheme (data/label_schemes/NAME.json): the thesis' 15 labels (DESIGN.md §6).
 inline constexpr const char* kDefaultLabelScheme = "default15";
+/// The suggestion rules of `replay suggest` (data/suggestion_rules.json).
+inline constexpr const char* kDefaultSuggestionRules = "suggestion_rules";
 
 }  // namespace kicklab::config

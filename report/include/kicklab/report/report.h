@@ -30,6 +30,9 @@ struct ReportOptions {
   std::string primaryAnnotator;  ///< empty: first annotator of each event
   /// The two groups the Fisher test compares; empty: the first two groups.
   std::string compareA, compareB;
+  /// Not empty: compare the label suggestions (annotator "auto", `replay suggest`) with this
+  /// annotator's labels (SuggestionComparison).
+  std::string suggestionsVersus;
 };
 
 /// k of base, its percentage and Wilson interval.
@@ -79,6 +82,43 @@ struct KickPoint {
   KickOutcome outcome = KickOutcome::kZero;
 };
 
+/// How far the suggestions agree with one person on one label, over the events the person
+/// labeled. Counts compare decided suggestions (yes/no) with the person's label; `unknown`
+/// counts the events the suggestion left to the person.
+struct SuggestionAgreement {
+  std::string key;
+  int events = 0;
+  int unknown = 0;
+  int truePositive = 0, falsePositive = 0, falseNegative = 0, trueNegative = 0;
+  int decided() const { return truePositive + falsePositive + falseNegative + trueNegative; }
+  std::optional<double> agreement() const;  ///< (TP + TN) / decided
+  std::optional<double> precision() const;  ///< TP / (TP + FP)
+  std::optional<double> recall() const;     ///< TP / (TP + FN)
+  std::optional<double> kappa;              ///< Cohen's, over the decided events
+};
+
+/// One label where the suggestion and the person differ.
+struct SuggestionDisagreement {
+  std::string game;  ///< "<game>-<half>"
+  std::string robot;
+  std::int64_t beginFrame = 0;
+  std::string key;
+  bool suggested = false;  ///< the suggestion's value (yes = true)
+  double confidence = 0.0;
+  std::string evidence;
+};
+
+struct SuggestionComparison {
+  std::string annotator;
+  int events = 0;  ///< events the annotator labeled
+  /// Labels the annotator set on those events (what labeling without suggestions takes), and
+  /// the label changes still needed after accepting every event's suggestions (a decided
+  /// suggestion that differs, or an unknown one the person set).
+  int labelsSet = 0, changesAfterAccept = 0;
+  std::vector<SuggestionAgreement> labels;
+  std::vector<SuggestionDisagreement> disagreements;
+};
+
 struct Report {
   GroupBy groupBy = GroupBy::kTag;
   std::vector<std::string> groups;
@@ -88,9 +128,13 @@ struct Report {
   std::vector<Disagreement> disagreements;
   std::vector<ActionAgreement> actions;
   std::vector<KickPoint> kicks;
+  std::optional<SuggestionComparison> suggestions;
 };
 
 core::Result<Report> buildReport(db::Database& db, const ReportOptions& options);
+/// The suggestions against `annotator`'s labels; error when the annotator labeled nothing.
+core::Result<SuggestionComparison> compareSuggestions(db::Database& db,
+                                                      const std::string& annotator);
 
 std::string formatReportMarkdown(const Report& report);
 std::string formatReportCsv(const Report& report);

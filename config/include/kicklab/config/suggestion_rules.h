@@ -1,0 +1,66 @@
+#pragma once
+// The rules and thresholds of `replay suggest` as data (data/suggestion_rules.json, format
+// "kicklab-suggestion-rules" version 1; docs/formats.md). Every number a rule compares against
+// is here, so a team tunes its suggestions without a rebuild. Times in s, distances in m,
+// angles in degrees, confidences in 0..1.
+
+#include <string>
+#include <vector>
+
+#include "kicklab/core/result.h"
+
+namespace kicklab::config {
+
+struct SuggestionRules {
+  std::string name = "default";
+  int version = 1;
+  std::string description;
+  /// Events with a label unknown or below this confidence count as uncertain.
+  double confidentFrom = 0.8;
+  /// A ball observation counts when ball.know_where_itis and ball.time_since_last_seen <= this.
+  double freshBallAge = 0.5;
+
+  struct NoBall {
+    double lostAge = 1.5;  ///< yes: the ball not known, or last seen longer ago, at the kick
+    double nearM = 0.6;    ///< no: seen fresh and at most this far from the robot
+  } noBall;
+  struct Delocalized {
+    double windowS = 1.0;    ///< teammates' fresh observations this close to the kick's start
+    double disagreeM = 1.2;  ///< yes: kicker's ball this far from the teammates' median
+    double agreeM = 0.6;     ///< no: at most this far
+    int minTeammates = 1;    ///< teammates needed for a judgement from ball beliefs
+  } delocalized;
+  struct Fall {
+    double afterS = 3.0;  ///< fall_down_state lying_* from the kick's start to this after its end
+  } fall;
+  struct NoKick {
+    /// executed_motion.type elements (without "motion.") that are kick motions.
+    std::vector<std::string> kickMotions;
+  } nokick;
+  struct Moved {
+    /// After the kick's end: what the kick itself did (before the kicker walks into the ball).
+    double earlyFromS = 0.0, earlyToS = 0.8;
+    double settleFromS = 1.0, settleToS = 3.0;  ///< after the kick's end: where the ball lies
+    double movedM = 0.35;  ///< yes: displaced at least this far in the early window
+    double stillM = 0.15;  ///< no: displaced at most this far
+  } moved;
+  struct Direction {
+    double withinDeg = 35.0;  ///< yes: displacement within this of the kick's direction
+    double beyondDeg = 55.0;  ///< no: farther off than this (between: unknown)
+  } direction;
+  struct TowardGoal {
+    double closerM = 0.2;   ///< yes: at least this much closer to the goal after the kick
+    double marginM = 0.15;  ///< unknown band around closerM
+  } towardGoal;
+  struct GameController {
+    double windowS = 10.0;  ///< a goal or a set play this long after the kick is its result
+    double pushedBeforeS = 1.0, pushedAfterS = 3.0;  ///< a pushing penalty around the kick
+  } gameController;
+};
+
+/// Loads rules by name (dataDir()/NAME.json) or path; errors name the file and the key path.
+core::Result<SuggestionRules> loadSuggestionRules(const std::string& nameOrPath);
+core::Result<SuggestionRules> parseSuggestionRules(const std::string& json,
+                                                   const std::string& source);
+
+}  // namespace kicklab::config

@@ -1,0 +1,145 @@
+#include "kicklab/config/suggestion_rules.h"
+
+#include <filesystem>
+#include <sstream>
+
+#include "json_fields.h"
+#include "kicklab/config/data_dir.h"
+
+namespace kicklab::config {
+namespace {
+
+namespace fs = std::filesystem;
+namespace jf = json_fields;
+using core::Error;
+using nlohmann::json;
+
+// Member `key` of the section at `path`: a finite number in [lo, hi], `fallback` when absent.
+double bounded(const json& section, const char* key, const std::string& path, double fallback,
+               double lo, double hi) {
+  const double v = jf::optional(section, key, path, fallback, jf::number);
+  if (v < lo || v > hi) {
+    std::ostringstream o;
+    o << "must be in [" << lo << ", " << hi << "], not " << v;
+    jf::fail(jf::keyPath(path, key), o.str());
+  }
+  return v;
+}
+
+// The object member `key` (an empty object when absent) with only `known` keys.
+const json& section(const json& root, const char* key, std::initializer_list<const char*> known) {
+  static const json kEmpty = json::object();
+  const auto it = root.find(key);
+  if (it == root.end()) return kEmpty;
+  if (!it->is_object()) jf::fail(key, "not an object (" + jf::shown(*it) + ")");
+  if (auto e = jf::unknownKey(*it, known, key); !e.empty()) throw jf::JsonFieldError(e);
+  return *it;
+}
+
+}  // namespace
+
+core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
+                                                   const std::string& source) {
+  try {
+    const json j = json::parse(jf::withoutBom(text));
+    if (!j.is_object()) return Error{source + ": suggestion rules must be a JSON object"};
+    if (auto e = jf::unknownKey(j,
+                                {"format", "version", "name", "description", "confident_from",
+                                 "fresh_ball_age_s", "noBall", "delocalized", "fall", "nokick",
+                                 "moved", "balldirection", "toward_goal", "game_controller"},
+                                source);
+        !e.empty())
+      return Error{e};
+    const std::string format = jf::required(j, "format", "", jf::string);
+    if (format != "kicklab-suggestion-rules")
+      return Error{source + ": format: '" + format + "' is not kicklab-suggestion-rules"};
+    SuggestionRules r;
+    r.version = jf::required(j, "version", "", jf::integer);
+    if (r.version != 1)
+      return Error{source + ": version: " + std::to_string(r.version) +
+                   " is not supported (this KickLab reads version 1)"};
+    r.name = jf::optional(j, "name", "", fs::path(source).stem().string(), jf::string);
+    r.description = jf::optional(j, "description", "", std::string(), jf::string);
+    r.confidentFrom = bounded(j, "confident_from", "", r.confidentFrom, 0, 1);
+    r.freshBallAge = bounded(j, "fresh_ball_age_s", "", r.freshBallAge, 0, 10);
+
+    const json& nb = section(j, "noBall", {"lost_age_s", "near_m"});
+    r.noBall.lostAge = bounded(nb, "lost_age_s", "noBall", r.noBall.lostAge, 0, 60);
+    r.noBall.nearM = bounded(nb, "near_m", "noBall", r.noBall.nearM, 0, 10);
+
+    const json& dl =
+        section(j, "delocalized", {"window_s", "disagree_m", "agree_m", "min_teammates"});
+    r.delocalized.windowS = bounded(dl, "window_s", "delocalized", r.delocalized.windowS, 0, 10);
+    r.delocalized.disagreeM =
+        bounded(dl, "disagree_m", "delocalized", r.delocalized.disagreeM, 0, 20);
+    r.delocalized.agreeM = bounded(dl, "agree_m", "delocalized", r.delocalized.agreeM, 0, 20);
+    r.delocalized.minTeammates = static_cast<int>(
+        bounded(dl, "min_teammates", "delocalized", r.delocalized.minTeammates, 1, 10));
+    if (r.delocalized.agreeM > r.delocalized.disagreeM)
+      return Error{source + ": delocalized.agree_m must not exceed delocalized.disagree_m"};
+
+    const json& fa = section(j, "fall", {"after_s"});
+    r.fall.afterS = bounded(fa, "after_s", "fall", r.fall.afterS, 0, 60);
+
+    const json& nk = section(j, "nokick", {"kick_motions"});
+    if (const auto it = nk.find("kick_motions"); it != nk.end()) {
+      if (!it->is_array()) jf::fail("nokick.kick_motions", "not an array (" + jf::shown(*it) + ")");
+      for (std::size_t i = 0; i < it->size(); ++i)
+        r.nokick.kickMotions.push_back(
+            jf::string((*it)[i], "nokick.kick_motions[" + std::to_string(i) + "]"));
+    }
+
+    const json& mv = section(
+        j, "moved",
+        {"early_from_s", "early_to_s", "settle_from_s", "settle_to_s", "moved_m", "still_m"});
+    r.moved.earlyFromS = bounded(mv, "early_from_s", "moved", r.moved.earlyFromS, 0, 60);
+    r.moved.earlyToS = bounded(mv, "early_to_s", "moved", r.moved.earlyToS, 0, 60);
+    if (r.moved.earlyFromS >= r.moved.earlyToS)
+      return Error{source + ": moved.early_from_s must be less than moved.early_to_s"};
+    r.moved.settleFromS = bounded(mv, "settle_from_s", "moved", r.moved.settleFromS, 0, 60);
+    r.moved.settleToS = bounded(mv, "settle_to_s", "moved", r.moved.settleToS, 0, 60);
+    r.moved.movedM = bounded(mv, "moved_m", "moved", r.moved.movedM, 0, 20);
+    r.moved.stillM = bounded(mv, "still_m", "moved", r.moved.stillM, 0, 20);
+    if (r.moved.settleFromS >= r.moved.settleToS)
+      return Error{source + ": moved.settle_from_s must be less than moved.settle_to_s"};
+    if (r.moved.stillM > r.moved.movedM)
+      return Error{source + ": moved.still_m must not exceed moved.moved_m"};
+
+    const json& bd = section(j, "balldirection", {"within_deg", "beyond_deg"});
+    r.direction.withinDeg =
+        bounded(bd, "within_deg", "balldirection", r.direction.withinDeg, 0, 180);
+    r.direction.beyondDeg =
+        bounded(bd, "beyond_deg", "balldirection", r.direction.beyondDeg, 0, 180);
+    if (r.direction.withinDeg > r.direction.beyondDeg)
+      return Error{source + ": balldirection.within_deg must not exceed balldirection.beyond_deg"};
+
+    const json& tg = section(j, "toward_goal", {"closer_m", "margin_m"});
+    r.towardGoal.closerM = bounded(tg, "closer_m", "toward_goal", r.towardGoal.closerM, 0, 20);
+    r.towardGoal.marginM = bounded(tg, "margin_m", "toward_goal", r.towardGoal.marginM, 0, 20);
+
+    const json& gc =
+        section(j, "game_controller", {"window_s", "pushed_before_s", "pushed_after_s"});
+    r.gameController.windowS =
+        bounded(gc, "window_s", "game_controller", r.gameController.windowS, 0, 120);
+    r.gameController.pushedBeforeS =
+        bounded(gc, "pushed_before_s", "game_controller", r.gameController.pushedBeforeS, 0, 60);
+    r.gameController.pushedAfterS =
+        bounded(gc, "pushed_after_s", "game_controller", r.gameController.pushedAfterS, 0, 60);
+    return r;
+  } catch (const jf::JsonFieldError& e) {
+    return Error{source + ": " + e.what()};
+  } catch (const json::exception& e) {
+    return Error{source + ": " + e.what()};
+  }
+}
+
+core::Result<SuggestionRules> loadSuggestionRules(const std::string& nameOrPath) {
+  const fs::path path = nameOrPath.find('/') != std::string::npos || nameOrPath.ends_with(".json")
+                            ? fs::path(nameOrPath)
+                            : dataDir() / (nameOrPath + ".json");
+  auto text = jf::readText(path);
+  if (!text) return Error{text.error()};
+  return parseSuggestionRules(*text, path.string());
+}
+
+}  // namespace kicklab::config

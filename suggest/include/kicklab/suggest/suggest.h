@@ -1,0 +1,58 @@
+#pragma once
+// `replay suggest`: label suggestions for every kick event of the selected games, from the
+// robot logs and the GameController log the database names, stored with
+// db::Database::putSuggestions (never touching a person's labels; recomputing is idempotent).
+
+#include <array>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "kicklab/config/suggestion_rules.h"
+#include "kicklab/core/field.h"
+#include "kicklab/core/result.h"
+#include "kicklab/db/records.h"
+#include "kicklab/suggest/evidence.h"
+#include "kicklab/suggest/rules_engine.h"
+
+namespace kicklab::db {
+class Database;
+}
+
+namespace kicklab::suggest {
+
+/// The evidence of one game read from its files: every robot log on the game clock (the
+/// GameController log's, paired through each log's game.state changes; else the stored sync's
+/// video clock), the GameController's entries, and the game's kick events on that clock.
+/// Problems (an unreadable log, a log without a clock) go to `report`, one line each; such a
+/// log is left out. Error only when the database cannot be read.
+struct GameInput {
+  GameEvidence evidence;
+  std::vector<KickOnClock> kicks;
+};
+core::Result<GameInput> gatherEvidence(db::Database& db, const db::Game& game,
+                                       const std::function<void(const std::string&)>& report);
+
+struct SuggestOptions {
+  std::string game;                                ///< only this game (name); "" = all games
+  std::function<void(const std::string&)> report;  ///< problems, one line each
+};
+
+struct SuggestSummary {
+  int games = 0;
+  int events = 0;
+  int uncertainEvents = 0;  ///< events with a label unknown or below rules.confidentFrom
+  /// Per label: how many yes, no, unknown.
+  std::map<std::string, std::array<int, 3>> counts;
+  std::vector<std::string> problems;
+};
+
+core::Result<SuggestSummary> suggestGames(db::Database& db, const SuggestOptions& options,
+                                          const config::SuggestionRules& rules,
+                                          const core::FieldGeometry& field);
+
+/// The summary as text: one line per label with its yes / no / unknown counts.
+std::string formatSuggestSummary(const SuggestSummary& s);
+
+}  // namespace kicklab::suggest

@@ -1,0 +1,34 @@
+#include "gc_moments.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace kicklab::suggest::detail {
+
+std::vector<GcMoment> gcMoments(const std::vector<log::GcEvent>& events) {
+  std::vector<GcMoment> out;
+  for (const log::GcEvent& e : events) {
+    GcMoment m;
+    m.time = e.time;
+    switch (e.kind) {
+      case log::GcEventKind::StateChange:
+        m.kind = GcMoment::Kind::kState;
+        m.state = e.state;
+        for (char& ch : m.state)
+          ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        break;
+      case log::GcEventKind::Goal:
+        m.kind = GcMoment::Kind::kGoal;
+        m.side = e.detail;
+        break;
+      default:
+        continue;
+    }
+    out.push_back(std::move(m));
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const GcMoment& a, const GcMoment& b) { return a.time < b.time; });
+  return out;
+}
+
+}  // namespace kicklab::suggest::detail

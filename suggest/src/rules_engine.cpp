@@ -1,0 +1,473 @@
+#include "kicklab/suggest/rules_engine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <optional>
+
+namespace kicklab::suggest {
+namespace {
+
+using core::Vec2;
+using db::SuggestedValue;
+
+std::string fmt(const char* format, double a) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, format, a);
+  return buf;
+}
+std::string fmt2(const char* format, double a, double b) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, format, a, b);
+  return buf;
+}
+
+bool fresh(const Observation& o, const config::SuggestionRules& rules) {
+  return o.hasBall && o.ballKnown && o.ballAge <= rules.freshBallAge;
+}
+
+/// The observation of `track` closest to `t` (nullptr when the track is empty or farther than
+/// 0.2 s from t).
+const Observation* at(const RobotTrack& track, double t) {
+  const auto& c = track.cycles;
+  auto it = std::lower_bound(c.begin(), c.end(), t,
+                             [](const Observation& o, double v) { return o.time < v; });
+  const Observation* best = nullptr;
+  if (it != c.end()) best = &*it;
+  if (it != c.begin() && (!best || t - std::prev(it)->time < best->time - t))
+    best = &*std::prev(it);
+  if (best && std::abs(best->time - t) > 0.2) return nullptr;
+  return best;
+}
+
+template <typename Fn>
+void forEachIn(const RobotTrack& track, double from, double to, Fn&& fn) {
+  const auto& c = track.cycles;
+  auto it = std::lower_bound(c.begin(), c.end(), from,
+                             [](const Observation& o, double v) { return o.time < v; });
+  for (; it != c.end() && it->time <= to; ++it) fn(*it);
+}
+
+/// A point that may be unknown (std::optional<Eigen> trips GCC's maybe-uninitialized).
+struct Point {
+  bool known = false;
+  Vec2 p = Vec2::Zero();
+  explicit operator bool() const { return known; }
+  const Vec2& operator*() const { return p; }
+  const Vec2* operator->() const { return &p; }
+};
+
+Point median(std::vector<Vec2> points) {
+  if (points.empty()) return Point{};
+  std::vector<double> xs, ys;
+  for (const Vec2& p : points) {
+    xs.push_back(p.x());
+    ys.push_back(p.y());
+  }
+  const auto mid = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  return Point{true, Vec2(mid(xs), mid(ys))};
+}
+
+/// Median of `track`'s fresh ball observations in [from, to].
+Point ballSeen(const RobotTrack& track, double from, double to,
+               const config::SuggestionRules& rules) {
+  std::vector<Vec2> seen;
+  forEachIn(track, from, to, [&](const Observation& o) {
+    if (fresh(o, rules)) seen.push_back(o.ball);
+  });
+  return median(std::move(seen));
+}
+
+struct Out {
+  SuggestedValue value = SuggestedValue::kUnknown;
+  double confidence = 0.0;
+  std::string evidence;
+};
+Out yes(double c, std::string e) {
+  return {SuggestedValue::kYes, c, std::move(e)};
+}
+Out no(double c, std::string e) {
+  return {SuggestedValue::kNo, c, std::move(e)};
+}
+Out unknown(std::string e) {
+  return {SuggestedValue::kUnknown, 0.0, std::move(e)};
+}
+
+/// Confidence of a judgement that `observers` robots' views support.
+double byObservers(int observers) {
+  return std::min(0.95, 0.7 + 0.1 * (observers - 1));
+}
+
+/// Everything the rules share for one kick.
+struct Context {
+  Context(const KickOnClock& k, const GameEvidence& e, const config::SuggestionRules& r,
+          const core::FieldGeometry& f)
+      : kick(k), ev(e), rules(r), field(f), kicker(e.robots.at(k.robot)) {}
+  const KickOnClock& kick;
+  const GameEvidence& ev;
+  const config::SuggestionRules& rules;
+  const core::FieldGeometry& field;
+  const RobotTrack& kicker;
+  double nextKick = 1e300;           ///< begin of the game's next kick event after this one
+  const GcMoment* result = nullptr;  ///< the first goal or set play in the result window
+  double settledBy = 0.0;            ///< end of the "ball lies" window
+  int movedObservers = 0;
+  Point displacement;  ///< where the ball came to lie: median over the robots that saw it
+  int earlyObservers = 0;
+  Point early;   ///< right after the kick (moved.early_*): what the kick itself did
+  Point before;  ///< the ball before the kick (field): teammates, else kicker
+  Point teammatesAtKick;
+  int teammatesSeeing = 0;
+};
+
+void gather(Context& c, const std::vector<KickOnClock>& kicks) {
+  for (const KickOnClock& k : kicks)
+    if (k.eventId != c.kick.eventId && k.begin > c.kick.end && k.begin < c.nextKick)
+      c.nextKick = k.begin;
+  const double windowEnd = std::min(c.kick.end + c.rules.gameController.windowS, c.nextKick);
+  for (const GcMoment& m : c.ev.gameController) {
+    if (m.time < c.kick.begin) continue;
+    if (m.time > windowEnd) break;
+    if (m.kind == GcMoment::Kind::kGoal ||
+        (m.kind == GcMoment::Kind::kSetPlay && m.setPlay != "pushingFreeKick" &&
+         m.setPlay != "kickOff" && m.setPlay != "penaltyKick")) {
+      c.result = &m;
+      break;
+    }
+  }
+  c.settledBy = std::min(
+      {c.kick.end + c.rules.moved.settleToS, c.nextKick, c.result ? c.result->time : 1e300});
+  std::vector<Vec2> displacements, earlyDisplacements, teammatesBefore, teammatesNow;
+  const double earlyBy = std::min(c.kick.end + c.rules.moved.earlyToS, c.settledBy);
+  Point kickerBefore;
+  for (std::size_t i = 0; i < c.ev.robots.size(); ++i) {
+    const RobotTrack& r = c.ev.robots[i];
+    const auto b = ballSeen(r, c.kick.begin - 1.0, c.kick.begin, c.rules);
+    const auto a = ballSeen(r, c.kick.end + c.rules.moved.settleFromS, c.settledBy, c.rules);
+    if (b && a) displacements.push_back(*a - *b);
+    const auto e = ballSeen(r, c.kick.end + c.rules.moved.earlyFromS, earlyBy, c.rules);
+    if (b && e) earlyDisplacements.push_back(*e - *b);
+    if (i == c.kick.robot) {
+      kickerBefore = b;
+      continue;
+    }
+    if (b) teammatesBefore.push_back(*b);
+    const double w = c.rules.delocalized.windowS;
+    if (auto n = ballSeen(r, c.kick.begin - w, c.kick.begin + w, c.rules))
+      teammatesNow.push_back(*n);
+  }
+  c.movedObservers = static_cast<int>(displacements.size());
+  c.displacement = median(displacements);
+  c.earlyObservers = static_cast<int>(earlyDisplacements.size());
+  c.early = median(earlyDisplacements);
+  c.before = teammatesBefore.empty() ? kickerBefore : median(teammatesBefore);
+  c.teammatesSeeing = static_cast<int>(teammatesNow.size());
+  c.teammatesAtKick = median(teammatesNow);
+}
+
+Out badView(const Context&) {
+  return unknown("needs the video: the logs do not show what the camera saw");
+}
+
+Out noBall(const Context& c) {
+  const Observation* o = at(c.kicker, c.kick.begin);
+  if (!o || !o->hasBall) return unknown("the kicker's log has no ball at the kick");
+  const double distance = o->hasPose ? (o->ball - o->pose.translation).norm() : 0.0;
+  if (fresh(*o, c.rules) && distance <= c.rules.noBall.nearM)
+    return no(0.9, fmt2("the kicker saw the ball %.1f s before the kick, %.2f m away", o->ballAge,
+                        distance));
+  if (c.teammatesAtKick && o->ballKnown && o->ballAge > c.rules.freshBallAge) {
+    const double d = (*c.teammatesAtKick - o->ball).norm();
+    if (d >= c.rules.delocalized.disagreeM)
+      return yes(byObservers(c.teammatesSeeing),
+                 fmt2("the kicker last saw the ball %.1f s before; its teammates saw it %.1f m "
+                      "from where the kicker believed it",
+                      o->ballAge, d));
+    if (d <= c.rules.delocalized.agreeM)
+      return no(byObservers(c.teammatesSeeing) - 0.1,
+                fmt("its teammates saw the ball where the kicker believed it (%.2f m off)", d));
+  }
+  if (!o->ballKnown || o->ballAge > c.rules.noBall.lostAge)
+    return yes(0.75, o->ballKnown ? fmt("ball.time_since_last_seen %.1f s at the kick", o->ballAge)
+                                  : std::string("ball.know_where_itis false at the kick"));
+  return unknown(fmt("the kicker last saw the ball %.1f s before the kick", o->ballAge));
+}
+
+Out delocalized(const Context& c) {
+  const Observation* o = at(c.kicker, c.kick.begin);
+  if (!o || !o->hasPose) return unknown("the kicker's log has no pose at the kick");
+  if (!o->poseValid) return yes(0.8, "robot_pose.is_valid false at the kick");
+  const auto own =
+      ballSeen(c.kicker, c.kick.begin - c.rules.delocalized.windowS, c.kick.begin + 0.1, c.rules);
+  if (!own) return unknown("the kicker did not see the ball around the kick");
+  if (!c.teammatesAtKick || c.teammatesSeeing < c.rules.delocalized.minTeammates)
+    return unknown("no teammate saw the ball around the kick");
+  const double d = (*own - *c.teammatesAtKick).norm();
+  const std::string who =
+      std::to_string(c.teammatesSeeing) + (c.teammatesSeeing == 1 ? " teammate" : " teammates");
+  if (d >= c.rules.delocalized.disagreeM)
+    return yes(byObservers(c.teammatesSeeing),
+               fmt("the kicker's ball is %.1f m from where ", d) + who + " saw it");
+  if (d <= c.rules.delocalized.agreeM)
+    return no(byObservers(c.teammatesSeeing),
+              fmt("the kicker's ball is %.2f m from where ", d) + who + " saw it");
+  return unknown(
+      fmt("the kicker's ball is %.2f m from the teammates' (between the thresholds)", d));
+}
+
+bool lying(const std::string& state) {
+  return state.rfind("lying", 0) == 0;
+}
+
+Out fall(const Context& c) {
+  bool logged = false;
+  const Observation* fell = nullptr;
+  forEachIn(c.kicker, c.kick.begin, c.kick.end + c.rules.fall.afterS, [&](const Observation& o) {
+    if (o.fallDownState.empty()) return;
+    logged = true;
+    if (!fell && lying(o.fallDownState)) fell = &o;
+  });
+  if (!logged) return unknown("fall_down_state not logged");
+  if (fell)
+    return yes(0.95, "fall_down_state " + fell->fallDownState +
+                         fmt(" %.1f s after the kick began", fell->time - c.kick.begin));
+  return no(0.9, fmt("fall_down_state upright until %.1f s after the kick", c.rules.fall.afterS));
+}
+
+Out nokick(const Context& c) {
+  if (c.rules.nokick.kickMotions.empty()) return unknown("no kick motions listed in the rules");
+  bool logged = false;
+  std::string kickMotion, other;
+  forEachIn(c.kicker, c.kick.begin, c.kick.end, [&](const Observation& o) {
+    if (o.executedMotion.empty()) return;
+    logged = true;
+    const auto& m = c.rules.nokick.kickMotions;
+    if (std::find(m.begin(), m.end(), o.executedMotion) != m.end())
+      kickMotion = o.executedMotion;
+    else
+      other = o.executedMotion;
+  });
+  if (!logged) return unknown("executed_motion.type not logged");
+  if (!kickMotion.empty())
+    return no(0.95, "executed_motion.type " + kickMotion + " during the kick");
+  return yes(0.8, "executed_motion.type " + other + ", no kick motion during the kick");
+}
+
+Out moved(const Context& c) {
+  if (!c.early) return unknown("no robot saw the ball both before and right after the kick");
+  const double d = c.early->norm();
+  const std::string seen = fmt(" within %.1f s after the kick (", c.rules.moved.earlyToS) +
+                           std::to_string(c.earlyObservers) +
+                           (c.earlyObservers == 1 ? " robot saw it)" : " robots saw it)");
+  if (d >= c.rules.moved.movedM)
+    return yes(byObservers(c.earlyObservers), fmt("the ball moved %.2f m", d) + seen);
+  if (d <= c.rules.moved.stillM)
+    return no(byObservers(c.earlyObservers), fmt("the ball moved %.2f m", d) + seen);
+  return unknown(fmt("the ball moved %.2f m", d) + seen + ", between the thresholds");
+}
+
+double intendedDirection(const Context& c) {
+  const Observation* o = at(c.kicker, c.kick.begin);
+  double a = o && o->hasPose ? o->pose.rotation : 0.0;
+  if (c.kick.action == "sidekick_left") a += std::numbers::pi / 2;
+  if (c.kick.action == "sidekick_right") a -= std::numbers::pi / 2;
+  return a;
+}
+
+Out ballDirection(const Context& c, const Out& movedOut) {
+  if (movedOut.value == SuggestedValue::kNo)
+    return no(movedOut.confidence, "the ball did not move");
+  if (movedOut.value == SuggestedValue::kUnknown) return unknown(movedOut.evidence);
+  if (!c.displacement) return unknown("no robot saw where the ball came to lie");
+  const Observation* o = at(c.kicker, c.kick.begin);
+  if (!o || !o->hasPose) return unknown("the kicker's log has no pose at the kick");
+  const Vec2& d = *c.displacement;
+  const double off = std::abs(std::remainder(std::atan2(d.y(), d.x()) - intendedDirection(c),
+                                             2 * std::numbers::pi)) *
+                     180.0 / std::numbers::pi;
+  if (off <= c.rules.direction.withinDeg)
+    return yes(movedOut.confidence - 0.05,
+               fmt("the ball went %.0f° off the kick's direction", off));
+  if (off >= c.rules.direction.beyondDeg)
+    return no(movedOut.confidence - 0.05, fmt("the ball went %.0f° off the kick's direction", off));
+  return unknown(fmt("the ball went %.0f° off the kick's direction (between the thresholds)", off));
+}
+
+bool ownGoalFor(const Context& c, const GcMoment& m) {
+  return !c.ev.ownSide.empty() && !m.side.empty() && m.side != c.ev.ownSide;
+}
+
+Out towardGoal(const Context& c, const Out& movedOut, bool opponent) {
+  if (movedOut.value == SuggestedValue::kNo)
+    return no(movedOut.confidence, "the ball did not move");
+  if (c.result && c.result->kind == GcMoment::Kind::kGoal) {
+    const bool theirs = ownGoalFor(c, *c.result);
+    if (opponent != theirs)
+      return yes(0.9, std::string("GameController: goal") + (theirs ? " against us" : "") +
+                          fmt(" %.1f s after the kick", c.result->time - c.kick.end));
+  }
+  if (movedOut.value == SuggestedValue::kUnknown) return unknown(movedOut.evidence);
+  if (!c.before || !c.displacement) return unknown("no robot saw where the ball came to lie");
+  const Vec2 goal(opponent ? c.field.xOpponentGoal : -c.field.xOpponentGoal, 0.0);
+  const Vec2 after = *c.before + *c.displacement;
+  const double closer = (*c.before - goal).norm() - (after - goal).norm();
+  const std::string what = opponent ? "opponent" : "own";
+  const auto& t = c.rules.towardGoal;
+  if (closer >= t.closerM + t.marginM)
+    return yes(byObservers(c.movedObservers) - 0.05,
+               fmt("the ball ended %.2f m closer to the ", closer) + what + " goal");
+  if (closer <= t.closerM - t.marginM)
+    return no(byObservers(c.movedObservers) - 0.05,
+              fmt("the ball ended %.2f m closer to the ", closer) + what + " goal");
+  return unknown(fmt("the ball ended %.2f m closer to the ", closer) + what +
+                 " goal (between the thresholds)");
+}
+
+std::string afterKick(const Context& c, const GcMoment& m) {
+  return fmt(" %.1f s after the kick", m.time - c.kick.end);
+}
+
+std::string noOtherKick(const Context& c) {
+  return c.nextKick < 1e299 ? fmt(", next kick %.1f s after", c.nextKick - c.kick.end)
+                            : std::string(", no other kick between");
+}
+
+Out oppGoal(const Context& c) {
+  if (!c.ev.hasGameController) return unknown("no GameController log");
+  if (c.result && c.result->kind == GcMoment::Kind::kGoal) {
+    if (ownGoalFor(c, *c.result))
+      return no(0.9, "GameController: goal for the other team" + afterKick(c, *c.result));
+    return yes(c.ev.ownSide.empty() ? 0.8 : 0.95,
+               "GameController: goal" + (c.result->side.empty() ? "" : " for " + c.result->side) +
+                   afterKick(c, *c.result) + noOtherKick(c));
+  }
+  if (c.result) return no(0.95, "GameController: " + c.result->setPlay + afterKick(c, *c.result));
+  return no(0.9, fmt("GameController: no goal within %.0f s", c.rules.gameController.windowS) +
+                     noOtherKick(c));
+}
+
+/// Which line the ball left the field over: "side", "own", "opp", or "" when not an out.
+std::string outLine(const Context& c, std::string& evidence) {
+  if (!c.ev.hasGameController) return "";
+  if (!c.result || c.result->kind != GcMoment::Kind::kSetPlay) return "";
+  const GcMoment& m = *c.result;
+  evidence = "GameController: " + m.setPlay + (m.side.empty() ? "" : " for " + m.side) +
+             afterKick(c, m) + noOtherKick(c);
+  if (m.setPlay == "kickIn") return "side";
+  if (m.setPlay != "goalKick" && m.setPlay != "cornerKick") return "";
+  // Over a ground line: which one from where the ball was last seen, else from who gets it.
+  std::vector<Vec2> seen;
+  for (const RobotTrack& r : c.ev.robots)
+    if (auto b = ballSeen(r, m.time - 3.0, m.time, c.rules)) seen.push_back(*b);
+  if (auto last = median(seen)) {
+    evidence += fmt(", ball last seen at x = %.1f m", last->x());
+    return last->x() > 0 ? "opp" : "own";
+  }
+  if (c.ev.ownSide.empty() || m.side.empty()) return "?";
+  const bool forUs = m.side == c.ev.ownSide;
+  // A goal kick for the defenders of that goal line, a corner kick for the attackers.
+  return (m.setPlay == "goalKick") != forUs ? "opp" : "own";
+}
+
+Out outOver(const Context& c, const std::string& line, const std::string& which,
+            const std::string& evidence) {
+  if (!c.ev.hasGameController) return unknown("no GameController log");
+  if (which == "?") return unknown(evidence + " (which ground line unknown)");
+  if (which == line) return yes(0.9, evidence);
+  if (!which.empty()) return no(0.9, evidence);
+  if (c.result) return no(0.9, "GameController: goal" + afterKick(c, *c.result));
+  return no(0.85, fmt("GameController: no set play within %.0f s", c.rules.gameController.windowS) +
+                      noOtherKick(c));
+}
+
+Out pushed(const Context& c) {
+  if (!c.ev.hasGameController) return unknown("no GameController log");
+  const auto& g = c.rules.gameController;
+  for (const GcMoment& m : c.ev.gameController) {
+    if (m.time < c.kick.begin - g.pushedBeforeS) continue;
+    if (m.time > c.kick.end + g.pushedAfterS) break;
+    const bool pushing =
+        (m.kind == GcMoment::Kind::kPenalty && m.call.find("ushing") != std::string::npos) ||
+        (m.kind == GcMoment::Kind::kSetPlay && m.setPlay == "pushingFreeKick");
+    if (!pushing) continue;
+    if (!c.ev.ownSide.empty() && !m.side.empty()) {
+      // The penalized team pushed; a free kick goes to the pushed team.
+      const bool against =
+          m.kind == GcMoment::Kind::kPenalty ? m.side != c.ev.ownSide : m.side == c.ev.ownSide;
+      if (!against) continue;
+    }
+    return yes(0.85, "GameController: " +
+                         (m.kind == GcMoment::Kind::kPenalty
+                              ? "penalty " + m.call +
+                                    (m.player ? " of player " + std::to_string(m.player) : "")
+                              : m.setPlay) +
+                         (m.side.empty() ? "" : " (" + m.side + ")") +
+                         fmt(" %.1f s from the kick's start", m.time - c.kick.begin));
+  }
+  return no(0.8, "GameController: no pushing penalty around the kick");
+}
+
+Out touch(const Context& c) {
+  const auto early = ballSeen(c.kicker, c.kick.begin - 2.0, c.kick.begin - 1.0, c.rules);
+  const auto late = ballSeen(c.kicker, c.kick.begin - 0.5, c.kick.begin, c.rules);
+  if (!early || !late) return unknown("the kicker did not see the ball in the 2 s before the kick");
+  const double d = (*late - *early).norm();
+  if (d >= c.rules.moved.movedM)
+    return yes(0.6, fmt("the ball moved %.2f m in the 2 s before the kick", d));
+  return no(0.7, fmt("the ball moved %.2f m in the 2 s before the kick", d));
+}
+
+}  // namespace
+
+const std::vector<std::string>& suggestedLabels() {
+  static const std::vector<std::string> keys = {
+      "badView", "nokick", "delocalized", "noBall",        "moved",
+      "touch",   "pushed", "fall",        "balldirection", "oppgoal",
+      "sideOut", "ownOut", "oppOut",      "ballToOwnGoal", "ballToOppGoal"};
+  return keys;
+}
+
+std::vector<db::Suggestion> suggestLabels(const KickOnClock& kick,
+                                          const std::vector<KickOnClock>& kicks,
+                                          const GameEvidence& evidence,
+                                          const config::SuggestionRules& rules,
+                                          const core::FieldGeometry& field) {
+  Context c(kick, evidence, rules, field);
+  gather(c, kicks);
+  const Out movedOut = moved(c);
+  std::string outEvidence;
+  const std::string line = outLine(c, outEvidence);
+  const Out toOpp = towardGoal(c, movedOut, true);
+  // As an annotator labels: closer to the opponent goal wins over closer to the own goal.
+  const Out toOwn = toOpp.value == SuggestedValue::kYes
+                        ? no(toOpp.confidence, "the ball ended closer to the opponent goal")
+                        : towardGoal(c, movedOut, false);
+  const std::vector<std::pair<std::string, Out>> all = {
+      {"badView", badView(c)},
+      {"nokick", nokick(c)},
+      {"delocalized", delocalized(c)},
+      {"noBall", noBall(c)},
+      {"moved", movedOut},
+      {"touch", touch(c)},
+      {"pushed", pushed(c)},
+      {"fall", fall(c)},
+      {"balldirection", ballDirection(c, movedOut)},
+      {"oppgoal", oppGoal(c)},
+      {"sideOut", outOver(c, "side", line, outEvidence)},
+      {"ownOut", outOver(c, "own", line, outEvidence)},
+      {"oppOut", outOver(c, "opp", line, outEvidence)},
+      {"ballToOwnGoal", toOwn},
+      {"ballToOppGoal", toOpp},
+  };
+  const std::string by = rules.name + " v" + std::to_string(rules.version);
+  std::vector<db::Suggestion> out;
+  for (const auto& [key, o] : all)
+    out.push_back({kick.eventId, key, o.value, std::clamp(o.confidence, 0.0, 1.0), o.evidence, by});
+  return out;
+}
+
+}  // namespace kicklab::suggest
