@@ -11,6 +11,13 @@ std::optional<SymbolRef> find(const BehaviorModel& model, std::string_view name,
 
 constexpr double kMmToM = 0.001;
 
+std::string elementKeyOf(const BehaviorFrame& frame, const std::optional<SymbolRef>& ref) {
+  if (!ref) return {};
+  const auto name =
+      frame.model->elementKey(frame.model->enumerationOf(*ref), frame.enumValue(*ref));
+  return name ? *name : std::string();
+}
+
 }  // namespace
 
 LoggedStateExtractor::LoggedStateExtractor(const BehaviorModel& model)
@@ -23,7 +30,11 @@ LoggedStateExtractor::LoggedStateExtractor(const BehaviorModel& model)
       ballKnown_(find(model, "ball.know_where_itis", SymbolType::Boolean)),
       ballAge_(find(model, "ball.time_since_last_seen", SymbolType::Decimal)),
       gameState_(find(model, "game.state", SymbolType::Enum)),
-      bestAction_(find(model, "attack.best_action", SymbolType::Enum)) {}
+      bestAction_(find(model, "attack.best_action", SymbolType::Enum)),
+      fallDownState_(find(model, "fall_down_state", SymbolType::Enum)),
+      executedMotion_(find(model, "executed_motion.type", SymbolType::Enum)),
+      armCollisionLeft_(find(model, "body.collision.arm.left", SymbolType::Boolean)),
+      armCollisionRight_(find(model, "body.collision.arm.right", SymbolType::Boolean)) {}
 
 std::vector<std::string> LoggedStateExtractor::missingSymbols() const {
   std::vector<std::string> out;
@@ -67,16 +78,17 @@ LoggedState LoggedStateExtractor::extract(const BehaviorFrame& frame, const Ball
   if (ball != nullptr) s.ballRelative = core::Vec2(ball->position.x, ball->position.y) * kMmToM;
   s.ballKnown = ballKnown_ ? frame.boolean(*ballKnown_) : (ball != nullptr && ball->knows);
   if (ballAge_) s.ballAge = frame.decimal(*ballAge_) * 0.001;
-  if (gameState_) {
-    const auto name = frame.model->elementKey(frame.model->enumerationOf(*gameState_),
-                                              frame.enumValue(*gameState_));
-    if (name) s.gameState = *name;
-  }
+  s.gameState = elementKeyOf(frame, gameState_);
   if (bestAction_) {
     const auto name = frame.model->elementKey(frame.model->enumerationOf(*bestAction_),
                                               frame.enumValue(*bestAction_));
     if (name) s.bestAction = core::parseActionType(*name);
   }
+  s.fallDownState = elementKeyOf(frame, fallDownState_);
+  s.executedMotion = elementKeyOf(frame, executedMotion_);
+  if (armCollisionLeft_ || armCollisionRight_)
+    s.armCollision = (armCollisionLeft_ && frame.boolean(*armCollisionLeft_)) ||
+                     (armCollisionRight_ && frame.boolean(*armCollisionRight_));
   return s;
 }
 

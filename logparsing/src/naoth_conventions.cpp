@@ -71,6 +71,104 @@ std::string actionTypeElement(LogStyle style, ActionType action) {
   return "attack.action_type." + std::string(core::actionName(action));
 }
 
+EnumerationDefinition fallDownStateEnumeration() {
+  return qualified("fall_down_state", {{"undefined", 0},
+                                       {"upright", 1},
+                                       {"lying_on_front", 2},
+                                       {"lying_on_back", 3},
+                                       {"lying_on_left_side", 4},
+                                       {"lying_on_right_side", 5}});
+}
+
+std::string fallDownStateElement(std::string_view state) {
+  return "fall_down_state." + std::string(state);
+}
+
+EnumerationDefinition motionTypeEnumeration(LogStyle style) {
+  // MotionID in enum order; getName(num_of_motions) is "num_of_motion", and the registration
+  // loop runs up to and including it.
+  static const std::vector<const char*> ids2015 = {
+      "empty",
+      "init",
+      "dead",
+      "sit",
+      "stand",
+      "walk",
+      "kick",
+      "dance",
+      "protect_falling",
+      "parallel_stepper",
+      "parallel_dance",
+      "stand_up_from_front",
+      "stand_up_from_back",
+      "stand_up_from_back_arms_back",
+      "block_middle",
+      "goalie_get_down",
+      "goalie_sit",
+      "goalie_sit_small",
+      "goalie_get_fast_down",
+      "fall_left",
+      "fall_right",
+      "kick_right",
+      "goalie_dive_right_test",
+      "goalie_dive_left_test",
+      "goalie_sit_block",
+      "goalie_sit_n_dive_left",
+      "goalie_sit_n_dive_right",
+      "goalie_sit_n_dive_left_test",
+      "goalie_sit_n_dive_right_test",
+      "play_editor_motionnet",
+      "num_of_motion",
+  };
+  static const std::vector<const char*> ids2019 = {
+      "empty",
+      "init",
+      "dead",
+      "falling",
+      "sit",
+      "stand",
+      "walk",
+      "kick",
+      "dance",
+      "protect_falling",
+      "parallel_stepper",
+      "parallel_dance",
+      "stand_up_from_front",
+      "stand_up_from_back",
+      "stand_up_from_back_arms_back",
+      "stand_up_from_side",
+      "block_middle",
+      "goalie_get_down",
+      "goalie_sit",
+      "goalie_sit_small",
+      "goalie_get_fast_down",
+      "fall_left",
+      "fall_right",
+      "kick_right",
+      "goalie_sit_block",
+      "goalie_sit_n_dive_left",
+      "goalie_sit_n_dive_right",
+      "jump_indicator_left",
+      "jump_indicator_right",
+      "play_editor_motionnet",
+      "num_of_motion",
+  };
+  const auto& ids = style == LogStyle::Naoth2015 ? ids2015 : ids2019;
+  EnumerationDefinition e{"motion.type", {}};
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    e.elements.push_back({motionTypeElement(ids[i]), static_cast<std::int32_t>(i)});
+  return e;
+}
+
+std::string motionTypeElement(std::string_view motion) {
+  return "motion.type." + std::string(motion);
+}
+
+std::vector<std::string> collisionSymbols(LogStyle style) {
+  if (style == LogStyle::Naoth2015) return {"collision.colliding"};
+  return {"body.collision.arm.left", "body.collision.arm.right"};
+}
+
 bool logsBallModel(LogStyle style) {
   return style != LogStyle::Naoth2015;
 }

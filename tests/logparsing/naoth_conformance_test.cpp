@@ -124,6 +124,54 @@ TEST_P(NaothConformance, KickEventsOfTheStrikersOptionTree) {
   EXPECT_EQ(a.events[2].loggedBestAction, ActionType::SidekickLeft);
 }
 
+// Issue 16: the body and motion evidence, by element name in both numberings.
+TEST_P(NaothConformance, FallDownStateExecutedMotionAndArmCollisions) {
+  const Style s = style();
+  const auto reader = LogReader::fromBuffer("game.log", s.bytes);
+  const auto a = analyzeLog(reader, KickRules::naoth2015());
+  EXPECT_TRUE(a.problems.empty()) << a.problems.front().message;
+  std::map<std::uint32_t, const LoggedState*> by;
+  for (const auto& st : a.states) by[st.frame - kNaothFirstFrame] = &st;
+  ASSERT_TRUE(by.count(0) && by.count(800) && by.count(910) && by.count(911) && by.count(912));
+  EXPECT_EQ(by[0]->fallDownState, "upright") << s.name;
+  EXPECT_EQ(by[0]->executedMotion, "stand") << s.name;
+  EXPECT_EQ(by[800]->executedMotion, "walk") << s.name;  // a step-control kick of the walk
+  EXPECT_EQ(by[800]->fallDownState, "upright") << s.name;
+  EXPECT_EQ(by[803]->executedMotion, "stand") << s.name;  // absent: the Complete's value
+  EXPECT_EQ(by[910]->fallDownState, "lying_on_front") << s.name;
+  EXPECT_EQ(by[910]->executedMotion, "walk") << s.name;
+  EXPECT_EQ(by[911]->fallDownState, "lying_on_front") << s.name;
+  EXPECT_EQ(by[911]->executedMotion, "stand_up_from_front") << s.name;
+  EXPECT_EQ(by[912]->fallDownState, "upright") << s.name;
+  EXPECT_EQ(by[912]->executedMotion, "stand") << s.name;
+  if (GetParam() == 0) {
+    // collision.colliding is logged (and even set at 910) but is no arm collision symbol.
+    for (const auto& st : a.states) EXPECT_FALSE(st.armCollision.has_value()) << st.frame;
+  } else {
+    EXPECT_EQ(by[800]->armCollision, false);
+    EXPECT_EQ(by[910]->armCollision, true);
+    EXPECT_EQ(by[911]->armCollision, false);
+  }
+}
+
+TEST(NaothNames, LogsWithoutTheBodySymbolsReadAsBefore) {
+  std::string bytes;
+  LogWriter out(bytes);
+  auto writer = BehaviorLogWriter::create(out, testing::kickBehavior());
+  ASSERT_TRUE(writer) << writer.error();
+  FrameRecord f;
+  f.frameNumber = 1;
+  f.activeOptions = {{"play_soccer", "playing", {}}};
+  ASSERT_TRUE(writer->writeFrame(f));
+  const auto a = analyzeLog(LogReader::fromBuffer("old.log", bytes), KickRules::naoth2015());
+  ASSERT_EQ(a.states.size(), 1u);
+  EXPECT_EQ(a.states[0].fallDownState, "");
+  EXPECT_EQ(a.states[0].executedMotion, "");
+  EXPECT_FALSE(a.states[0].armCollision);
+  for (const auto& p : a.problems)
+    EXPECT_EQ(p.message.find("fall_down_state"), std::string::npos) << p.message;
+}
+
 TEST_P(NaothConformance, WhistlePerceptsOnlyFrom2016On) {
   const Style s = style();
   const auto reader = LogReader::fromBuffer("game.log", s.bytes);

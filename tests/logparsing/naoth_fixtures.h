@@ -21,6 +21,16 @@
 //   new_kick_short_with_approach → fast_forward_kick; new_sidekick_right → sidekick in state
 //   sidekick_left_foot) and WhistlePercept entries {counter = 1, whistleDetected = 4} when heard.
 //
+// - Both (issue 16): `fall_down_state` (SensorSymbols.cpp: elements "fall_down_state.<state>"
+//   numbered as BodyState::State, undefined 0, upright 1, lying_on_front 2, lying_on_back 3,
+//   lying_on_left_side 4, lying_on_right_side 5, the same at rc15/game/qf/htwk 5a0ae2e93 and
+//   rc19/game/round2/nomadz b45b09914) and `executed_motion.type` of the enumeration
+//   "motion.type" (MotionSymbols.cpp: "motion.type." + motion::getName(i), numbered as
+//   MotionID.h: 2015 stand 4, walk 5, stand_up_from_front 11; 2019 with "falling" = 3 inserted:
+//   stand 5, walk 6, stand_up_from_front 12). Collisions: 2015 registers the boolean
+//   `collision.colliding` (never true: nothing provided CollisionModel); the 2016 fixture has
+//   `body.collision.arm.left/right` as robots logged them from 4584b7ea4 (2017-07-05) on.
+//
 // Both logs hold the same game: expectations are the kNaoth* constants below.
 
 #include <string>
@@ -72,10 +82,14 @@ inline std::string sub(const std::string& action) {
 
 // Input symbol ids, the same in both fixtures: decimals, booleans, enums (per kind).
 enum Decimal { kPoseX, kPoseY, kPoseRot, kBallX, kBallY, kBallAge, kPlayerNumber };
-enum Boolean { kPoseValid, kBallKnows };
-enum Enum { kOwnColor, kGameState, kBestAction };
+enum Boolean { kPoseValid, kBallKnows, kCollisionFirst, kCollisionSecond };
+enum Enum { kOwnColor, kGameState, kBestAction, kFallDownState, kExecutedMotion };
+// Enumeration indices in the Complete: team colour 0, game.state 1, attack.action_type 2,
+// motion.type 3, fall_down_state 4.
 
-inline std::string inputSymbols(std::int32_t initialState, std::int32_t noneAction) {
+// `collisions`: the year's boolean collision symbols (ids kCollisionFirst, ...).
+inline std::string inputSymbols(std::int32_t initialState, std::int32_t noneAction,
+                                std::int32_t standMotion, const std::string& collisions) {
   return len(13, decimal(kPoseX, "robot_pose.x", 0) + decimal(kPoseY, "robot_pose.y", 0) +
                      decimal(kPoseRot, "robot_pose.rotation", 0) +
                      decimal(kBallX, "ball.position.field.x", 0) +
@@ -85,8 +99,18 @@ inline std::string inputSymbols(std::int32_t initialState, std::int32_t noneActi
                      boolean(kPoseValid, "robot_pose.is_valid", false) +
                      boolean(kBallKnows, "ball.know_where_itis", false) +
                      enumerated(kOwnColor, "game.own_team_color", 0, 0) +
-                     enumerated(kGameState, "game.state", initialState, 1) +
-                     enumerated(kBestAction, "attack.best_action", noneAction, 2));
+                     enumerated(kGameState, "game.state", initialState, 1) + collisions +
+                     enumerated(kBestAction, "attack.best_action", noneAction, 2) +
+                     enumerated(kFallDownState, "fall_down_state", 1, 4) +
+                     enumerated(kExecutedMotion, "executed_motion.type", standMotion, 3));
+}
+inline std::string fallDownStates() {
+  return enumeration("fall_down_state", element(0, "fall_down_state.undefined") +
+                                            element(1, "fall_down_state.upright") +
+                                            element(2, "fall_down_state.lying_on_front") +
+                                            element(3, "fall_down_state.lying_on_back") +
+                                            element(4, "fall_down_state.lying_on_left_side") +
+                                            element(5, "fall_down_state.lying_on_right_side"));
 }
 // An output enum of another enumeration, so that ids are checked per direction.
 inline std::string outputSymbols() {
@@ -111,7 +135,12 @@ inline NaothFrame at(std::uint32_t offset) {
 
 // The game, frame offsets from kNaothFirstFrame: INITIAL 0 (only the first frame is logged),
 // READY 300, SET 600, PLAYING 720, kick_long 800–802 (best kick_long), turn 803 (best none),
-// sidekick_left 900–901 (best sidekick_left), PENALIZED 950, FINISHED 1000.
+// sidekick_left 900–901 (best sidekick_left), a fall 910–912, PENALIZED 950, FINISHED 1000.
+// Executed motion: walk while kicking, else the Complete's stand. The fall: 910 lying on the
+// front while still walking (the arm hit something: the first collision symbol true), 911
+// standing up from the front, 912 upright and standing again (all symbols at their initial).
+// In the 2015 fixture the first collision symbol is collision.colliding, which real RC15 robots
+// never set: it is set here so that the test shows it is not read as an arm collision.
 template <class Encoding>
 std::string naothGameLog(const Encoding& enc) {
   std::string log;
@@ -138,11 +167,18 @@ std::string naothGameLog(const Encoding& enc) {
                            sDecimal(kBallX, -1000) + sDecimal(kBallY, 500) +
                            sBoolean(kBallKnows, true) + sDecimal(kBallAge, 66);
   for (std::uint32_t o = 800; o <= 802; ++o)
-    frame(o, len(2, act(0, 0, sub(enc.kickLongTree()))), playing + pose + sEnum(kBestAction, 2));
+    frame(o, len(2, act(0, 0, sub(enc.kickLongTree()))),
+          playing + pose + sEnum(kBestAction, 2) + sEnum(kExecutedMotion, enc.walk));
   // Best action absent: back to the Complete's value, "none".
   frame(803, len(2, act(0, 0, sub(enc.turnTree()))), playing + pose);
   for (std::uint32_t o = 900; o <= 901; ++o)
-    frame(o, len(2, act(0, 0, sub(enc.sideTree()))), playing + pose + sEnum(kBestAction, 3));
+    frame(o, len(2, act(0, 0, sub(enc.sideTree()))),
+          playing + pose + sEnum(kBestAction, 3) + sEnum(kExecutedMotion, enc.walk));
+  frame(910, root,
+        playing + sEnum(kFallDownState, 2) + sEnum(kExecutedMotion, enc.walk) +
+            sBoolean(kCollisionFirst, true));
+  frame(911, root, playing + sEnum(kFallDownState, 2) + sEnum(kExecutedMotion, enc.standUpFront));
+  frame(912, root, playing);
   frame(950, root, sEnum(kGameState, enc.penalized));
   frame(1000, root, sEnum(kGameState, enc.finished), enc.whistle(at(1000).frame));
   return log;
@@ -150,6 +186,7 @@ std::string naothGameLog(const Encoding& enc) {
 
 struct Naoth2015 {
   std::int32_t initial = 0, ready = 1, set = 2, playing = 3, penalized = 4, finished = 5;
+  std::int32_t stand = 4, walk = 5, standUpFront = 11;
   std::string complete(std::uint32_t frame) const {
     const std::string enums =
         enumeration("game.team_color",
@@ -166,7 +203,12 @@ struct Naoth2015 {
                                               element(4, "attack.action_type.sidekick_right") +
                                               element(5, "attack.action_type.none")) +
         enumeration("motion.type",
-                    element(0, "motion.type.init") + element(1, "motion.type.stand"));
+                    element(0, "motion.type.empty") + element(1, "motion.type.init") +
+                        element(4, "motion.type.stand") + element(5, "motion.type.walk") +
+                        element(6, "motion.type.kick") +
+                        element(11, "motion.type.stand_up_from_front") +
+                        element(12, "motion.type.stand_up_from_back")) +
+        fallDownStates();
     const std::string options =
         option("spl_play_soccer", {"play_soccer"}) +  // 0
         option("situation_selection_attack", {"decide", "turn", "sidekick_left", "sidekick_right",
@@ -183,7 +225,8 @@ struct Naoth2015 {
         option("sidekick", {"direction", "sidekick_left_foot", "sidekick_right_foot",
                             "short_freeze", "finished"});  // 6
     return enums + options + len(12, len(1, "spl_soccer") + len(2, "spl_play_soccer")) +
-           inputSymbols(initial, 0) + outputSymbols() + vint(15, frame);
+           inputSymbols(initial, 0, stand, boolean(kCollisionFirst, "collision.colliding", false)) +
+           outputSymbols() + vint(15, frame);
   }
   std::string kickLongTree() const {  // long_kick → do_kick_with_right_foot → kick_right_foot
     return act(1, 4, sub(act(3, 2, sub(act(4, 3)))));
@@ -197,6 +240,7 @@ struct Naoth2015 {
 
 struct Naoth2016 {
   std::int32_t initial = 0, ready = 1, set = 2, playing = 3, penalized = 5, finished = 4;
+  std::int32_t stand = 5, walk = 6, standUpFront = 12;
   std::string complete(std::uint32_t frame) const {
     const std::string enums =
         enumeration("game.team_color",
@@ -211,7 +255,12 @@ struct Naoth2016 {
                                               element(3, "attack.action_type.sidekick_left") +
                                               element(4, "attack.action_type.sidekick_right")) +
         enumeration("motion.type",
-                    element(0, "motion.type.init") + element(1, "motion.type.stand"));
+                    element(0, "motion.type.empty") + element(1, "motion.type.init") +
+                        element(3, "motion.type.falling") + element(5, "motion.type.stand") +
+                        element(6, "motion.type.walk") + element(7, "motion.type.kick") +
+                        element(12, "motion.type.stand_up_from_front") +
+                        element(13, "motion.type.stand_up_from_back")) +
+        fallDownStates();
     const std::string options =
         option("spl_play_soccer", {"play_soccer"}) +  // 0
         option("new_selection_attack", {"decide", "turn", "sidekick_left", "sidekick_right",
@@ -227,7 +276,10 @@ struct Naoth2016 {
         option("sidekick", {"direction", "sidekick_left_foot", "sidekick_right_foot",
                             "short_freeze", "finished"});  // 6
     return enums + options + len(12, len(1, "spl_soccer") + len(2, "spl_play_soccer")) +
-           inputSymbols(initial, 0) + outputSymbols() + vint(15, frame);
+           inputSymbols(initial, 0, stand,
+                        boolean(kCollisionFirst, "body.collision.arm.left", false) +
+                            boolean(kCollisionSecond, "body.collision.arm.right", false)) +
+           outputSymbols() + vint(15, frame);
   }
   std::string kickLongTree() const { return act(1, 4, sub(act(3, 4, sub(act(4, 4))))); }
   std::string turnTree() const { return act(1, 1, sub(act(2, 1))); }

@@ -4,6 +4,7 @@
 
 #include "kicklab/log/behavior_writer.h"
 #include "kicklab/log/log_analysis.h"
+#include "kicklab/log/naoth_conventions.h"
 #include "test_behavior.h"
 
 namespace kicklab::log {
@@ -259,6 +260,74 @@ TEST(BehaviorLogWriter, RejectsBadDefinitionsAndRecords) {
   EXPECT_EQ(writer->writeFrame(r).error(), "frame 1: unknown symbol 'nope'");
   EXPECT_TRUE(bytes.empty());
 }
+
+}  // namespace
+}  // namespace kicklab::log
+
+namespace kicklab::log {
+namespace {
+
+// Issue 16: fall_down_state, executed_motion.type and the year's collision symbols written with
+// the naoth_conventions tables read back as LoggedState fields, in both numberings.
+class BodySymbolsRoundTrip : public ::testing::TestWithParam<LogStyle> {};
+
+TEST_P(BodySymbolsRoundTrip, EveryStateAndMotionReadsBackByName) {
+  const LogStyle style = GetParam();
+  BehaviorDefinition d = testing::kickBehavior();
+  d.enumerations.push_back(fallDownStateEnumeration());
+  d.enumerations.push_back(motionTypeEnumeration(style));
+  d.inputSymbols.push_back(
+      {"fall_down_state", EnumElementName{fallDownStateElement("upright")}, "fall_down_state"});
+  d.inputSymbols.push_back(
+      {"executed_motion.type", EnumElementName{motionTypeElement("stand")}, "motion.type"});
+  for (const auto& name : collisionSymbols(style)) d.inputSymbols.push_back({name, false, ""});
+  std::string bytes;
+  LogWriter out(bytes);
+  auto writer = BehaviorLogWriter::create(out, d);
+  ASSERT_TRUE(writer) << writer.error();
+  const std::vector<std::string> states = {
+      "upright",  "lying_on_front", "lying_on_back", "lying_on_left_side", "lying_on_right_side",
+      "undefined"};
+  const std::vector<std::string> motions = {
+      "walk", "stand_up_from_front", "stand_up_from_back", "kick", "stand", "num_of_motion"};
+  for (std::uint32_t i = 0; i < states.size(); ++i) {
+    FrameRecord r = record(i + 1);
+    r.symbols["fall_down_state"] = EnumElementName{fallDownStateElement(states[i])};
+    r.symbols["executed_motion.type"] = EnumElementName{motionTypeElement(motions[i])};
+    r.symbols[collisionSymbols(style).back()] = i == 2;
+    ASSERT_TRUE(writer->writeFrame(r)) << i;
+  }
+  const auto a = analyzeLog(LogReader::fromBuffer("body.log", bytes), KickRules::naoth2015());
+  ASSERT_EQ(a.states.size(), states.size());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    EXPECT_EQ(a.states[i].fallDownState, states[i]) << i;
+    EXPECT_EQ(a.states[i].executedMotion, motions[i]) << i;
+    if (style == LogStyle::Naoth2015)
+      EXPECT_FALSE(a.states[i].armCollision) << "collision.colliding is not read";
+    else
+      EXPECT_EQ(a.states[i].armCollision, i == 2) << i;
+  }
+}
+
+TEST(NaothConventions, MotionIdsAreNumberedAsEachYear) {
+  const auto number = [](LogStyle style, const std::string& motion) {
+    for (const auto& e : motionTypeEnumeration(style).elements)
+      if (e.name == motionTypeElement(motion)) return e.value;
+    return -1;
+  };
+  EXPECT_EQ(number(LogStyle::Naoth2015, "stand"), 4);
+  EXPECT_EQ(number(LogStyle::Naoth2015, "walk"), 5);
+  EXPECT_EQ(number(LogStyle::Naoth2015, "falling"), -1);
+  EXPECT_EQ(number(LogStyle::Naoth2019, "falling"), 3);
+  EXPECT_EQ(number(LogStyle::Naoth2019, "walk"), 6);
+  EXPECT_EQ(number(LogStyle::Naoth2019, "stand_up_from_front"), 12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Styles, BodySymbolsRoundTrip,
+                         ::testing::Values(LogStyle::Naoth2015, LogStyle::Naoth2019),
+                         [](const auto& p) {
+                           return std::string("y") + std::string(logStyleName(p.param));
+                         });
 
 }  // namespace
 }  // namespace kicklab::log

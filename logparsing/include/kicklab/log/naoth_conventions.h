@@ -44,6 +44,20 @@ std::string gameStateElement(std::string_view state);
 /// The element the robot logs for `action` (None in 2015: "attack.action_type.ball_position").
 std::string actionTypeElement(LogStyle style, core::ActionType action);
 
+/// The enumeration "fall_down_state" (SensorSymbols.cpp, BodyState::State numbering, the same
+/// in 2015 and 2019) and its element for a KickLab name: "upright" → "fall_down_state.upright".
+EnumerationDefinition fallDownStateEnumeration();
+std::string fallDownStateElement(std::string_view state);
+/// The enumeration "motion.type" (MotionSymbols.cpp: "motion.type." + motion::getName(i) for
+/// i = 0..num_of_motions, MotionID.h of rc15/game/qf/htwk 5a0ae2e93 resp. rc19/game/round2/
+/// nomadz b45b09914) and its element for a motion id name: "walk" → "motion.type.walk".
+EnumerationDefinition motionTypeEnumeration(LogStyle style);
+std::string motionTypeElement(std::string_view motion);
+/// The collision symbols the robot code of `style` registers: 2015 `collision.colliding`
+/// (registered, never set: no module provided CollisionModel), 2019 `body.collision.arm.left`
+/// and `body.collision.arm.right` (from 4584b7ea4, 2017-07-05, on).
+std::vector<std::string> collisionSymbols(LogStyle style);
+
 bool logsBallModel(LogStyle style);
 bool logsWhistlePercept(LogStyle style);
 
