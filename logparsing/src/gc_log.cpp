@@ -90,6 +90,21 @@ std::vector<Chunk> splitEntries(const std::string& text) {
   return chunks;
 }
 
+// A GC3 `Option<...>` field: absent and `null` are both none.
+std::string optionalScalar(const YAML::Node& args, const char* key) {
+  if (!args || !args.IsMap()) return {};
+  const YAML::Node v = args[key];
+  if (!v || v.IsNull()) return {};
+  return v.as<std::string>();
+}
+
+// The side that is not `side` (GC3 `-self.side`).
+std::string otherSide(const std::string& side) {
+  if (side == "home") return "away";
+  if (side == "away") return "home";
+  return {};
+}
+
 std::optional<double> timestampOf(const YAML::Node& node) {
   const YAML::Node ts = node["timestamp"];
   if (!ts || !ts.IsMap() || !ts["secs"]) return std::nullopt;
@@ -110,6 +125,10 @@ std::string_view gcEventKindName(GcEventKind kind) {
       return "whistle";
     case GcEventKind::Action:
       return "action";
+    case GcEventKind::SetPlay:
+      return "set play";
+    case GcEventKind::Penalty:
+      return "penalty";
   }
   return "?";
 }
@@ -214,7 +233,49 @@ core::Result<GcLog> parseGc3Log(const std::string& content, const std::string& s
         const YAML::Node args = action["args"];
         if (type == "goal") {
           ev.kind = GcEventKind::Goal;
-          ev.detail = args && args.IsMap() && args["side"] ? args["side"].as<std::string>() : "";
+          ev.side = optionalScalar(args, "side");
+          ev.detail = ev.side;
+        } else if (type == "startSetPlay") {
+          ev.kind = GcEventKind::SetPlay;
+          ev.detail = type;
+          ev.side = optionalScalar(args, "side");
+          ev.setPlay = optionalScalar(args, "setPlay");
+          if (ev.setPlay.empty()) {
+            problem(chunk.line, "startSetPlay without setPlay");
+            continue;
+          }
+        } else if (type == "penalize") {
+          ev.kind = GcEventKind::Penalty;
+          ev.detail = type;
+          ev.side = optionalScalar(args, "side");
+          ev.call = optionalScalar(args, "call");
+          if (ev.side.empty() || ev.call.empty()) {
+            problem(chunk.line, "penalize without side or call");
+            continue;
+          }
+          const std::string player = optionalScalar(args, "player");
+          if (!player.empty()) {
+            const int n = args["player"].as<int>();
+            if (n < 1 || n > 20) {
+              problem(chunk.line, "penalize: player " + player + " is not 1..20");
+              continue;
+            }
+            ev.player = n;
+          }
+          log.events.push_back(ev);
+          // penalize.rs starts these set plays itself, for the other side.
+          const std::string setPlay = ev.call == "foul"          ? "pushingFreeKick"
+                                      : ev.call == "penaltyKick" ? "penaltyKick"
+                                                                 : "";
+          if (setPlay.empty()) continue;
+          GcEvent started = ev;
+          started.kind = GcEventKind::SetPlay;
+          started.side = otherSide(ev.side);
+          started.setPlay = setPlay;
+          started.player = 0;
+          started.call.clear();
+          log.events.push_back(std::move(started));
+          continue;
         } else if (type == "freeSetPlay") {
           ev.kind = GcEventKind::Whistle;
           ev.detail = type;

@@ -102,6 +102,148 @@ const char* kGc3Sequence = R"(- timestamp:
     state: [unclosed
 )";
 
+// Issue 16: set plays, penalties and goals with their sides, written as GameController3 (commit
+// 36353e451) serializes them: VAction tagged {type, args} (action.rs), StartSetPlay {side:
+// Option<Side>, setPlay} (start_set_play.rs), Penalize {side, player: Option<PlayerNumber>,
+// call} (penalize.rs), Goal {side} (goal.rs), camelCase names (types.rs).
+const char* kGc3SetPlays = R"(- timestamp: {secs: 0, nanos: 0}
+  entry: !metadata
+    creator: GameController
+    version: 1
+    timestamp: 2023-07-06T08:12:30Z
+- timestamp: {secs: 5, nanos: 0}
+  entry: !action
+    source: user
+    action:
+      type: startSetPlay
+      args:
+        side: home
+        setPlay: kickOff
+- timestamp: {secs: 80, nanos: 250000000}
+  entry: !action
+    source: user
+    action:
+      type: startSetPlay
+      args:
+        side: away
+        setPlay: kickIn
+- timestamp: {secs: 80, nanos: 250000000}
+  entry: !gameState
+    state: playing
+    setPlay: kickIn
+    kickingSide: away
+- timestamp: {secs: 95, nanos: 0}
+  entry: !action
+    source: user
+    action:
+      type: startSetPlay
+      args:
+        side: home
+        setPlay: cornerKick
+- timestamp: {secs: 120, nanos: 0}
+  entry: !action
+    source: user
+    action:
+      type: penalize
+      args:
+        side: away
+        player: 3
+        call: foul
+- timestamp: {secs: 130, nanos: 0}
+  entry: !action
+    source: user
+    action:
+      type: penalize
+      args:
+        side: home
+        player: 5
+        call: pushing
+- timestamp: {secs: 140, nanos: 0}
+  entry: !action
+    source: user
+    action:
+      type: penalize
+      args:
+        side: home
+        player: null
+        call: motionInStandby
+- timestamp: {secs: 150, nanos: 0}
+  entry: !action
+    source: user
+    action:
+      type: startSetPlay
+      args:
+        side: null
+        setPlay: goalKick
+- timestamp: {secs: 160, nanos: 0}
+  entry: !action
+    source: user
+    action:
+      type: goal
+      args:
+        side: home
+- timestamp: {secs: 170, nanos: 0}
+  entry: !action
+    source: user
+    action:
+      type: penalize
+      args:
+        side: away
+        player: 42
+        call: pushing
+- timestamp: {secs: 171, nanos: 0}
+  entry: !action
+    source: user
+    action:
+      type: startSetPlay
+      args:
+        side: away
+)";
+
+TEST(Gc3Log, SetPlaysPenaltiesAndGoalsCarryTheirSides) {
+  const auto log = parseGc3Log(kGc3SetPlays, "gc.yaml");
+  ASSERT_TRUE(log.ok()) << log.error();
+  struct Expected {
+    double time;
+    GcEventKind kind;
+    std::string side, setPlay;
+    int player;
+    std::string call;
+  };
+  const std::vector<Expected> expected = {
+      {5.0, GcEventKind::SetPlay, "home", "kickOff", 0, ""},
+      {80.25, GcEventKind::SetPlay, "away", "kickIn", 0, ""},
+      {80.25, GcEventKind::StateChange, "", "", 0, ""},
+      {95.0, GcEventKind::SetPlay, "home", "cornerKick", 0, ""},
+      {120.0, GcEventKind::Penalty, "away", "", 3, "foul"},
+      // A foul starts the pushing free kick for the fouled team (penalize.rs).
+      {120.0, GcEventKind::SetPlay, "home", "pushingFreeKick", 0, ""},
+      {130.0, GcEventKind::Penalty, "home", "", 5, "pushing"},          // no set play
+      {140.0, GcEventKind::Penalty, "home", "", 0, "motionInStandby"},  // the whole team
+      {150.0, GcEventKind::SetPlay, "", "goalKick", 0, ""},
+      {160.0, GcEventKind::Goal, "home", "", 0, ""},
+  };
+  ASSERT_EQ(log->events.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const GcEvent& e = log->events[i];
+    EXPECT_DOUBLE_EQ(e.time, expected[i].time) << i;
+    EXPECT_EQ(e.kind, expected[i].kind) << i;
+    EXPECT_EQ(e.side, expected[i].side) << i;
+    EXPECT_EQ(e.setPlay, expected[i].setPlay) << i;
+    EXPECT_EQ(e.player, expected[i].player) << i;
+    EXPECT_EQ(e.call, expected[i].call) << i;
+  }
+  EXPECT_EQ(log->events[9].detail, "home");  // a goal's detail stays its side
+  EXPECT_EQ(gcEventKindName(GcEventKind::SetPlay), "set play");
+  EXPECT_EQ(gcEventKindName(GcEventKind::Penalty), "penalty");
+  // Player 42 and a set play without its type are reported with their lines and skipped.
+  ASSERT_EQ(log->problems.size(), 2u);
+  EXPECT_NE(log->problems[0].find("player 42 is not 1..20"), std::string::npos) << log->problems[0];
+  EXPECT_EQ(log->problems[0].rfind("gc.yaml: line 77: ", 0), 0u) << log->problems[0];
+  EXPECT_NE(log->problems[1].find("startSetPlay without setPlay"), std::string::npos)
+      << log->problems[1];
+}
+
 TEST(Gc3Log, SequenceLayoutGivesTimedEvents) {
   const auto log = parseGc3Log(kGc3Sequence, "gc.yaml");
   ASSERT_TRUE(log.ok()) << log.error();

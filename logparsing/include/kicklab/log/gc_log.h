@@ -4,7 +4,12 @@
 // - GameController 3: YAML, appended entries `{timestamp: {secs, nanos}, entry: !<kind> ...}`
 //   (either one document per entry or one sequence item per entry; both are read). `!metadata`
 //   carries the wall clock (RFC 3339); `!gameState` the state; `!action` the referee's actions
-//   (`goal`, `freeSetPlay` = the "Playing" whistle, ...). Unknown tags are skipped.
+//   (`goal`, `freeSetPlay` = the "Playing" whistle, `startSetPlay`, `penalize`, ...). Unknown
+//   tags are skipped. The actions' YAML is serde's of GameController3 (commit 36353e451):
+//   `VAction` is `#[serde(tag = "type", content = "args", rename_all = "camelCase")]`
+//   (game_controller_core/src/action.rs), so an action is `{type: penalize, args: {side: away,
+//   player: 3, call: foul}}`; `Side` is "home"/"away", `PlayerNumber` a plain number, `SetPlay`
+//   and `PenaltyCall` camelCase names (types.rs); `Option` fields may be `null`.
 // - Older Java GameController: text lines `yyyy.M.dd-kk.mm.ss: <message>` (1 s resolution).
 //
 // A malformed entry or line is reported (source and line; for a YAML syntax error also the
@@ -22,9 +27,18 @@ namespace kicklab::log {
 
 enum class GcEventKind {
   StateChange,  ///< `state` holds INITIAL, READY, SET, PLAYING, FINISHED, STANDBY, TIMEOUT
-  Goal,         ///< `detail`: the side (GC3: "home"/"away") or colour (Java: "blue")
+  Goal,         ///< `detail`: the side (GC3: "home"/"away") or colour (Java: "blue"); GC3 `side`
   Whistle,      ///< the referee's "Playing" whistle (GC3 `freeSetPlay`)
   Action,       ///< any other referee action; `detail` is its name or message
+  /// GC3 only: a set play starts; `setPlay`, `side` (the team that executes it, "" when GC3
+  /// logged none). From `startSetPlay` (actions/start_set_play.rs), and from a `penalize` whose
+  /// call starts one as GC3 executes it (actions/penalize.rs: `foul` → pushingFreeKick,
+  /// `penaltyKick` → penaltyKick, each for the other side); that one follows its Penalty event
+  /// at the same time, with `detail` "penalize".
+  SetPlay,
+  /// GC3 only: `penalize` (actions/penalize.rs): `side` of the penalized player, `player` (0
+  /// when the call applies to the whole team: GC3 `player: null`), `call`.
+  Penalty,
 };
 
 struct GcEvent {
@@ -33,8 +47,13 @@ struct GcEvent {
   /// metadata), the GameController machine's local time (no zone) for Java logs.
   std::optional<double> wallClock;
   GcEventKind kind = GcEventKind::Action;
-  std::string state;   ///< for StateChange
-  std::string detail;  ///< action name, goal side/colour, or the Java message
+  std::string state;    ///< for StateChange
+  std::string detail;   ///< action name, goal side/colour, or the Java message
+  std::string side;     ///< Goal, SetPlay, Penalty (GC3): "home" / "away" as GC3 writes them
+  std::string setPlay;  ///< SetPlay: kickOff, kickIn, goalKick, cornerKick, pushingFreeKick,
+                        ///< penaltyKick (GC3 SetPlay names)
+  int player = 0;       ///< Penalty: the penalized player's number, 0 for the whole team
+  std::string call;     ///< Penalty: the GC3 PenaltyCall name ("pushing", "foul", ...)
 };
 
 enum class GcLogFormat { GameController3Yaml, JavaText };
