@@ -102,4 +102,51 @@ TEST(GameSimulator, KickRecordsCarryFifteenLabelsAndConsistentOutcomes) {
   }
 }
 
+// Issue 16: every out is followed by a set play for the team that did not touch the ball last,
+// of the kind its line says; every called push names an opponent of a pushed home kick.
+TEST(GameSimulator, OutsGiveSetPlaysAndCalledPushesNameTheOffender) {
+  GameSimulator sim(config(10, 7));
+  CycleSnapshot snap;
+  std::map<int, double> penalizedSeenAt;  // away robot index → a cycle it stood off the field
+  while (sim.step(snap)) {
+    for (const auto& f : sim.pushingFouls())
+      if (snap.time > f.time + 1.0 && snap.time < f.time + 40.0) {
+        const auto& r = snap.robots[5 + f.player - 1];
+        EXPECT_GT(std::abs(r.pose.translation.y()), 3.0) << "penalized robot on the field";
+        penalizedSeenAt[f.player] = snap.time;
+      }
+  }
+  ASSERT_EQ(static_cast<int>(sim.setPlays().size()), sim.outs());
+  int entered = 0;
+  for (const auto& c : sim.setPlays()) {
+    entered += c.entered;
+    EXPECT_GE(c.gcTime - c.time, 0.3 - 1e-9);
+    EXPECT_LE(c.gcTime - c.time, 1.0 + 1e-9);
+    const bool side = c.out == SampleLabel::LeftOut || c.out == SampleLabel::RightOut;
+    EXPECT_EQ(side, c.kind == SetPlayKind::KickIn) << setPlayName(c.kind);
+    if (!side) {
+      EXPECT_TRUE(c.kind == SetPlayKind::GoalKick || c.kind == SetPlayKind::CornerKick);
+    }
+    if (c.kind == SetPlayKind::GoalKick) {  // the defenders of the line get the goal kick
+      EXPECT_EQ(c.team, c.out == SampleLabel::OppOut ? Team::Away : Team::Home);
+    }
+    if (c.kind == SetPlayKind::CornerKick) {
+      EXPECT_EQ(c.team, c.out == SampleLabel::OppOut ? Team::Home : Team::Away);
+    }
+  }
+  EXPECT_GE(entered, static_cast<int>(sim.setPlays().size()) * 7 / 10);
+  const auto& kicks = sim.kicks();
+  for (const auto& f : sim.pushingFouls()) {
+    ASSERT_GE(f.kick, 0);
+    ASSERT_LT(f.kick, static_cast<int>(kicks.size()));
+    EXPECT_TRUE(kicks[f.kick].pushed);
+    EXPECT_EQ(f.offender, Team::Away);
+    EXPECT_GE(f.player, 1);
+    EXPECT_LE(f.player, 5);
+  }
+  std::printf("outs %d set plays entered %d fouls %zu\n", sim.outs(), entered,
+              sim.pushingFouls().size());
+  EXPECT_EQ(setPlayName(SetPlayKind::PushingFreeKick), "pushingFreeKick");
+}
+
 }  // namespace kicklab::core::sim

@@ -67,6 +67,8 @@ struct Robot {
   ActionType lastDecision = ActionType::Turn;
   double lastTurnAngle = 0.0;
   bool attacking = false;
+  double contactUntil = -1.0;    // a push on this robot is felt until then
+  double penalizedUntil = -1.0;  // off the field for a pushing foul until then
   double activityStart = 0.0, activityUntil = 0.0;
   bool kickApplied = false;
   double turnRemaining = 0.0;
@@ -79,7 +81,8 @@ struct Robot {
 struct GameSimulator::Impl {
   GameConfig cfg;
   Rng rng;
-  Rng gcRng;  // the operator and the network: their own stream, so the play stays the same
+  Rng gcRng;       // the operator and the network: their own stream, so the play stays the same
+  Rng refereeRng;  // which fouls are called, which calls the operator misses: the same reason
   double packetPhase = 0.0;
   StrategicPotential potential;
   double dt;
@@ -100,12 +103,15 @@ struct GameSimulator::Impl {
   std::vector<StateChange> changes;
   std::vector<Goal> goals;
   int outs = 0;
+  std::vector<SetPlayCall> setPlays;
+  std::vector<PushingFoul> fouls;
   bool finishedReported = false;
 
   explicit Impl(GameConfig c)
       : cfg(std::move(c)),
         rng(cfg.seed),
         gcRng(Rng::deriveSeed(cfg.seed, 0x6C)),
+        refereeRng(Rng::deriveSeed(cfg.seed, 0x5EF)),
         potential(cfg.field),
         dt(1.0 / cfg.cyclesPerSecond) {
     packetPhase = gcRng.uniform(0.0, cfg.gameController.packetInterval);
@@ -183,6 +189,7 @@ struct GameSimulator::Impl {
       ballVelocity = Vec2::Zero();
       outSince = -1.0;
       for (Robot& r : robots) {
+        if (now() < r.penalizedUntil) continue;  // still off the field
         r.pose = fromTeam(readyPose(r.number, r.team == kickoff), r.team);
         r.activity = Activity::Standing;
       }
@@ -255,9 +262,35 @@ struct GameSimulator::Impl {
       ++outs;
       outSince = now();
       outLabel = where;
+      callSetPlay(where);
       ballVelocity = Vec2::Zero();
       closeKicks(where);
     }
+  }
+
+  // The referee's call after an out; the operator enters it a reaction time later, or misses it.
+  void callSetPlay(SampleLabel where) {
+    const Team other = lastTouch == Team::Home ? Team::Away : Team::Home;
+    SetPlayCall c;
+    c.time = now();
+    c.out = where;
+    c.team = other;
+    if (where == SampleLabel::LeftOut || where == SampleLabel::RightOut) {
+      c.kind = SetPlayKind::KickIn;
+    } else {
+      // OppOut: past the away team's goal line (+x). The defending team touched it last: a
+      // corner kick for the attackers; else a goal kick for the defenders.
+      const Team defending = where == SampleLabel::OppOut ? Team::Away : Team::Home;
+      c.kind = lastTouch == defending ? SetPlayKind::CornerKick : SetPlayKind::GoalKick;
+    }
+    c.entered = refereeRng.uniform() >= cfg.gameController.operatorMissRate;
+    c.gcTime = now() + refereeDelay();
+    setPlays.push_back(c);
+  }
+
+  double refereeDelay() {
+    const auto& gc = cfg.gameController;
+    return refereeRng.uniform(gc.operatorDelayMin, gc.operatorDelayMax);
   }
 
   void placeOutBall() {
@@ -347,7 +380,9 @@ struct GameSimulator::Impl {
     double bestDistance = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < robots.size(); ++i) {
       const Robot& r = robots[i];
-      if (r.team != team || r.number == 1 || r.activity == Activity::Fallen) continue;
+      if (r.team != team || r.number == 1 || r.activity == Activity::Fallen ||
+          now() < r.penalizedUntil)
+        continue;
       double d = (r.pose.translation - ball).norm();
       if (r.attacking || r.activity == Activity::Kicking || r.activity == Activity::Turning)
         d -= 0.5;  // hysteresis: the current striker keeps the ball
@@ -497,10 +532,33 @@ struct GameSimulator::Impl {
     const bool reachable = (rel - Vec2(kBallOffset, 0.0)).norm() < 0.12;
     const bool missed = !reachable || rng.uniform() < f.missRate;
     bool pushed = false;
-    for (const Robot& o : robots)
-      if (o.team != r.team && (o.pose.translation - ball).norm() < f.interferenceRange)
+    Robot* pusher = nullptr;  // the nearest opponent in range
+    for (Robot& o : robots)
+      if (o.team != r.team && (o.pose.translation - ball).norm() < f.interferenceRange) {
         pushed = true;
+        if (pusher == nullptr ||
+            (o.pose.translation - ball).norm() < (pusher->pose.translation - ball).norm())
+          pusher = &o;
+      }
     pushed = pushed && rng.uniform() < f.interferenceRate;
+    if (pushed) r.contactUntil = now() + 0.2;
+    if (pushed && r.team == Team::Home && r.pendingKick >= 0 &&
+        refereeRng.uniform() < cfg.gameController.pushingCallRate) {
+      PushingFoul foul;
+      foul.time = now();
+      foul.offender = pusher->team;
+      foul.player = pusher->number;
+      foul.kick = r.pendingKick;
+      foul.entered = refereeRng.uniform() >= cfg.gameController.operatorMissRate;
+      foul.gcTime = now() + refereeDelay();
+      fouls.push_back(foul);
+      // The assistant referee takes the robot off, to the side line of its own half.
+      pusher->penalizedUntil = now() + cfg.gameController.pushingPenaltySeconds;
+      pusher->pose = fromTeam(Pose2D{{-1.5, -(cfg.field.ySideline + 0.3)}, std::numbers::pi / 2},
+                              pusher->team);
+      pusher->activity = Activity::Standing;
+      pusher->attacking = false;
+    }
     const bool fell = rng.uniform() < f.fallRate * (pushed ? 3.0 : 1.0);
     if (!missed) {
       const KickAction* model = nullptr;
@@ -559,6 +617,10 @@ struct GameSimulator::Impl {
   // ---------------------------------------------------------------- per cycle
   void behave(Robot& r, int homeStriker, int awayStriker, int index) {
     r.attacking = false;
+    if (now() < r.penalizedUntil) {
+      r.activity = Activity::Standing;
+      return;
+    }
     switch (r.believedState) {
       case GameState::Initial:
       case GameState::Set:
@@ -632,6 +694,10 @@ struct GameSimulator::Impl {
       s.attacking =
           r.attacking || r.activity == Activity::Kicking || r.activity == Activity::Turning;
       s.heardWhistle = r.heardWhistle;
+      s.contact = now() < r.contactUntil;
+      for (const Robot& o : robots)
+        if (o.team != r.team && (o.pose.translation - r.pose.translation).norm() < 2 * kRobotRadius)
+          s.contact = true;
     }
     if (state == GameState::Finished) {
       closeAllKicks();
@@ -665,6 +731,12 @@ const std::vector<Goal>& GameSimulator::goals() const {
 }
 int GameSimulator::outs() const {
   return impl_->outs;
+}
+const std::vector<SetPlayCall>& GameSimulator::setPlays() const {
+  return impl_->setPlays;
+}
+const std::vector<PushingFoul>& GameSimulator::pushingFouls() const {
+  return impl_->fouls;
 }
 
 }  // namespace kicklab::core::sim

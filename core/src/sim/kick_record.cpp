@@ -46,6 +46,20 @@ std::vector<std::pair<std::string_view, bool>> KickRecord::labels(
   };
 }
 
+std::string_view setPlayName(SetPlayKind kind) {
+  switch (kind) {
+    case SetPlayKind::KickIn:
+      return "kickIn";
+    case SetPlayKind::GoalKick:
+      return "goalKick";
+    case SetPlayKind::CornerKick:
+      return "cornerKick";
+    case SetPlayKind::PushingFreeKick:
+      return "pushingFreeKick";
+  }
+  return "unknown";
+}
+
 std::string_view gameStateName(GameState s) {
   switch (s) {
     case GameState::Initial:

@@ -48,6 +48,14 @@ struct GameControllerParams {
   double networkDelayMax = 0.01;  ///< s, uniform extra delay of a packet on the way
   /// s from the referee's whistle to the operator's click on PLAYING or goal (uniform).
   double operatorDelayMin = 0.3, operatorDelayMax = 1.0;
+  /// Probability that the operator never enters a set play the referee called (a kick-in, goal
+  /// kick or corner kick, or a foul): it is then missing from the GameController log.
+  double operatorMissRate = 0.05;
+  /// Probability that the referee calls an opponent's interference with a kick a pushing foul.
+  double pushingCallRate = 0.5;
+  /// s the penalized pusher stays off the field, at its own half's side line (GameController 3
+  /// config/*/params.yaml: playerPushing 45 s).
+  double pushingPenaltySeconds = 45.0;
 };
 
 /// How often kicks fail, and how.
@@ -97,6 +105,9 @@ struct RobotSnapshot {
   ActionType bestAction = ActionType::None;  ///< the last decision while attacking (turn → none)
   bool attacking = false;                    ///< striker close to the ball: the decision runs
   bool heardWhistle = false;                 ///< a whistle was detected this cycle
+  /// Body contact this cycle: an opponent within two robot radii, or the push of a kick. What
+  /// an arm collision detector could notice (the robot logs decide whether it does).
+  bool contact = false;
 };
 
 struct CycleSnapshot {
@@ -139,6 +150,32 @@ struct Goal {
   double gcTime = 0.0;  ///< s, when the operator entered the goal
 };
 
+/// The set plays the referee calls (GameController 3 names: types.rs SetPlay).
+enum class SetPlayKind { KickIn, GoalKick, CornerKick, PushingFreeKick };
+std::string_view setPlayName(SetPlayKind kind);  ///< "kickIn", "goalKick", ...
+
+/// A set play after the ball left the field: for the team that did not touch it last (kick-in
+/// after a side line, goal kick or corner kick after a goal line by who touched it).
+struct SetPlayCall {
+  double time = 0.0;       ///< s, when the ball crossed the line (the referee's call)
+  double gcTime = 0.0;     ///< s, when the operator entered it (meaningless when !entered)
+  bool entered = true;     ///< false: the operator missed it, the GameController log lacks it
+  Team team = Team::Home;  ///< the team that executes it
+  SetPlayKind kind = SetPlayKind::KickIn;
+  SampleLabel out = SampleLabel::LeftOut;  ///< where the ball went out (home frame)
+};
+
+/// A pushing foul: the referee penalizes the opponent that interfered with a home kick, and the
+/// kicking team gets a pushing free kick (GameController 3: penalize with call "foul").
+struct PushingFoul {
+  double time = 0.0;    ///< s, the push (the kick's contact)
+  double gcTime = 0.0;  ///< s, when the operator entered the penalty
+  bool entered = true;  ///< false: the operator missed it
+  Team offender = Team::Away;
+  int player = 0;  ///< the offender's number
+  int kick = -1;   ///< index into kicks() of the pushed kick
+};
+
 class GameSimulator {
  public:
   explicit GameSimulator(GameConfig config);
@@ -158,6 +195,10 @@ class GameSimulator {
   const std::vector<Goal>& goals() const;
   /// Number of times the ball left the field.
   int outs() const;
+  /// One per out, in time order (the referee calls each one).
+  const std::vector<SetPlayCall>& setPlays() const;
+  /// The pushes the referee called, in time order (not every interference is called).
+  const std::vector<PushingFoul>& pushingFouls() const;
 
  private:
   struct Impl;
