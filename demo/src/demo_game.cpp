@@ -128,7 +128,8 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
     r.clock.phase = clockRng.uniform(0.0, 1.0 / config.cyclesPerSecond);
     r.clock.frameBase =
         static_cast<std::uint32_t>(std::lround(-r.clock.bootTime * config.cyclesPerSecond));
-    auto log = demo::RobotLog::create(dir / r.folder / "game.log", r.clock, *style);
+    auto log = demo::RobotLog::create(dir / r.folder / "game.log", r.clock, *style,
+                                      core::Rng::deriveSeed(spec.seed, 0xB0D7 + n));
     if (!log) return core::Error{log.error()};
     logs.push_back(std::move(*log));
     robots.push_back(r);
@@ -225,6 +226,29 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
         {{"video_s", g.time - videoStart}, {"scorer", g.scorer == Team::Home ? "home" : "away"}});
   truth["goals"] = goals;
   truth["outs"] = truthRun.outs();
+  // What the referee called (the GameController log has the entered ones, gc_s on its clock).
+  const auto side = [](Team t) { return t == Team::Home ? "home" : "away"; };
+  json setPlays = json::array();
+  for (const auto& c : truthRun.setPlays())
+    setPlays.push_back({{"video_s", c.time - videoStart},
+                        {"set_play", core::sim::setPlayName(c.kind)},
+                        {"side", side(c.team)},
+                        {"out", core::labelName(c.out)},
+                        {"entered", c.entered},
+                        {"gc_s", c.gcTime - gcStart}});
+  truth["set_plays"] = setPlays;
+  json fouls = json::array();
+  for (const auto& f : truthRun.pushingFouls()) {
+    const auto& k = truthRun.kicks()[static_cast<std::size_t>(f.kick)];
+    fouls.push_back({{"video_s", f.time - videoStart},
+                     {"side", side(f.offender)},
+                     {"player", f.player},
+                     {"kick_robot", k.number},
+                     {"kick_begin_frame", robots[k.number - 1].clock.frameBase + k.beginCycle},
+                     {"entered", f.entered},
+                     {"gc_s", f.gcTime - gcStart}});
+  }
+  truth["pushing_fouls"] = fouls;
   // The truth labels per robot, by the first frame of their kick.
   std::vector<std::map<std::uint32_t, labels::LabeledInterval>> truthLabels(5);
   json kicks = json::array();

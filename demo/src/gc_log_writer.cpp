@@ -2,8 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 
 namespace kicklab::demo {
 namespace {
@@ -17,15 +19,23 @@ void timestamp(YAML::Emitter& out, double sinceStart) {
       << static_cast<long long>(std::llround((sinceStart - secs) * 1e9)) << YAML::EndMap;
 }
 
-void action(YAML::Emitter& out, double t, const std::string& type, const std::string& side = "") {
+std::string sideName(core::sim::Team team) {
+  return team == core::sim::Team::Home ? "home" : "away";
+}
+
+// An !action entry; `args` writes the action's argument map (GC3 VAction: {type, args}).
+void action(YAML::Emitter& out, double t, const std::string& type,
+            const std::function<void(YAML::Emitter&)>& args = {}) {
   out << YAML::BeginDoc << YAML::BeginMap;
   timestamp(out, t);
   out << YAML::Key << "entry" << YAML::Value << YAML::LocalTag("action") << YAML::BeginMap
       << YAML::Key << "source" << YAML::Value << "user" << YAML::Key << "action" << YAML::Value
       << YAML::BeginMap << YAML::Key << "type" << YAML::Value << type;
-  if (!side.empty())
-    out << YAML::Key << "args" << YAML::Value << YAML::BeginMap << YAML::Key << "side"
-        << YAML::Value << side << YAML::EndMap;
+  if (args) {
+    out << YAML::Key << "args" << YAML::Value << YAML::BeginMap;
+    args(out);
+    out << YAML::EndMap;
+  }
   out << YAML::EndMap << YAML::EndMap << YAML::EndMap;
 }
 
@@ -72,20 +82,63 @@ core::Status writeGcLog(const std::filesystem::path& path, const core::sim::Game
       << YAML::EndMap << YAML::EndMap << YAML::EndMap;
 
   // The log has what the operator entered, when it was entered: a whistled PLAYING or goal a
-  // reaction time after the whistle (StateChange::gcTime, Goal::gcTime).
-  const auto& goals = game.goals();
-  size_t nextGoal = 0;
+  // reaction time after the whistle (StateChange::gcTime, Goal::gcTime), a set play or a foul
+  // a reaction time after the referee's call, unless the operator missed it.
+  struct Entry {
+    double gcTime;
+    std::function<void(YAML::Emitter&)> write;
+  };
+  std::vector<Entry> entries;
   int home = 0, away = 0;
-  for (const auto& change : game.stateChanges()) {
-    while (nextGoal < goals.size() && goals[nextGoal].gcTime <= change.gcTime + 1e-9) {
-      const auto& g = goals[nextGoal++];
-      action(out, g.gcTime - clock.startTime, "goal",
-             g.scorer == core::sim::Team::Home ? "home" : "away");
-      (g.scorer == core::sim::Team::Home ? home : away) += 1;
-    }
-    const double t = change.gcTime - clock.startTime;
-    action(out, t, actionFor(change.state));
-    gameState(out, t, change.state, home, away);
+  for (const auto& g : game.goals()) {
+    const std::string side = sideName(g.scorer);
+    entries.push_back({g.gcTime, [=](YAML::Emitter& e) {
+                         action(e, g.gcTime - clock.startTime, "goal", [&](YAML::Emitter& a) {
+                           a << YAML::Key << "side" << YAML::Value << side;
+                         });
+                       }});
+  }
+  for (const auto& change : game.stateChanges())
+    entries.push_back({change.gcTime, [&, change](YAML::Emitter& e) {
+                         const double t = change.gcTime - clock.startTime;
+                         action(e, t, actionFor(change.state));
+                         gameState(e, t, change.state, home, away);
+                       }});
+  // GC3 start_set_play.rs: StartSetPlay {side, setPlay}; the UI offers goal kick, kick-in and
+  // corner kick per team (frontend/src/actions.js).
+  for (const auto& c : game.setPlays()) {
+    if (!c.entered) continue;
+    entries.push_back(
+        {c.gcTime, [=](YAML::Emitter& e) {
+           action(e, c.gcTime - clock.startTime, "startSetPlay", [&](YAML::Emitter& a) {
+             a << YAML::Key << "side" << YAML::Value << sideName(c.team) << YAML::Key << "setPlay"
+               << YAML::Value << std::string(core::sim::setPlayName(c.kind));
+           });
+         }});
+  }
+  // A pushing foul is one click: penalize with call "foul", which penalizes the player and
+  // starts the pushing free kick for the other team itself (GC3 penalize.rs); the UI has no
+  // separate pushing-free-kick button.
+  for (const auto& f : game.pushingFouls()) {
+    if (!f.entered) continue;
+    entries.push_back({f.gcTime, [=](YAML::Emitter& e) {
+                         action(e, f.gcTime - clock.startTime, "penalize", [&](YAML::Emitter& a) {
+                           a << YAML::Key << "side" << YAML::Value << sideName(f.offender)
+                             << YAML::Key << "player" << YAML::Value << f.player << YAML::Key
+                             << "call" << YAML::Value << "foul";
+                         });
+                       }});
+  }
+  // Ties keep the order above (a goal before the state change it causes).
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Entry& a, const Entry& b) { return a.gcTime < b.gcTime - 1e-9; });
+  // The scores in a !gameState count the goals entered before it.
+  const auto& goals = game.goals();
+  for (const Entry& entry : entries) {
+    home = away = 0;
+    for (const auto& g : goals)
+      if (g.gcTime <= entry.gcTime + 1e-9) (g.scorer == core::sim::Team::Home ? home : away) += 1;
+    entry.write(out);
   }
   if (!out.good()) return core::Error{path.string() + ": YAML emitter: " + out.GetLastError()};
   std::ofstream file(path);

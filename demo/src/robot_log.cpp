@@ -31,7 +31,8 @@ log::BehaviorDefinition demoBehavior(log::LogStyle style) {
       {"stand_up", {"get_up"}},
   };
   for (auto& o : log::rc15AttackOptions()) d.options.push_back(std::move(o));
-  d.enumerations = {log::gameStateEnumeration(style), log::actionTypeEnumeration(style)};
+  d.enumerations = {log::gameStateEnumeration(style), log::actionTypeEnumeration(style),
+                    log::motionTypeEnumeration(style), log::fallDownStateEnumeration()};
   d.inputSymbols = {
       {"robot_pose.x", 0.0, ""},
       {"robot_pose.y", 0.0, ""},
@@ -44,35 +45,101 @@ log::BehaviorDefinition demoBehavior(log::LogStyle style) {
       {"game.state", EnumElementName{log::gameStateElement("initial")}, "game.state"},
       {"attack.best_action", EnumElementName{log::actionTypeElement(style, ActionType::None)},
        "attack.action_type"},
+      {"fall_down_state", EnumElementName{log::fallDownStateElement("upright")}, "fall_down_state"},
+      {"executed_motion.type", EnumElementName{log::motionTypeElement("stand")}, "motion.type"},
   };
+  for (const auto& name : log::collisionSymbols(style)) d.inputSymbols.push_back({name, false, ""});
   return d;
 }
 
 core::Result<RobotLog> RobotLog::create(const std::filesystem::path& path, RobotClock clock,
-                                        log::LogStyle style) {
+                                        log::LogStyle style, std::uint64_t noiseSeed) {
   std::error_code ec;
   std::filesystem::create_directories(path.parent_path(), ec);
   auto out = log::LogWriter::create(path);
   if (!out) return core::Error{out.error()};
-  RobotLog r(std::make_unique<log::LogWriter>(std::move(*out)), clock, style);
+  RobotLog r(std::make_unique<log::LogWriter>(std::move(*out)), clock, style, noiseSeed);
   auto behavior = log::BehaviorLogWriter::create(*r.out_, demoBehavior(style));
   if (!behavior) return core::Error{path.string() + ": " + behavior.error()};
   r.behavior_ = std::make_unique<log::BehaviorLogWriter>(std::move(*behavior));
   return r;
 }
 
-RobotLog::RobotLog(std::unique_ptr<log::LogWriter> out, RobotClock clock, log::LogStyle style)
-    : out_(std::move(out)), clock_(clock), style_(style) {}
+RobotLog::RobotLog(std::unique_ptr<log::LogWriter> out, RobotClock clock, log::LogStyle style,
+                   std::uint64_t noiseSeed)
+    : out_(std::move(out)), clock_(clock), style_(style), noise_(noiseSeed) {}
 RobotLog::RobotLog(RobotLog&&) noexcept = default;
 RobotLog& RobotLog::operator=(RobotLog&&) noexcept = default;
 RobotLog::~RobotLog() = default;
 
+void RobotLog::bodyEvidence(int cycle, const core::sim::RobotSnapshot& r, log::FrameRecord& f) {
+  // Falls: the state the body state filter shows, a few cycles late (robot_log.h).
+  if (r.activity == Activity::Fallen && !fall_) {
+    Fall fall;
+    fall.startCycle = cycle;
+    fall.front = noise_.uniform() < 0.6;
+    fall.shownCycle = cycle + 4 + static_cast<int>(noise_.uniform(0.0, 4.0));
+    fall.uprightCycle = fall.shownCycle + static_cast<int>(noise_.uniform(45.0, 75.0));
+    fall.sidePrelude = noise_.uniform() < 0.15;
+    if (noise_.uniform() < 0.05)
+      fall.flickerCycle = static_cast<int>(noise_.uniform(fall.shownCycle + 2, fall.uprightCycle));
+    fall_ = fall;
+  }
+  std::string state = "upright";
+  if (fall_) {
+    const Fall& fl = *fall_;
+    const bool lying =
+        cycle >= fl.shownCycle && cycle < fl.uprightCycle &&
+        !(fl.flickerCycle >= 0 && cycle >= fl.flickerCycle && cycle < fl.flickerCycle + 2);
+    if (lying)
+      state = fl.sidePrelude && cycle == fl.shownCycle ? "lying_on_left_side"
+              : fl.front                               ? "lying_on_front"
+                                                       : "lying_on_back";
+    if (cycle > fl.shownCycle) standingUp_ = true;
+    if (r.activity != Activity::Fallen) {
+      fall_.reset();
+      standingUp_ = false;
+    }
+  }
+  std::string motion;
+  if (standingUp_) {
+    motion = fall_ && !fall_->front ? "stand_up_from_back" : "stand_up_from_front";
+  } else if (r.activity == Activity::Fallen) {
+    motion = lastMotion_;  // the motion runs on until the behavior reacts to the fall
+  } else {
+    const bool walking = r.activity == Activity::Positioning ||
+                         r.activity == Activity::Approaching || r.activity == Activity::Turning ||
+                         r.activity == Activity::Kicking;
+    motion = walking ? "walk" : "stand";
+  }
+  lastMotion_ = motion;
+  f.symbols["fall_down_state"] = EnumElementName{log::fallDownStateElement(state)};
+  f.symbols["executed_motion.type"] = EnumElementName{log::motionTypeElement(motion)};
+
+  // Arm collisions (2019): SensorSymbols' symbol is true for 100 ms after a detection.
+  if (style_ == log::LogStyle::Naoth2015) return;  // collision.colliding stays false
+  const bool contactStarts = r.contact && !wasInContact_;
+  wasInContact_ = r.contact;
+  const bool spurious = noise_.uniform() < 1.0 / (60.0 * 30.0);
+  if ((contactStarts && noise_.uniform() < 0.6) || (spurious && cycle >= armCollisionUntil_)) {
+    armCollisionFrom_ = cycle + 1 + static_cast<int>(noise_.uniform(0.0, 2.0));
+    armCollisionUntil_ = armCollisionFrom_ + 3;
+    leftArm_ = noise_.uniform() < 0.5;
+  }
+  const bool colliding = cycle >= armCollisionFrom_ && cycle < armCollisionUntil_;
+  const auto names = log::collisionSymbols(style_);
+  f.symbols[names[0]] = colliding && leftArm_;
+  f.symbols[names[1]] = colliding && !leftArm_;
+}
+
 core::Status RobotLog::write(int cycle, double time, const core::sim::RobotSnapshot& r) {
-  // GameLogger.cpp (2015): in INITIAL only the first frame is recorded.
+  // GameLogger.cpp (2015): in INITIAL only the first frame is recorded. The body evidence
+  // runs on every cycle, logged or not.
   const bool initial = r.believedState == core::sim::GameState::Initial;
+  log::FrameRecord f;
+  bodyEvidence(cycle, r, f);
   if (style_ == log::LogStyle::Naoth2015 && initial && wasInitial_) return core::Ok{};
   wasInitial_ = initial;
-  log::FrameRecord f;
   f.frameNumber = clock_.frameBase + static_cast<std::uint32_t>(cycle);
   f.timeMs = clock_.logMs(time);
   if (r.activity != lastActivity_) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "kicklab/core/result.h"
+#include "kicklab/core/rng.h"
 #include "kicklab/core/sim/game.h"
 #include "kicklab/log/behavior_writer.h"
 #include "kicklab/log/naoth_conventions.h"
@@ -31,10 +32,23 @@ struct RobotClock {
 /// robot code of `style` did (naoth_conventions.h).
 log::BehaviorDefinition demoBehavior(log::LogStyle style);
 
+/// Besides the behavior's view (pose, ball, game state, best action), each frame carries the
+/// body evidence as the robot code of `style` logged it (naoth_conventions.h):
+/// - `fall_down_state`: lying_on_front/back from 4–7 cycles after a fall (BodyStateProvider
+///   averages 10 inertial readings) until the stand-up motion raises the torso 1.5–2.5 s later,
+///   upright otherwise; in 15 % of the falls a side state shows for a cycle first, in 5 % the
+///   state flickers back to upright for two cycles while lying.
+/// - `executed_motion.type`: "walk" while walking and kicking (the striker's kicks are
+///   step-control kicks of the walk), "stand" while standing, "stand_up_from_front/back" from
+///   the cycle after the fall shows until the robot stands again.
+/// - collisions: 2015 `collision.colliding` (registered, never true, as on RC15 robots); 2019
+///   `body.collision.arm.left/right`, true for 3 cycles (100 ms) when the detector notices a
+///   contact (60 % of the contact episodes), and about once a minute without one.
 class RobotLog {
  public:
+  /// `noiseSeed`: the robot's own stream for the body evidence (deterministic per seed).
   static core::Result<RobotLog> create(const std::filesystem::path& path, RobotClock clock,
-                                       log::LogStyle style);
+                                       log::LogStyle style, std::uint64_t noiseSeed);
   RobotLog(RobotLog&&) noexcept;
   RobotLog& operator=(RobotLog&&) noexcept;
   ~RobotLog();
@@ -45,7 +59,9 @@ class RobotLog {
   const RobotClock& clock() const { return clock_; }
 
  private:
-  RobotLog(std::unique_ptr<log::LogWriter> out, RobotClock clock, log::LogStyle style);
+  RobotLog(std::unique_ptr<log::LogWriter> out, RobotClock clock, log::LogStyle style,
+           std::uint64_t noiseSeed);
+  void bodyEvidence(int cycle, const core::sim::RobotSnapshot& r, log::FrameRecord& f);
   std::unique_ptr<log::LogWriter> out_;
   std::unique_ptr<log::BehaviorLogWriter> behavior_;
   RobotClock clock_;
@@ -53,6 +69,23 @@ class RobotLog {
   bool wasInitial_ = false;
   core::sim::Activity lastActivity_ = core::sim::Activity::Standing;
   std::int64_t activitySinceMs_ = 0;
+
+  // The body evidence's own state (bodyEvidence()).
+  core::Rng noise_;
+  struct Fall {
+    int startCycle = 0;
+    int shownCycle = 0;    // first cycle with a lying state
+    int uprightCycle = 0;  // first cycle upright again (the torso raised)
+    bool front = true;
+    bool sidePrelude = false;
+    int flickerCycle = -1;  // two cycles upright from here, or -1
+  };
+  std::optional<Fall> fall_;
+  bool standingUp_ = false;
+  bool wasInContact_ = false;
+  int armCollisionFrom_ = -1, armCollisionUntil_ = -1;  // cycles, [from, until)
+  bool leftArm_ = true;
+  std::string lastMotion_ = "stand";
 };
 
 }  // namespace kicklab::demo

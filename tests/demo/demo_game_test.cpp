@@ -18,6 +18,7 @@
 #include "kicklab/db/database.h"
 #include "kicklab/demo/demo_game.h"
 #include "kicklab/labels/io.h"
+#include "kicklab/log/gc_log.h"
 #include "kicklab/log/log_analysis.h"
 #include "kicklab/log/log_reader.h"
 #include "kicklab/pipeline/import.h"
@@ -37,12 +38,12 @@ namespace {
 // One short game (seed 5, 1.5 min, 320x180) per log style and chapter count, made once:
 // ctest runs every test in its own process, so it is generated into a private folder, renamed
 // into place and reused by the others. `chapters` > 1 writes its video as GoPro chapters.
-// Bump the "-v3" when the generator changes what it writes. Returns the folder that holds
+// Bump the "-v4" when the generator changes what it writes. Returns the folder that holds
 // RC15-test-half1/, or "" when generation failed.
 fs::path sharedDemoGame(const std::string& style, int chapters = 1) {
   render::ensureOffscreenGui();  // rendering needs Qt's fonts
   const fs::path shared = fs::path(KICKLAB_BINARY_DIR) / "test-data" /
-                          ("demo-rc15-seed5-v3-" + style +
+                          ("demo-rc15-seed5-v4-" + style +
                            (chapters > 1 ? "-chapters" + std::to_string(chapters) : ""));
   if (!fs::exists(shared / "RC15-test-half1" / "truth.json")) {
     const fs::path mine = shared.string() + ".tmp" + std::to_string(getpid());
@@ -300,6 +301,110 @@ TEST_F(DemoGame, SyncRecoversTheTrueClocksFromAutomaticAnchors) {
   EXPECT_GE(driftChecked, 3);
 }
 
+// Issue 16: the body evidence, read back through the real reader, against truth.json: every
+// kick runs as the walk's step-control kick, a kick that fell shows lying_* and a stand-up
+// motion within 5 s, no other kick shows a fall; arm collisions (2019 only) last 100 ms.
+void expectBodyEvidenceMatchesTheTruth(const fs::path& game, const nlohmann::json& truth,
+                                       bool armCollisions) {
+  int falls = 0, fallsSeen = 0;
+  for (const auto& r : truth["robots"]) {
+    auto reader = log::LogReader::open(game / r["log"].get<std::string>());
+    ASSERT_TRUE(reader) << reader.error();
+    const auto a = log::analyzeLog(*reader, log::KickRules::naoth2015());
+    std::map<std::uint32_t, const log::LoggedState*> at;
+    int run = 0;
+    for (const auto& st : a.states) {
+      at[st.frame] = &st;
+      EXPECT_NE(st.fallDownState, "") << st.frame;
+      EXPECT_NE(st.executedMotion, "") << st.frame;
+      EXPECT_EQ(st.armCollision.has_value(), armCollisions) << st.frame;
+      run = st.armCollision.value_or(false) ? run + 1 : 0;
+      EXPECT_LE(run, 3) << "arm collision longer than 100 ms at frame " << st.frame;
+    }
+    for (const auto& k : truth["kicks"]) {
+      if (k["robot"] != r["number"]) continue;
+      const std::uint32_t begin = k["begin_frame"], end = k["end_frame"];
+      ASSERT_TRUE(at.count(begin)) << begin;
+      EXPECT_EQ(at[begin]->executedMotion, "walk") << "kick at frame " << begin;
+      bool lying = false, standingUp = false;
+      for (std::uint32_t f = begin; f <= begin + 150; ++f) {
+        if (!at.count(f)) continue;
+        lying |= at[f]->fallDownState.rfind("lying_", 0) == 0;
+        standingUp |= at[f]->executedMotion.rfind("stand_up_from_", 0) == 0;
+      }
+      if (k["fell"].get<bool>()) {
+        ++falls;
+        fallsSeen += lying;
+        EXPECT_TRUE(lying && standingUp) << "fall after the kick at frame " << begin;
+      } else {
+        for (std::uint32_t f = begin; f <= end; ++f)
+          if (at.count(f)) {
+            EXPECT_EQ(at[f]->fallDownState, "upright") << f;
+          }
+      }
+    }
+  }
+  EXPECT_GE(falls, 1) << "the test game should hold a fall";
+  EXPECT_EQ(fallsSeen, falls);
+}
+
+// Issue 16: what the operator entered is in the GameController log as GC3 writes it, read back
+// with parseGc3Log: every entered set play after an out, every entered pushing foul (with the
+// pushing free kick GC3 starts from it), nothing the operator missed.
+void expectGcLogHoldsTheEnteredCalls(const fs::path& game, const nlohmann::json& truth) {
+  const auto dir = game / "gc_logs";
+  ASSERT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
+  auto gc = log::readGcLog(fs::directory_iterator(dir)->path());
+  ASSERT_TRUE(gc) << gc.error();
+  EXPECT_TRUE(gc->problems.empty()) << gc->problems.front();
+  std::vector<const log::GcEvent*> setPlays, penalties, freeKicks;
+  for (const auto& e : gc->events) {
+    if (e.kind == log::GcEventKind::Penalty) penalties.push_back(&e);
+    if (e.kind == log::GcEventKind::SetPlay)
+      (e.setPlay == "pushingFreeKick" ? freeKicks : setPlays).push_back(&e);
+  }
+  std::vector<nlohmann::json> entered, fouls;
+  for (const auto& c : truth["set_plays"])
+    if (c["entered"].get<bool>()) entered.push_back(c);
+  for (const auto& f : truth["pushing_fouls"])
+    if (f["entered"].get<bool>()) fouls.push_back(f);
+  // The 2019 test game has two outs and a foul, the 2015 one three fouls and no out.
+  EXPECT_GE(truth["set_plays"].size() + truth["pushing_fouls"].size(), 1u)
+      << "the test game should hold a call";
+  EXPECT_EQ(truth["set_plays"].size(), truth["outs"].get<std::size_t>());
+  ASSERT_EQ(setPlays.size(), entered.size());
+  for (std::size_t i = 0; i < entered.size(); ++i) {
+    EXPECT_EQ(setPlays[i]->setPlay, entered[i]["set_play"]) << i;
+    EXPECT_EQ(setPlays[i]->side, entered[i]["side"]) << i;
+    EXPECT_NEAR(setPlays[i]->time, entered[i]["gc_s"].get<double>(), 1e-6) << i;
+    const double delay = entered[i]["gc_s"].get<double>() +
+                         truth["gc_log"]["video_offset_s"].get<double>() -
+                         entered[i]["video_s"].get<double>();
+    EXPECT_GE(delay, 0.3 - 1e-6) << i;
+    EXPECT_LE(delay, 1.0 + 1e-6) << i;
+  }
+  ASSERT_EQ(penalties.size(), fouls.size());
+  ASSERT_EQ(freeKicks.size(), fouls.size());
+  for (std::size_t i = 0; i < fouls.size(); ++i) {
+    EXPECT_EQ(penalties[i]->call, "foul");
+    EXPECT_EQ(penalties[i]->side, fouls[i]["side"]);
+    EXPECT_EQ(penalties[i]->player, fouls[i]["player"].get<int>());
+    EXPECT_NEAR(penalties[i]->time, fouls[i]["gc_s"].get<double>(), 1e-6);
+    EXPECT_EQ(freeKicks[i]->side, "home");  // the fouled team
+    EXPECT_DOUBLE_EQ(freeKicks[i]->time, penalties[i]->time);
+  }
+}
+
+TEST_F(DemoGame, BodyEvidenceMatchesTheTruth) {
+  ASSERT_EQ(status_, "");
+  expectBodyEvidenceMatchesTheTruth(game(), truth_, true);
+}
+
+TEST_F(DemoGame, GameControllerLogHoldsTheEnteredSetPlaysAndFouls) {
+  ASSERT_EQ(status_, "");
+  expectGcLogHoldsTheEnteredCalls(game(), truth_);
+}
+
 // The 2015 style, as on the thesis' games: no WhistlePercept, states from GameController packets.
 class DemoGame2015 : public DemoGame {
  protected:
@@ -380,6 +485,16 @@ TEST_F(DemoGame2015, LogsAreWrittenAsThe2015RobotCodeDid) {
   }
   expectImportedEventsMatchTheTruthKicks(game(), truth_);
   expectReplayAgreesWithTheLoggedDecisions(game());
+}
+
+TEST_F(DemoGame2015, BodyEvidenceMatchesTheTruth) {
+  ASSERT_EQ(status_, "");
+  expectBodyEvidenceMatchesTheTruth(game(), truth_, false);  // collision.colliding is not read
+}
+
+TEST_F(DemoGame2015, GameControllerLogHoldsTheEnteredSetPlaysAndFouls) {
+  ASSERT_EQ(status_, "");
+  expectGcLogHoldsTheEnteredCalls(game(), truth_);
 }
 
 }  // namespace kicklab::demo
