@@ -9,6 +9,7 @@ add_library(kicklab_app STATIC
   src/hotkey_focus.cpp
   src/label_commands.cpp
   src/label_panel.cpp
+  src/label_suggestions.cpp
   src/log_track.cpp
   src/main_window.cpp
   src/sample_decision.cpp

@@ -26,12 +26,20 @@ class AnnotationModel : public QObject {
   /// Loads the annotator's annotation of `eventId` (0 = none).
   void showEvent(std::int64_t eventId);
   std::int64_t eventId() const { return eventId_; }
+  /// The annotator has an annotation of the current event (a database row, even with no label
+  /// set): its labels are the person's. Before that the label panel shows the suggestions.
+  bool confirmed() const { return confirmed_; }
   bool isSet(const std::string& key) const { return labels_.count(key) != 0; }
+  const std::set<std::string>& labels() const { return labels_; }
   const std::string& comment() const { return comment_; }
 
   /// Sets or clears a label of any event of the session; true when stored.
   bool writeLabel(std::int64_t eventId, const std::string& key, bool on);
   bool writeComment(std::int64_t eventId, const std::string& comment);
+  /// Makes the annotator's labels of any event of the session exactly `labels`, keeping its
+  /// stored comment, with one db::Database::putAnnotation (one transaction, an audit row per
+  /// changed label); `what` names the change for saved(). True when stored.
+  bool writeLabels(std::int64_t eventId, const std::set<std::string>& labels, const QString& what);
 
  signals:
   /// The current event's labels or comment changed.
@@ -45,6 +53,7 @@ class AnnotationModel : public QObject {
 
   Session& session_;
   std::int64_t eventId_ = 0;
+  bool confirmed_ = false;
   std::set<std::string> labels_;
   std::string comment_;
 };

@@ -53,6 +53,16 @@ QVariant EventListModel::data(const QModelIndex& index, int role) const {
         return formatVideoTime(session_.eventVideoBegin(event));
       case kAction:
         return QString::fromStdString(e.event.action);
+      case kSuggestions:
+        switch (e.suggestionState) {
+          case SuggestionState::kNone:
+            return QString();
+          case SuggestionState::kCertain:
+            return tr("certain");
+          case SuggestionState::kUncertain:
+            return tr("%1 uncertain").arg(uncertainCount(e.suggestions, session_.scheme()));
+        }
+        return {};
       case kLabeled: {
         QStringList who;
         for (const auto& a : e.annotators) who << QString::fromStdString(a);
@@ -69,6 +79,9 @@ QVariant EventListModel::data(const QModelIndex& index, int role) const {
   }
   if (role == Qt::ForegroundRole && index.column() == kLabeled && !e.labeled)
     return QColor(Qt::darkGray);
+  if (role == Qt::ForegroundRole && index.column() == kSuggestions)
+    return e.suggestionState == SuggestionState::kUncertain ? QColor(0xc0, 0x70, 0x00)
+                                                            : QColor(0x20, 0x60, 0xc0);
   return {};
 }
 
@@ -81,6 +94,8 @@ QVariant EventListModel::headerData(int section, Qt::Orientation o, int role) co
       return tr("Video time");
     case kAction:
       return tr("Action");
+    case kSuggestions:
+      return tr("Suggestions");
     case kLabeled:
       return tr("Labeled by");
     default:
@@ -100,6 +115,16 @@ bool EventListModel::passes(int event) const {
   if (!filter_.action.empty() && e.event.action != filter_.action) return false;
   if (filter_.labeled == EventFilter::Labeled::kLabeled && !e.labeled) return false;
   if (filter_.labeled == EventFilter::Labeled::kUnlabeled && e.labeled) return false;
+  switch (filter_.suggested) {
+    case EventFilter::Suggested::kAll:
+      return true;
+    case EventFilter::Suggested::kUncertain:
+      return e.suggestionState == SuggestionState::kUncertain;
+    case EventFilter::Suggested::kCertain:
+      return e.suggestionState == SuggestionState::kCertain;
+    case EventFilter::Suggested::kNone:
+      return e.suggestionState == SuggestionState::kNone;
+  }
   return true;
 }
 

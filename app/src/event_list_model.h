@@ -1,7 +1,9 @@
 #pragma once
-// The game's kick events as a table (robot, video time, action, labeled by), filtered by robot,
-// action and labeled state, and the current event with next/previous/next-unlabeled navigation
-// over the filtered rows. GUI thread only; the Session must outlive both.
+// The game's kick events as a table (robot, video time, action, suggestions, labeled by),
+// filtered by robot, action, labeled state and the state of their suggestions, and the current
+// event with next/previous/next-unlabeled navigation over the filtered rows. "Labeled" is
+// EventEntry::labeled: confirmed by this annotator (an annotation row), whether or not the event
+// has suggestions. GUI thread only; the Session must outlive both.
 
 #include <QAbstractTableModel>
 #include <string>
@@ -16,16 +18,22 @@ QString formatVideoTime(double seconds);
 
 struct EventFilter {
   enum class Labeled { kAll, kLabeled, kUnlabeled };
+  /// By EventEntry::suggestionState (label_suggestions.h): every event, those whose suggestions
+  /// are uncertain, those whose suggestions are all certain, those without suggestions.
+  enum class Suggested { kAll, kUncertain, kCertain, kNone };
   int player = 0;      ///< 0 = every robot
   std::string action;  ///< "" = every action
   Labeled labeled = Labeled::kAll;
+  Suggested suggested = Suggested::kAll;
 };
 
 class EventListModel : public QAbstractTableModel {
   Q_OBJECT
 
  public:
-  enum Column { kRobot, kTime, kAction, kLabeled, kColumnCount };
+  /// kSuggestions: "" without suggestions, "certain", or "N uncertain" (labels of the scheme not
+  /// certain, label_suggestions.h).
+  enum Column { kRobot, kTime, kAction, kSuggestions, kLabeled, kColumnCount };
 
   explicit EventListModel(Session& session, QObject* parent = nullptr);
 

@@ -50,4 +50,20 @@ bool SetCommentCommand::mergeWith(const QUndoCommand* other) {
   return true;
 }
 
+AcceptSuggestionsCommand::AcceptSuggestionsCommand(AnnotationModel& model, std::int64_t eventId,
+                                                   std::set<std::string> before,
+                                                   std::set<std::string> after)
+    : model_(model), eventId_(eventId), before_(std::move(before)), after_(std::move(after)) {
+  setText(QObject::tr("accept suggestions"));
+}
+
+void AcceptSuggestionsCommand::redo() {
+  if (!model_.writeLabels(eventId_, after_, QObject::tr("suggestions accepted"))) setObsolete(true);
+}
+
+void AcceptSuggestionsCommand::undo() {
+  if (!model_.writeLabels(eventId_, before_, QObject::tr("labels before accepting restored")))
+    setObsolete(true);
+}
+
 }  // namespace kicklab::app

@@ -7,6 +7,7 @@
 
 #include <QUndoCommand>
 #include <cstdint>
+#include <set>
 #include <string>
 
 namespace kicklab::app {
@@ -41,6 +42,23 @@ class SetCommentCommand : public QUndoCommand {
   AnnotationModel& model_;
   std::int64_t eventId_;
   std::string before_, after_;
+};
+
+/// Accepting an event's suggestions (issue 16): the annotator's label set before and after, each
+/// written with one AnnotationModel::writeLabels (one putAnnotation, one transaction). One undo
+/// step; never merges. Undo restores the label set before; the annotation row stays, so an event
+/// confirmed by accepting stays confirmed (with the labels it had before, none if it had none).
+class AcceptSuggestionsCommand : public QUndoCommand {
+ public:
+  AcceptSuggestionsCommand(AnnotationModel& model, std::int64_t eventId,
+                           std::set<std::string> before, std::set<std::string> after);
+  void redo() override;
+  void undo() override;
+
+ private:
+  AnnotationModel& model_;
+  std::int64_t eventId_;
+  std::set<std::string> before_, after_;
 };
 
 }  // namespace kicklab::app

@@ -1,6 +1,7 @@
 #include "label_panel.h"
 
 #include <QCheckBox>
+#include <QColor>
 #include <QComboBox>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -8,6 +9,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPalette>
 #include <QPushButton>
 #include <QTableView>
 #include <QTime>
@@ -18,6 +20,7 @@
 #include "annotation_model.h"
 #include "event_list_model.h"
 #include "label_commands.h"
+#include "label_suggestions.h"
 #include "session.h"
 
 namespace kicklab::app {
@@ -36,24 +39,36 @@ LabelPanel::LabelPanel(Session& session, AnnotationModel& annotations, EventList
       robot_(new QComboBox(this)),
       action_(new QComboBox(this)),
       labeled_(new QComboBox(this)),
+      suggested_(new QComboBox(this)),
+      accept_(new QPushButton(tr("Accept suggestions (Return)"), this)),
       table_(new QTableView(this)) {
   header_->setTextFormat(Qt::RichText);
   header_->setWordWrap(true);
   comment_->setPlaceholderText(tr("comment (Ctrl+Return to edit, Enter stores it)"));
   saved_->setTextFormat(Qt::PlainText);
   labeled_->addItems({tr("all"), tr("labeled"), tr("unlabeled")});
+  // In EventFilter::Suggested order.
+  suggested_->addItems({tr("all"), tr("uncertain"), tr("certain"), tr("none")});
+  suggested_->setToolTip(
+      tr("Suggestions: uncertain = some label unknown, without a suggestion or below %1 "
+         "confidence")
+          .arg(kCertainConfidence, 0, 'f', 2));
 
   auto* nav = new QHBoxLayout;
   auto* prev = new QPushButton(tr("◀ Previous"), this);
   auto* next = new QPushButton(tr("Next ▶"), this);
   auto* unl = new QPushButton(tr("Next unlabeled (U)"), this);
-  for (auto* b : {prev, next, unl}) {
+  accept_->setToolTip(
+      tr("Make the suggested yes and no labels yours (one undo step), then go "
+         "to the next event"));
+  for (auto* b : {accept_, prev, next, unl}) {
     b->setFocusPolicy(Qt::NoFocus);
     nav->addWidget(b);
   }
   connect(prev, &QPushButton::clicked, &events_, &EventListModel::previous);
   connect(next, &QPushButton::clicked, &events_, &EventListModel::next);
   connect(unl, &QPushButton::clicked, &events_, &EventListModel::nextUnlabeled);
+  connect(accept_, &QPushButton::clicked, this, &LabelPanel::acceptSuggestions);
 
   auto* filters = new QHBoxLayout;
   filters->addWidget(new QLabel(tr("Robot"), this));
@@ -62,7 +77,9 @@ LabelPanel::LabelPanel(Session& session, AnnotationModel& annotations, EventList
   filters->addWidget(action_);
   filters->addWidget(new QLabel(tr("Show"), this));
   filters->addWidget(labeled_);
-  for (auto* c : {robot_, action_, labeled_}) {
+  filters->addWidget(new QLabel(tr("Suggestions"), this));
+  filters->addWidget(suggested_);
+  for (auto* c : {robot_, action_, labeled_, suggested_}) {
     c->setFocusPolicy(Qt::NoFocus);
     connect(c, QOverload<int>::of(&QComboBox::activated), this, &LabelPanel::applyFilter);
   }
@@ -159,14 +176,13 @@ void LabelPanel::rebuildBoxes() {
       check->setFocusPolicy(Qt::NoFocus);
       v->addWidget(check);
       boxes_[label.key] = check;
+      boxText_[label.key] = check->text();
       const std::string key = label.key;
-      connect(check, &QCheckBox::clicked, this, [this, key, check](bool on) {
-        const std::int64_t id = annotations_.eventId();
-        if (id == 0) {
-          check->setChecked(false);
-          return;
-        }
-        undo_.push(new SetLabelCommand(annotations_, id, key, on));
+      // The box may show a suggestion: what a click toggles is the stored label, as the hotkey.
+      connect(check, &QCheckBox::clicked, this, [this, key] {
+        if (annotations_.eventId() != 0)
+          undo_.push(new SetLabelCommand(annotations_, annotations_.eventId(), key,
+                                         !annotations_.isSet(key)));
         updateBoxes();
       });
     }
@@ -194,6 +210,7 @@ void LabelPanel::applyFilter() {
   f.player = robot_->currentData().toInt();
   f.action = action_->currentData().toString().toStdString();
   f.labeled = static_cast<EventFilter::Labeled>(labeled_->currentIndex());
+  f.suggested = static_cast<EventFilter::Suggested>(suggested_->currentIndex());
   events_.setFilter(f);
 }
 
@@ -207,8 +224,16 @@ void LabelPanel::updateHeader() {
   const auto& log = session_.logs()[e.log].log;
   QStringList who;
   for (const auto& a : e.annotators) who << QString::fromStdString(a);
+  QString suggested = tr("no suggestions");
+  if (e.suggestionState == SuggestionState::kCertain)
+    suggested = tr("<span style='color:#2060c0'>suggestions certain</span> — Return accepts them");
+  else if (e.suggestionState == SuggestionState::kUncertain)
+    suggested = tr("<span style='color:#c07000'>suggestions: %1 of %2 labels uncertain</span> — "
+                   "Return accepts the rest")
+                    .arg(uncertainCount(e.suggestions, session_.scheme()))
+                    .arg(session_.scheme().labels.size());
   header_->setText(
-      tr("<b>Event %1/%2</b> · robot <b>#%3</b> %4 · %5 s (log %6 ms) · <b>%7</b><br>%8")
+      tr("<b>Event %1/%2</b> · robot <b>#%3</b> %4 · %5 s (log %6 ms) · <b>%7</b><br>%8 · %9")
           .arg(i + 1)
           .arg(session_.events().size())
           .arg(log.playerNumber)
@@ -220,11 +245,49 @@ void LabelPanel::updateHeader() {
                    ? tr("<span style='color:#2a8a2a'>labeled</span> by %1").arg(who.join(", "))
                : who.isEmpty() ? tr("<span style='color:#c07000'>not labeled</span>")
                                : tr("<span style='color:#c07000'>not labeled by you</span> (by %1)")
-                                     .arg(who.join(", "))));
+                                     .arg(who.join(", ")))
+          .arg(suggested));
+}
+
+const db::Suggestion* LabelPanel::suggestion(const std::string& key) const {
+  const int event = session_.eventIndex(annotations_.eventId());
+  if (annotations_.eventId() == 0 || event < 0) return nullptr;
+  for (const auto& s : session_.events()[event].suggestions)
+    if (s.key == key) return &s;
+  return nullptr;
 }
 
 void LabelPanel::updateBoxes() {
-  for (auto& [key, check] : boxes_) check->setChecked(annotations_.isSet(key));
+  std::map<std::string, QString> labelText;
+  for (const auto& label : session_.scheme().labels)
+    labelText[label.key] = QString::fromStdString(label.text);
+  for (auto& [key, check] : boxes_) {
+    const db::Suggestion* s = suggestion(key);
+    check->setToolTip(suggestionTooltip(labelText[key], s));
+    QFont font = check->font();
+    QPalette palette = check->palette();
+    if (annotations_.confirmed() || s == nullptr) {
+      check->setTristate(false);
+      check->setChecked(annotations_.isSet(key));
+      check->setText(boxText_[key]);
+      check->setProperty("suggestion", QString());
+      font.setItalic(false);
+      palette = QPalette();
+    } else {
+      const bool yes = s->value == db::SuggestedValue::kYes;
+      const bool no = s->value == db::SuggestedValue::kNo;
+      check->setCheckState(yes ? Qt::Checked : no ? Qt::Unchecked : Qt::PartiallyChecked);
+      check->setText(boxText_[key] + (yes  ? tr(" · yes %1").arg(s->confidence, 0, 'f', 2)
+                                      : no ? tr(" · no %1").arg(s->confidence, 0, 'f', 2)
+                                           : tr(" · unknown")));
+      check->setProperty("suggestion", QString::fromStdString(db::toString(s->value)));
+      font.setItalic(true);
+      palette.setColor(QPalette::WindowText,
+                       isCertain(*s) ? QColor(0x20, 0x60, 0xc0) : QColor(0xc0, 0x70, 0x00));
+    }
+    check->setFont(font);
+    check->setPalette(palette);
+  }
   const QString stored = QString::fromStdString(annotations_.comment());
   if (!comment_->hasFocus() || comment_->text() == stored) comment_->setText(stored);
 }
@@ -233,6 +296,48 @@ void LabelPanel::toggleLabel(const std::string& key) {
   const std::int64_t id = annotations_.eventId();
   if (id == 0 || box(key) == nullptr) return;
   undo_.push(new SetLabelCommand(annotations_, id, key, !annotations_.isSet(key)));
+}
+
+bool LabelPanel::acceptSuggestions() {
+  const std::int64_t id = annotations_.eventId();
+  const int event = session_.eventIndex(id);
+  if (id == 0 || event < 0) {
+    emit status(tr("no event: no suggestions to accept"), false);
+    return false;
+  }
+  const auto& suggestions = session_.events()[event].suggestions;
+  if (suggestions.empty()) {
+    emit status(tr("event %1 has no suggestions (replay suggest makes them): nothing accepted")
+                    .arg(event + 1),
+                false);
+    return false;
+  }
+  const std::set<std::string> before = annotations_.labels();
+  const std::set<std::string> after = acceptedLabels(before, suggestions);
+  int set = 0, cleared = 0, unknown = 0;
+  for (const auto& k : after) set += !before.count(k);
+  for (const auto& k : before) cleared += !after.count(k);
+  for (const auto& g : suggestions) unknown += g.value == db::SuggestedValue::kUnknown;
+  QString line;
+  if (annotations_.confirmed() && after == before) {
+    line = tr("event %1: your labels already agree with its suggestions").arg(event + 1);
+  } else {
+    undo_.push(new AcceptSuggestionsCommand(annotations_, id, before, after));
+    if (annotations_.eventId() != id || !annotations_.confirmed() ||
+        annotations_.labels() != after) {
+      emit status(tr("event %1: suggestions NOT accepted (%2)").arg(event + 1).arg(savedText()),
+                  true);
+      return false;
+    }
+    line = tr("event %1: suggestions accepted (%2 set, %3 cleared, %4 unknown left as they were)")
+               .arg(event + 1)
+               .arg(set)
+               .arg(cleared)
+               .arg(unknown);
+  }
+  if (!events_.next()) line += tr(" · last event of the list");
+  emit status(line, false);
+  return true;
 }
 
 void LabelPanel::commitComment() {

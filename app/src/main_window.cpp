@@ -10,8 +10,10 @@
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPointer>
 #include <QSettings>
 #include <QStatusBar>
 #include <set>
@@ -163,6 +165,15 @@ void MainWindow::installShortcuts() {
   // Not plain Return: the comment field needs Return to store itself.
   addKey(tr("Comment"), {QKeySequence(QStringLiteral("Ctrl+Return"))},
          [w] { w->labelPanel()->commentEdit()->setFocus(); });
+  // Return (and the keypad's Enter) accepts the suggestions, except while the comment is being
+  // edited: a window shortcut would take Return from the comment field (QLineEdit does not claim
+  // it in its ShortcutOverride), so the action is off while the field has the focus.
+  QAction* accept =
+      addKey(tr("Accept suggestions"), {QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter)},
+             [w] { w->labelPanel()->acceptSuggestions(); });
+  QPointer<QLineEdit> comment = w->labelPanel()->commentEdit();
+  connect(qApp, &QApplication::focusChanged, accept,
+          [accept, comment](QWidget*, QWidget* now) { accept->setEnabled(now != comment); });
 }
 
 void MainWindow::placeViews() {
@@ -183,6 +194,9 @@ void MainWindow::placeViews() {
     return d;
   };
   dock(w->labelPanel(), tr("Labels"), "labels", Qt::RightDockWidgetArea);
+  connect(w->labelPanel(), &LabelPanel::status, this, [this](const QString& text, bool problem) {
+    problem ? showProblem(text) : showStatus(text);
+  });
   hotkeyFocus_->allowEditor(w->labelPanel()->commentEdit());
   auto* field = dock(w->fieldView(), tr("Field"), "field", Qt::LeftDockWidgetArea);
   auto* sync = dock(w->syncPanel(), tr("Sync"), "sync", Qt::LeftDockWidgetArea);

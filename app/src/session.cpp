@@ -1,6 +1,7 @@
 #include "session.h"
 
 #include <algorithm>
+#include <map>
 
 #include "kicklab/labels/scheme.h"
 #include "kicklab/pipeline/sync.h"
@@ -91,6 +92,10 @@ core::Status Session::selectGame(int index) {
     applyClock(entry, *sync);
     logs_.push_back(std::move(entry));
   }
+  auto suggestions = db_.allSuggestions();
+  if (!suggestions) return core::Error{suggestions.error()};
+  std::map<std::int64_t, std::vector<db::Suggestion>> suggestionsByEvent;
+  for (auto& g : *suggestions) suggestionsByEvent[g.eventId].push_back(std::move(g));
   for (int li = 0; li < static_cast<int>(logs_.size()); ++li) {
     auto events = db_.kickEvents(logs_[li].log.id);
     if (!events) return core::Error{events.error()};
@@ -99,6 +104,10 @@ core::Status Session::selectGame(int index) {
       e.event = std::move(ev);
       e.log = li;
       updateLabeled(e);
+      if (auto it = suggestionsByEvent.find(e.event.id); it != suggestionsByEvent.end()) {
+        e.suggestions = suggestionsOfScheme(std::move(it->second), scheme_);
+        e.suggestionState = app::suggestionState(e.suggestions, scheme_);
+      }
       events_.push_back(std::move(e));
     }
   }
@@ -137,7 +146,6 @@ void Session::updateLabeled(EventEntry& e) {
   auto annotations = db_.annotations(e.event.id);
   if (!annotations) return;
   for (const auto& a : *annotations) {
-    if (a.labels.empty() && a.comment.empty()) continue;
     e.annotators.push_back(a.annotator);
     if (a.annotator == annotator_) e.labeled = true;
   }

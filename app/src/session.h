@@ -21,6 +21,7 @@
 
 #include "kicklab/core/result.h"
 #include "kicklab/db/database.h"
+#include "label_suggestions.h"
 #include "log_track.h"
 
 namespace kicklab::app {
@@ -50,9 +51,16 @@ struct LogEntry {
 
 struct EventEntry {
   db::KickEvent event;
-  int log = 0;                          ///< index into Session::logs()
-  bool labeled = false;                 ///< this annotator set a label or a comment
-  std::vector<std::string> annotators;  ///< everyone with a non-empty annotation
+  int log = 0;  ///< index into Session::logs()
+  /// Confirmed by this annotator: they have an annotation of the event (a row in the database,
+  /// also one whose labels were all cleared or that accepted "no" for every label). Suggestions
+  /// never make an event labeled; "next unlabeled" means not confirmed by this person.
+  bool labeled = false;
+  std::vector<std::string> annotators;  ///< everyone with an annotation of the event
+  /// `replay suggest`'s suggestions for the scheme's labels, in scheme order (label_suggestions.h;
+  /// keys of other schemes left out); empty when there are none. Read when the game is selected.
+  std::vector<db::Suggestion> suggestions;
+  SuggestionState suggestionState = SuggestionState::kNone;
 };
 
 class Session : public QObject {
@@ -74,7 +82,8 @@ class Session : public QObject {
 
   const std::vector<db::Game>& games() const { return games_; }
   int gameIndex() const { return game_; }
-  /// Loads game `index`'s logs, events, clocks and video; starts reading the log tracks.
+  /// Loads game `index`'s logs, events (with their labeled state and suggestions), clocks and
+  /// video; starts reading the log tracks.
   core::Status selectGame(int index);
   /// Re-reads the games (after an import) and reselects the current one (or the first).
   core::Status reload();
