@@ -6,6 +6,7 @@ add_executable(app_tests
   demo_fixture.cpp
   window_test.cpp
   models_test.cpp
+  suggestions_test.cpp
   crash_test.cpp
   menu_test.cpp
   chapters_test.cpp

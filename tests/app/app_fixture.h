@@ -40,6 +40,8 @@ class WindowTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dbPath_ = freshDemoCopy(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    prepareDatabase(dbPath_);
+    if (HasFatalFailure()) return;
     WindowOptions o;
     o.annotator = "tester";
     window_ = std::make_unique<MainWindow>(o);
@@ -53,6 +55,8 @@ class WindowTest : public ::testing::Test {
     ASSERT_GT(w().session().events().size(), 3u) << "the demo game has too few events";
   }
   void TearDown() override { window_.reset(); }
+  /// Called on the fresh copy of the demo database before the window opens it.
+  virtual void prepareDatabase(const std::string& /*path*/) {}
 
   Workspace& w() { return *window_->workspace(); }
   /// Waits until the newest frame request is on screen.
