@@ -179,6 +179,8 @@ void RealInput::SetUp() {
   ASSERT_FALSE(layout().eventIds.empty()) << "no reference layout";
   db_ = freshDemoCopy(std::string("x-") +
                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  prepareDatabase(db_);
+  ASSERT_FALSE(HasFatalFailure());
   config_ = std::make_unique<QTemporaryDir>();
   auto env = QProcessEnvironment::systemEnvironment();
   env.insert("XDG_CONFIG_HOME", config_->path());  // a first start: no settings

@@ -74,6 +74,8 @@ class RealInput : public ::testing::Test {
   void TearDown() override;
 
   const ReferenceLayout& layout() const { return referenceLayout(); }
+  /// Called on the fresh copy of the demo database before kicklab starts on it.
+  virtual void prepareDatabase(const std::string& /*path*/) {}
 
   // Input, as a user gives it.
   /// `xdotool key KEYS…` (space separated key names: "q", "ctrl+z", "bracketright").

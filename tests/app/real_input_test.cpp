@@ -4,8 +4,10 @@
 // speed spin box took the keyboard focus on activation and swallowed the letters and Ctrl+Z,
 // while the tests sent their key events to the window object, past the focus widget).
 #include <QRegularExpression>
+#include <algorithm>
 
 #include "real_input_fixture.h"
+#include "suggestion_fixture.h"
 #include "x_input.h"
 
 namespace kicklab::app::test {
@@ -272,6 +274,70 @@ TEST_F(RealInput, DialogsLeaveTheKeysToTheHotkeysWhenTheyClose) {
   ASSERT_TRUE(waitTitle([&](const TitleState&) { return findWindow("^Annotator$").isEmpty(); }));
   focus(window_);
   expectHotkeysOwnTheKeyboard("the annotator dialog", {}, "second");
+}
+
+// Issue 16: Return accepts the event's stored suggestions (one undo step), and still stores the
+// comment while it is being edited.
+class RealInputWithSuggestions : public RealInput {
+ protected:
+  void prepareDatabase(const std::string& path) override { stored_ = storeSuggestions(path); }
+  /// Down until the title shows event `id`.
+  void goTo(std::int64_t id) {
+    const auto& ids = layout().eventIds;
+    const int want = static_cast<int>(std::find(ids.begin(), ids.end(), id) - ids.begin()) + 1;
+    ASSERT_LE(want, static_cast<int>(ids.size())) << "event " << id << " not in the layout";
+    for (int from = title().event; from != want; from = last_.event) {
+      key(from < want ? "Down" : "Up");
+      ASSERT_TRUE(waitTitle([from](const TitleState& t) { return t.event != from; }))
+          << "stuck at event " << from << ": " << last_.text.toStdString();
+    }
+  }
+  StoredSuggestions stored_;
+};
+
+TEST_F(RealInputWithSuggestions, ReturnAcceptsTheSuggestionsAndUndoRestores) {
+  ASSERT_GT(stored_.certain, 0);
+  goTo(stored_.certain);
+  const int at = title().event;
+  key("Return");
+  const std::set<std::string> accepted{"moved", "balldirection"};
+  EXPECT_TRUE(waitLabels([&](const StoredLabels& l) { return on(l, stored_.certain) == accepted; }))
+      << "Return did not accept the suggestions of event " << stored_.certain;
+  EXPECT_TRUE(waitTitle([at](const TitleState& t) { return t.event == at + 1; }))
+      << "Return did not move to the next event: " << last_.text.toStdString();
+  key("ctrl+z");
+  EXPECT_TRUE(waitLabels([&](const StoredLabels& l) { return on(l, stored_.certain).empty(); }))
+      << "one Ctrl+Z did not undo the accepted suggestions";
+
+  // Labels set before accepting: yes set, no cleared, unknown left as it was.
+  goTo(stored_.uncertain);
+  key("z q");  // oppgoal (suggested unknown), badView (suggested no)
+  ASSERT_TRUE(waitLabels([&](const StoredLabels& l) {
+    return on(l, stored_.uncertain) == std::set<std::string>{"oppgoal", "badView"};
+  }));
+  key("KP_Enter");
+  EXPECT_TRUE(waitLabels([&](const StoredLabels& l) {
+    return on(l, stored_.uncertain) == std::set<std::string>{"oppgoal", "fall"};
+  })) << "the keypad's Enter did not accept";
+  expectHotkeysOwnTheKeyboard("accepting suggestions");
+}
+
+TEST_F(RealInputWithSuggestions, ReturnInTheCommentStoresItAndAcceptsNothing) {
+  goTo(stored_.certain);
+  const int at = title().event;
+  key("ctrl+Return");
+  QTest::qWait(100);
+  type("look again");
+  key("Return");
+  EXPECT_TRUE(waitComment(stored_.certain, "look again")) << comment(stored_.certain);
+  QTest::qWait(200);
+  EXPECT_TRUE(on(labels(), stored_.certain).empty()) << "Return in the comment accepted";
+  EXPECT_EQ(title().event, at);
+  key("Return");
+  EXPECT_TRUE(waitLabels([&](const StoredLabels& l) {
+    return on(l, stored_.certain) == std::set<std::string>{"moved", "balldirection"};
+  })) << "Return after the comment edit did not accept";
+  EXPECT_EQ(comment(stored_.certain), "look again");
 }
 
 TEST_F(RealInput, CtrlQQuits) {
