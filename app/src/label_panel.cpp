@@ -277,9 +277,10 @@ void LabelPanel::updateBoxes() {
       const bool yes = s->value == db::SuggestedValue::kYes;
       const bool no = s->value == db::SuggestedValue::kNo;
       check->setCheckState(yes ? Qt::Checked : no ? Qt::Unchecked : Qt::PartiallyChecked);
-      check->setText(boxText_[key] + (yes  ? tr(" · yes %1").arg(s->confidence, 0, 'f', 2)
-                                      : no ? tr(" · no %1").arg(s->confidence, 0, 'f', 2)
-                                           : tr(" · unknown")));
+      // On a second line, shorter than the key's: the panel, and so the window, keeps its width.
+      check->setText(boxText_[key] + (yes  ? tr("\nyes %1").arg(s->confidence, 0, 'f', 2)
+                                      : no ? tr("\nno %1").arg(s->confidence, 0, 'f', 2)
+                                           : tr("\nunknown")));
       check->setProperty("suggestion", QString::fromStdString(db::toString(s->value)));
       font.setItalic(true);
       palette.setColor(QPalette::WindowText,

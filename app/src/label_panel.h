@@ -9,7 +9,7 @@
 // confirmed()), the boxes show the person's labels as plain check boxes. Before that, a label
 // with a suggestion shows the suggested value instead, distinctly: italic and tinted (blue when
 // certain, orange when unknown or below kCertainConfidence), checked for yes, unchecked for no,
-// partially checked for unknown, with " · yes 0.93" / " · no 0.88" / " · unknown" after the key;
+// partially checked for unknown, with "yes 0.93" / "no 0.88" / "unknown" on a second line;
 // the box's dynamic property "suggestion" is "yes", "no" or "unknown" then, "" otherwise. The
 // tooltip has the label's text and, with a suggestion, "suggested: yes (0.93)", the evidence and
 // the rule set, whether confirmed or not.
