@@ -19,7 +19,18 @@ std::vector<GcMoment> gcMoments(const std::vector<log::GcEvent>& events) {
         break;
       case log::GcEventKind::Goal:
         m.kind = GcMoment::Kind::kGoal;
-        m.side = e.detail;
+        m.side = e.side.empty() ? e.detail : e.side;
+        break;
+      case log::GcEventKind::SetPlay:
+        m.kind = GcMoment::Kind::kSetPlay;
+        m.side = e.side;
+        m.setPlay = e.setPlay;
+        break;
+      case log::GcEventKind::Penalty:
+        m.kind = GcMoment::Kind::kPenalty;
+        m.side = e.side;
+        m.player = e.player;
+        m.call = e.call;
         break;
       default:
         continue;

@@ -113,6 +113,7 @@ struct Context {
   const core::FieldGeometry& field;
   const RobotTrack& kicker;
   double nextKick = 1e300;           ///< begin of the game's next kick event after this one
+  double nextOwnKick = 1e300;        ///< begin of the kicker's own next kick event
   const GcMoment* result = nullptr;  ///< the first goal or set play in the result window
   double settledBy = 0.0;            ///< end of the "ball lies" window
   int movedObservers = 0;
@@ -125,9 +126,11 @@ struct Context {
 };
 
 void gather(Context& c, const std::vector<KickOnClock>& kicks) {
-  for (const KickOnClock& k : kicks)
-    if (k.eventId != c.kick.eventId && k.begin > c.kick.end && k.begin < c.nextKick)
-      c.nextKick = k.begin;
+  for (const KickOnClock& k : kicks) {
+    if (k.eventId == c.kick.eventId || k.begin <= c.kick.begin) continue;
+    if (k.begin > c.kick.end && k.begin < c.nextKick) c.nextKick = k.begin;
+    if (k.robot == c.kick.robot && k.begin < c.nextOwnKick) c.nextOwnKick = k.begin;
+  }
   const double windowEnd = std::min(c.kick.end + c.rules.gameController.windowS, c.nextKick);
   for (const GcMoment& m : c.ev.gameController) {
     if (m.time < c.kick.begin) continue;
@@ -226,7 +229,9 @@ bool lying(const std::string& state) {
 Out fall(const Context& c) {
   bool logged = false;
   const Observation* fell = nullptr;
-  forEachIn(c.kicker, c.kick.begin, c.kick.end + c.rules.fall.afterS, [&](const Observation& o) {
+  // Until the kicker's next kick at the latest: a fall then is that kick's.
+  const double until = std::min(c.kick.end + c.rules.fall.afterS, c.nextOwnKick);
+  forEachIn(c.kicker, c.kick.begin, until, [&](const Observation& o) {
     if (o.fallDownState.empty()) return;
     logged = true;
     if (!fell && lying(o.fallDownState)) fell = &o;
@@ -235,11 +240,14 @@ Out fall(const Context& c) {
   if (fell)
     return yes(0.95, "fall_down_state " + fell->fallDownState +
                          fmt(" %.1f s after the kick began", fell->time - c.kick.begin));
-  return no(0.9, fmt("fall_down_state upright until %.1f s after the kick", c.rules.fall.afterS));
+  return no(0.9, fmt("fall_down_state upright until %.1f s after the kick", until - c.kick.end));
 }
 
 Out nokick(const Context& c) {
-  if (c.rules.nokick.kickMotions.empty()) return unknown("no kick motions listed in the rules");
+  if (c.rules.nokick.kickMotions.empty())
+    return unknown(
+        "executed_motion.type cannot tell: NaoTH's kicks of 2015-2019 run as walk "
+        "(step-control kicks); nokick.kick_motions lists none");
   bool logged = false;
   std::string kickMotion, other;
   forEachIn(c.kicker, c.kick.begin, c.kick.end, [&](const Observation& o) {
@@ -390,9 +398,10 @@ Out pushed(const Context& c) {
   for (const GcMoment& m : c.ev.gameController) {
     if (m.time < c.kick.begin - g.pushedBeforeS) continue;
     if (m.time > c.kick.end + g.pushedAfterS) break;
-    const bool pushing =
-        (m.kind == GcMoment::Kind::kPenalty && m.call.find("ushing") != std::string::npos) ||
-        (m.kind == GcMoment::Kind::kSetPlay && m.setPlay == "pushingFreeKick");
+    // GC3 calls a pushing foul "foul" (its free kick follows), older logs "pushing".
+    const bool pushing = (m.kind == GcMoment::Kind::kPenalty &&
+                          (m.call == "foul" || m.call.find("ushing") != std::string::npos)) ||
+                         (m.kind == GcMoment::Kind::kSetPlay && m.setPlay == "pushingFreeKick");
     if (!pushing) continue;
     if (!c.ev.ownSide.empty() && !m.side.empty()) {
       // The penalized team pushed; a free kick goes to the pushed team.

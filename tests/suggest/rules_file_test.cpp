@@ -1,0 +1,59 @@
+// The suggestion rules file (data/suggestion_rules.json): the shipped one loads, and a wrong
+// one is refused with one line naming the file and the key.
+
+#include <gtest/gtest.h>
+
+#include "kicklab/config/defaults.h"
+#include "kicklab/config/suggestion_rules.h"
+
+namespace kicklab::config {
+namespace {
+
+std::string errorOf(const std::string& json) {
+  auto r = parseSuggestionRules(json, "rules.json");
+  return r ? std::string() : r.error();
+}
+
+TEST(SuggestionRulesFile, TheShippedRulesLoad) {
+  auto r = loadSuggestionRules(kDefaultSuggestionRules);
+  ASSERT_TRUE(r) << r.error();
+  EXPECT_EQ(r->name, "default");
+  EXPECT_EQ(r->version, 1);
+  EXPECT_DOUBLE_EQ(r->confidentFrom, 0.8);
+  EXPECT_LT(r->moved.stillM, r->moved.movedM);
+}
+
+TEST(SuggestionRulesFile, AMinimalFileTakesTheDefaultsAndABomIsNoContent) {
+  auto r = parseSuggestionRules(
+      "\xEF\xBB\xBF{\"format\": \"kicklab-suggestion-rules\", \"version\": 1}", "mine.json");
+  ASSERT_TRUE(r) << r.error();
+  EXPECT_EQ(r->name, "mine");
+  EXPECT_DOUBLE_EQ(r->fall.afterS, SuggestionRules{}.fall.afterS);
+}
+
+TEST(SuggestionRulesFile, NonsenseIsRefusedNamingThePlace) {
+  const std::string head = R"({"format": "kicklab-suggestion-rules", "version": 1, )";
+  EXPECT_NE(errorOf(R"({"format": "kicklab-presets", "version": 1})").find("format"),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"format": "kicklab-suggestion-rules", "version": 2})")
+                .find("version: 2 is not supported"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + R"("moved": {"moved_m": -1}})").find("rules.json: moved.moved_m"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + R"("moved": {"movde_m": 1}})").find("unknown key 'movde_m'"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + R"("fall": {"after_s": "long"}})").find("fall.after_s: not a number"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + R"("confident_from": 1.5})").find("confident_from"), std::string::npos);
+  EXPECT_NE(errorOf(head + R"("moved": {"still_m": 0.5, "moved_m": 0.3}})").find("still_m"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + R"("nokick": {"kick_motions": [1]}})").find("kick_motions[0]"),
+            std::string::npos);
+  EXPECT_NE(errorOf("{").find("rules.json"), std::string::npos);
+  auto missing = loadSuggestionRules("/nonexistent/rules.json");
+  ASSERT_FALSE(missing);
+  EXPECT_EQ(missing.error(), "/nonexistent/rules.json: cannot open file");
+}
+
+}  // namespace
+}  // namespace kicklab::config
