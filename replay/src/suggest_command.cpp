@@ -33,13 +33,13 @@ void addSuggestCommand(CLI::App& app, int& exitCode) {
     auto rules = config::loadSuggestionRules(opt->rules);
     if (!rules) {
       std::cerr << "replay suggest: " << rules.error() << "\n";
-      exitCode = kUsageExit;
+      exitCode = 1;
       return;
     }
     auto field = config::loadField(opt->field);
     if (!field) {
       std::cerr << "replay suggest: " << field.error() << "\n";
-      exitCode = kUsageExit;
+      exitCode = 1;
       return;
     }
     auto db = db::Database::open(opt->db, openMode(db::OpenMode::kExisting));

@@ -163,12 +163,12 @@ TEST_F(SuggestCli, BadInputGetsOneLineAndChangesNothing) {
     auto db = open();
     before = stored(db);
   }
-  expectOneLine(cli_test::replay("suggest --db " + q(db_) + " --rules /nonexistent.json", dir_), 2,
+  expectOneLine(cli_test::replay("suggest --db " + q(db_) + " --rules /nonexistent.json", dir_), 1,
                 "/nonexistent.json: cannot open file");
   std::ofstream(dir_ / "typo.json")
       << R"({"format": "kicklab-suggestion-rules", "version": 1, "fall": {"afterS": 3}})";
   expectOneLine(
-      cli_test::replay("suggest --db " + q(db_) + " --rules " + q(dir_ / "typo.json"), dir_), 2,
+      cli_test::replay("suggest --db " + q(db_) + " --rules " + q(dir_ / "typo.json"), dir_), 1,
       "unknown key 'afterS'");
   expectOneLine(cli_test::replay("suggest --db " + q(db_) + " --game nosuch", dir_), 1,
                 "no game named 'nosuch'");
