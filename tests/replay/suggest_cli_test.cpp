@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "kicklab/db/database.h"
@@ -27,7 +29,8 @@ void expectOneLine(const cli_test::Run& r, int exitCode, const std::string& text
 class SuggestCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::path(KICKLAB_BINARY_DIR) / "cli-tests" / "suggest";
+    // ctest runs each test as its own process, two at a time: one folder per process.
+    dir_ = fs::path(KICKLAB_BINARY_DIR) / "cli-tests" / ("suggest-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     const auto demo = cli_test::replay(
@@ -42,6 +45,10 @@ class SuggestCli : public ::testing::Test {
           "labels import " + q(robot.path() / "labels-truth.json") + " --db " + q(db_), dir_);
       ASSERT_EQ(labels.exitCode, 0) << labels.err;
     }
+  }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
   }
   static db::Database open() {
     db::OpenOptions options;

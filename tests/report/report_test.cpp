@@ -78,16 +78,16 @@ TEST(Report, ReproducesThesisTable41) {
 
 TEST(Report, GroupByEventAndAnnotatorAndCompare) {
   db::Database db = thesisDb();
-  auto byEvent = buildReport(db, {GroupBy::kEvent, "", "", ""});
+  auto byEvent = buildReport(db, {GroupBy::kEvent, "", "", "", ""});
   ASSERT_TRUE(byEvent);
   EXPECT_EQ(byEvent->groups, (std::vector<std::string>{"GO15", "RC15"}));
   EXPECT_EQ(byEvent->rows[0].cells[0].count, 196);
-  auto swapped = buildReport(db, {GroupBy::kTag, "", "old", "new"});
+  auto swapped = buildReport(db, {GroupBy::kTag, "", "old", "new", ""});
   ASSERT_TRUE(swapped);
   EXPECT_EQ(swapped->compareA, "old");
   EXPECT_NEAR(*swapped->rows.back().fisherP, 0.09076371851112965, 1e-12);
-  EXPECT_FALSE(buildReport(db, {GroupBy::kTag, "", "old", "nope"}));
-  auto byAnnotator = buildReport(db, {GroupBy::kAnnotator, "", "", ""});
+  EXPECT_FALSE(buildReport(db, {GroupBy::kTag, "", "old", "nope", ""}));
+  auto byAnnotator = buildReport(db, {GroupBy::kAnnotator, "", "", "", ""});
   ASSERT_TRUE(byAnnotator);
   EXPECT_EQ(byAnnotator->groups, std::vector<std::string>{"thesis"});
   EXPECT_EQ(byAnnotator->rows[0].cells[0].count, 359);
