@@ -43,11 +43,12 @@ core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
   try {
     const json j = json::parse(jf::withoutBom(text));
     if (!j.is_object()) return Error{source + ": suggestion rules must be a JSON object"};
-    if (auto e = jf::unknownKey(j,
-                                {"format", "version", "name", "description", "confident_from",
-                                 "fresh_ball_age_s", "noBall", "delocalized", "fall", "nokick",
-                                 "moved", "balldirection", "toward_goal", "game_controller"},
-                                source);
+    if (auto e =
+            jf::unknownKey(j,
+                           {"format", "version", "name", "description", "confident_from",
+                            "fresh_ball_age_s", "before_kick_s", "noBall", "delocalized", "fall",
+                            "nokick", "moved", "balldirection", "toward_goal", "game_controller"},
+                           source);
         !e.empty())
       return Error{e};
     const std::string format = jf::required(j, "format", "", jf::string);
@@ -62,10 +63,20 @@ core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
     r.description = jf::optional(j, "description", "", std::string(), jf::string);
     r.confidentFrom = bounded(j, "confident_from", "", r.confidentFrom, 0, 1);
     r.freshBallAge = bounded(j, "fresh_ball_age_s", "", r.freshBallAge, 0, 10);
+    r.beforeKickS = bounded(j, "before_kick_s", "", r.beforeKickS, 0.05, 10);
 
-    const json& nb = section(j, "noBall", {"lost_age_s", "near_m"});
+    const json& nb = section(
+        j, "noBall",
+        {"lost_age_s", "near_m", "seen_now_s", "teammates_off_m", "teammates_on_m", "kick_spot_m"});
     r.noBall.lostAge = bounded(nb, "lost_age_s", "noBall", r.noBall.lostAge, 0, 60);
     r.noBall.nearM = bounded(nb, "near_m", "noBall", r.noBall.nearM, 0, 10);
+    r.noBall.seenNowS = bounded(nb, "seen_now_s", "noBall", r.noBall.seenNowS, 0, 10);
+    r.noBall.teammatesOffM =
+        bounded(nb, "teammates_off_m", "noBall", r.noBall.teammatesOffM, 0, 20);
+    r.noBall.teammatesOnM = bounded(nb, "teammates_on_m", "noBall", r.noBall.teammatesOnM, 0, 20);
+    r.noBall.kickSpotM = bounded(nb, "kick_spot_m", "noBall", r.noBall.kickSpotM, 0, 1);
+    if (r.noBall.teammatesOnM > r.noBall.teammatesOffM)
+      return Error{source + ": noBall.teammates_on_m must not exceed noBall.teammates_off_m"};
 
     const json& dl =
         section(j, "delocalized", {"window_s", "disagree_m", "agree_m", "min_teammates"});

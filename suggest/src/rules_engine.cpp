@@ -123,6 +123,8 @@ struct Context {
   Point before;  ///< the ball before the kick (field): teammates, else kicker
   Point teammatesAtKick;
   int teammatesSeeing = 0;
+  Point teammatesBefore;  ///< the teammates' ball before the kick (median)
+  int teammatesBeforeSeeing = 0;
 };
 
 void gather(Context& c, const std::vector<KickOnClock>& kicks) {
@@ -149,7 +151,7 @@ void gather(Context& c, const std::vector<KickOnClock>& kicks) {
   Point kickerBefore;
   for (std::size_t i = 0; i < c.ev.robots.size(); ++i) {
     const RobotTrack& r = c.ev.robots[i];
-    const auto b = ballSeen(r, c.kick.begin - 1.0, c.kick.begin, c.rules);
+    const auto b = ballSeen(r, c.kick.begin - c.rules.beforeKickS, c.kick.begin, c.rules);
     const auto a = ballSeen(r, c.kick.end + c.rules.moved.settleFromS, c.settledBy, c.rules);
     if (b && a) displacements.push_back(*a - *b);
     const auto e = ballSeen(r, c.kick.end + c.rules.moved.earlyFromS, earlyBy, c.rules);
@@ -167,7 +169,9 @@ void gather(Context& c, const std::vector<KickOnClock>& kicks) {
   c.displacement = median(displacements);
   c.earlyObservers = static_cast<int>(earlyDisplacements.size());
   c.early = median(earlyDisplacements);
-  c.before = teammatesBefore.empty() ? kickerBefore : median(teammatesBefore);
+  c.teammatesBefore = median(teammatesBefore);
+  c.teammatesBeforeSeeing = static_cast<int>(teammatesBefore.size());
+  c.before = teammatesBefore.empty() ? kickerBefore : c.teammatesBefore;
   c.teammatesSeeing = static_cast<int>(teammatesNow.size());
   c.teammatesAtKick = median(teammatesNow);
 }
@@ -179,21 +183,35 @@ Out badView(const Context&) {
 Out noBall(const Context& c) {
   const Observation* o = at(c.kicker, c.kick.begin);
   if (!o || !o->hasBall) return unknown("the kicker's log has no ball at the kick");
+  const auto& nb = c.rules.noBall;
   const double distance = o->hasPose ? (o->ball - o->pose.translation).norm() : 0.0;
-  if (fresh(*o, c.rules) && distance <= c.rules.noBall.nearM)
-    return no(0.9, fmt2("the kicker saw the ball %.1f s before the kick, %.2f m away", o->ballAge,
-                        distance));
-  if (c.teammatesAtKick && o->ballKnown && o->ballAge > c.rules.freshBallAge) {
-    const double d = (*c.teammatesAtKick - o->ball).norm();
-    if (d >= c.rules.delocalized.disagreeM)
-      return yes(byObservers(c.teammatesSeeing),
-                 fmt2("the kicker last saw the ball %.1f s before; its teammates saw it %.1f m "
+  const bool near = fresh(*o, c.rules) && distance <= nb.nearM;
+  const std::string seen =
+      fmt2("the kicker saw the ball %.1f s before the kick, %.2f m away", o->ballAge, distance);
+  if (near && o->ballAge <= nb.seenNowS) return no(0.9, seen);
+  // An older view may be out of date (the ball rolled on while the kicker did not look): the
+  // teammates' view of the ball before the kick against where the kicker believed it.
+  if (c.teammatesBefore && o->ballKnown) {
+    double d = (*c.teammatesBefore - o->ball).norm();
+    // A kicker that saw the ball at its feet but is far off the teammates is delocalized.
+    if (near && d >= c.rules.delocalized.disagreeM)
+      return no(0.75, seen + fmt(", its teammates' ball %.1f m off: its pose is off", d));
+    // Where the kicker's foot meets the ball, as its own pose puts it.
+    if (o->hasPose && o->poseValid) {
+      const Vec2 spot = o->pose.translation +
+                        nb.kickSpotM * Vec2(std::cos(o->pose.rotation), std::sin(o->pose.rotation));
+      d = std::max(d, (*c.teammatesBefore - spot).norm());
+    }
+    if (d >= nb.teammatesOffM)
+      return yes(byObservers(c.teammatesBeforeSeeing),
+                 fmt2("the kicker last saw the ball %.1f s before; its teammates saw it %.2f m "
                       "from where the kicker believed it",
                       o->ballAge, d));
-    if (d <= c.rules.delocalized.agreeM)
-      return no(byObservers(c.teammatesSeeing) - 0.1,
+    if (d <= nb.teammatesOnM)
+      return no(byObservers(c.teammatesBeforeSeeing) - 0.1,
                 fmt("its teammates saw the ball where the kicker believed it (%.2f m off)", d));
   }
+  if (near) return no(0.85, seen);
   if (!o->ballKnown || o->ballAge > c.rules.noBall.lostAge)
     return yes(0.75, o->ballKnown ? fmt("ball.time_since_last_seen %.1f s at the kick", o->ballAge)
                                   : std::string("ball.know_where_itis false at the kick"));
@@ -265,7 +283,10 @@ Out nokick(const Context& c) {
   return yes(0.8, "executed_motion.type " + other + ", no kick motion during the kick");
 }
 
-Out moved(const Context& c) {
+Out moved(const Context& c, const Out& noBallOut) {
+  // A kick cannot move a ball that is not at the kicker's feet; what moved it was someone else.
+  if (noBallOut.value == SuggestedValue::kYes)
+    return no(noBallOut.confidence - 0.05, "no ball at the kicker's feet: " + noBallOut.evidence);
   if (!c.early) return unknown("no robot saw the ball both before and right after the kick");
   const double d = c.early->norm();
   const std::string seen = fmt(" within %.1f s after the kick (", c.rules.moved.earlyToS) +
@@ -447,7 +468,8 @@ std::vector<db::Suggestion> suggestLabels(const KickOnClock& kick,
                                           const core::FieldGeometry& field) {
   Context c(kick, evidence, rules, field);
   gather(c, kicks);
-  const Out movedOut = moved(c);
+  const Out noBallOut = noBall(c);
+  const Out movedOut = moved(c, noBallOut);
   std::string outEvidence;
   const std::string line = outLine(c, outEvidence);
   const Out toOpp = towardGoal(c, movedOut, true);
@@ -459,7 +481,7 @@ std::vector<db::Suggestion> suggestLabels(const KickOnClock& kick,
       {"badView", badView(c)},
       {"nokick", nokick(c)},
       {"delocalized", delocalized(c)},
-      {"noBall", noBall(c)},
+      {"noBall", noBallOut},
       {"moved", movedOut},
       {"touch", touch(c)},
       {"pushed", pushed(c)},

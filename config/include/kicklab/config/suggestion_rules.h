@@ -19,10 +19,22 @@ struct SuggestionRules {
   double confidentFrom = 0.8;
   /// A ball observation counts when ball.know_where_itis and ball.time_since_last_seen <= this.
   double freshBallAge = 0.5;
+  /// The ball before the kick (noBall, moved, toward goal): fresh observations in
+  /// [begin - this, begin]; short, so a ball still rolling in is taken where the kick found it.
+  double beforeKickS = 1.0;
 
   struct NoBall {
     double lostAge = 1.5;  ///< yes: the ball not known, or last seen longer ago, at the kick
     double nearM = 0.6;    ///< no: seen fresh and at most this far from the robot
+    /// The kicker's own view decides alone only when ball.time_since_last_seen <= this; an
+    /// older view is checked against the teammates' first (the ball may have rolled since).
+    double seenNowS = 0.15;
+    /// The teammates' ball (median) this far from where the kicker believed it: yes at
+    /// least teammatesOffM, no at most teammatesOnM (between: the kicker's own view decides).
+    double teammatesOffM = 0.38, teammatesOnM = 0.2;
+    /// Where a kick meets the ball: this far in front of the robot's origin (the larger of the
+    /// teammates' distances to it and to the kicker's ball is compared).
+    double kickSpotM = 0.18;
   } noBall;
   struct Delocalized {
     double windowS = 1.0;    ///< teammates' fresh observations this close to the kick's start
