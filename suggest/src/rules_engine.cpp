@@ -197,19 +197,24 @@ Out noBall(const Context& c) {
     if (near && d >= c.rules.delocalized.disagreeM)
       return no(0.75, seen + fmt(", its teammates' ball %.1f m off: its pose is off", d));
     // Where the kicker's foot meets the ball, as its own pose puts it.
+    std::string from = "where the kicker believed it";
     if (o->hasPose && o->poseValid) {
       const Vec2 spot = o->pose.translation +
                         nb.kickSpotM * Vec2(std::cos(o->pose.rotation), std::sin(o->pose.rotation));
-      d = std::max(d, (*c.teammatesBefore - spot).norm());
+      if (const double toSpot = (*c.teammatesBefore - spot).norm(); toSpot > d) {
+        d = toSpot;
+        from = "the kicker's kick spot";
+      }
     }
     if (d >= nb.teammatesOffM)
       return yes(byObservers(c.teammatesBeforeSeeing),
                  fmt2("the kicker last saw the ball %.1f s before; its teammates saw it %.2f m "
-                      "from where the kicker believed it",
-                      o->ballAge, d));
+                      "from ",
+                      o->ballAge, d) +
+                     from);
     if (d <= nb.teammatesOnM)
       return no(byObservers(c.teammatesBeforeSeeing) - 0.1,
-                fmt("its teammates saw the ball where the kicker believed it (%.2f m off)", d));
+                fmt("its teammates saw the ball at the kicker's feet (%.2f m off)", d));
   }
   if (near) return no(0.85, seen);
   if (!o->ballKnown || o->ballAge > c.rules.noBall.lostAge)

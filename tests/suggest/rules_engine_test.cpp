@@ -198,8 +198,61 @@ TEST(SuggestionRules, FallNoBallAndDelocalizedFromTheKickersSymbols) {
             std::string::npos);
 }
 
+// Issue 16: a kicker's view of the ball that is some cycles old is checked against its
+// teammates' ball before the kick; no ball at the feet means the kick did not move it.
+TEST(SuggestionRules, AnOldViewOfTheBallAgainstTheTeammates) {
+  Fixture f;  // the kicker last saw the ball 0.4 s ago at its feet; it rolled on 0.6 m
+  for (Observation& o : f.ev.robots[0].cycles) o.ballAge = 0.4;
+  for (std::size_t i = 1; i < f.ev.robots.size(); ++i)
+    for (Observation& o : f.ev.robots[i].cycles) o.ball = {0.8, 0.0};
+  auto s = f.run();
+  EXPECT_EQ(s.at("noBall").value, SuggestedValue::kYes) << s.at("noBall").evidence;
+  EXPECT_NE(s.at("noBall").evidence.find("its teammates saw it 0.62 m from the kicker's kick spot"),
+            std::string::npos)
+      << s.at("noBall").evidence;
+  EXPECT_EQ(s.at("moved").value, SuggestedValue::kNo);
+  EXPECT_EQ(s.at("moved").evidence.rfind("no ball at the kicker's feet", 0), 0u)
+      << s.at("moved").evidence;
+  EXPECT_EQ(s.at("balldirection").value, SuggestedValue::kNo);
+  // Teammates that see the ball where the kicker believed it: it is at the feet.
+  for (std::size_t i = 1; i < f.ev.robots.size(); ++i)
+    for (Observation& o : f.ev.robots[i].cycles) o.ball = {0.25, 0.0};
+  EXPECT_EQ(f.run().at("noBall").value, SuggestedValue::kNo) << f.run().at("noBall").evidence;
+  // Between teammates_on_m and teammates_off_m the kicker's own (fresh) view decides.
+  for (std::size_t i = 1; i < f.ev.robots.size(); ++i)
+    for (Observation& o : f.ev.robots[i].cycles) o.ball = {0.5, 0.0};
+  EXPECT_EQ(f.run().at("noBall").value, SuggestedValue::kNo);
+  f.rules.noBall.teammatesOffM = 0.25;
+  EXPECT_EQ(f.run().at("noBall").value, SuggestedValue::kYes);
+  // Seen this very cycle: the kicker's own view alone.
+  f.rules.noBall.seenNowS = 0.5;
+  EXPECT_EQ(f.run().at("noBall").value, SuggestedValue::kNo);
+
+  Fixture g;  // saw the ball at its feet 0.3 s ago, but 2 m off its teammates: delocalized
+  for (Observation& o : g.ev.robots[0].cycles) {
+    o.pose.translation = {2.0, 0.0};
+    o.ball = {2.2, 0.0};
+    o.ballAge = 0.3;
+  }
+  s = g.run();
+  EXPECT_EQ(s.at("noBall").value, SuggestedValue::kNo) << s.at("noBall").evidence;
+  EXPECT_NE(s.at("noBall").evidence.find("its pose is off"), std::string::npos);
+  EXPECT_EQ(s.at("delocalized").value, SuggestedValue::kYes);
+
+  Fixture h;  // the teammates' ball is at the kicker's believed ball but not at its kick spot
+  for (Observation& o : h.ev.robots[0].cycles) {
+    o.ball = {0.0, 0.7};
+    o.ballAge = 0.4;
+  }
+  for (std::size_t i = 1; i < h.ev.robots.size(); ++i)
+    for (Observation& o : h.ev.robots[i].cycles) o.ball = {0.0, 0.7};
+  EXPECT_EQ(h.run().at("noBall").value, SuggestedValue::kYes) << h.run().at("noBall").evidence;
+}
+
 TEST(SuggestionRules, ThresholdsComeFromTheRules) {
   Fixture f;
+  f.rules.moved.stillM = 0.15;
+  f.rules.moved.movedM = 0.35;
   roll(f.ev, {0.2, 0.0}, {0.45, 0.0}, 10.5);  // 0.25 m: between still_m and moved_m
   EXPECT_EQ(f.run().at("moved").value, SuggestedValue::kUnknown);
   f.rules.moved.movedM = 0.2;

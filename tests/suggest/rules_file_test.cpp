@@ -21,6 +21,8 @@ TEST(SuggestionRulesFile, TheShippedRulesLoad) {
   EXPECT_EQ(r->version, 1);
   EXPECT_DOUBLE_EQ(r->confidentFrom, 0.8);
   EXPECT_LT(r->moved.stillM, r->moved.movedM);
+  EXPECT_LE(r->noBall.teammatesOnM, r->noBall.teammatesOffM);
+  EXPECT_DOUBLE_EQ(r->beforeKickS, 0.3);
 }
 
 TEST(SuggestionRulesFile, AMinimalFileTakesTheDefaultsAndABomIsNoContent) {
@@ -48,6 +50,16 @@ TEST(SuggestionRulesFile, NonsenseIsRefusedNamingThePlace) {
   EXPECT_NE(errorOf(head + R"("moved": {"still_m": 0.5, "moved_m": 0.3}})").find("still_m"),
             std::string::npos);
   EXPECT_NE(errorOf(head + R"("nokick": {"kick_motions": [1]}})").find("kick_motions[0]"),
+            std::string::npos);
+  // Issue 16's thresholds.
+  EXPECT_NE(errorOf(head + R"("before_kick_s": 0})").find("rules.json: before_kick_s"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + R"("noBall": {"seen_now_s": -0.1}})").find("noBall.seen_now_s"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + R"("noBall": {"kick_spot_m": 2}})").find("noBall.kick_spot_m"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + R"("noBall": {"teammates_off_m": 0.1, "teammates_on_m": 0.3}})")
+                .find("noBall.teammates_on_m must not exceed noBall.teammates_off_m"),
             std::string::npos);
   EXPECT_NE(errorOf("{").find("rules.json"), std::string::npos);
   auto missing = loadSuggestionRules("/nonexistent/rules.json");

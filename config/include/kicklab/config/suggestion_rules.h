@@ -21,7 +21,7 @@ struct SuggestionRules {
   double freshBallAge = 0.5;
   /// The ball before the kick (noBall, moved, toward goal): fresh observations in
   /// [begin - this, begin]; short, so a ball still rolling in is taken where the kick found it.
-  double beforeKickS = 1.0;
+  double beforeKickS = 0.3;
 
   struct NoBall {
     double lostAge = 1.5;  ///< yes: the ball not known, or last seen longer ago, at the kick
@@ -51,10 +51,10 @@ struct SuggestionRules {
   } nokick;
   struct Moved {
     /// After the kick's end: what the kick itself did (before the kicker walks into the ball).
-    double earlyFromS = 0.0, earlyToS = 0.8;
+    double earlyFromS = 0.0, earlyToS = 0.5;
     double settleFromS = 1.0, settleToS = 3.0;  ///< after the kick's end: where the ball lies
-    double movedM = 0.35;  ///< yes: displaced at least this far in the early window
-    double stillM = 0.15;  ///< no: displaced at most this far
+    double movedM = 0.13;  ///< yes: displaced at least this far in the early window
+    double stillM = 0.11;  ///< no: displaced at most this far
   } moved;
   struct Direction {
     double withinDeg = 35.0;  ///< yes: displacement within this of the kick's direction

@@ -4,13 +4,19 @@
 // or truth). Pure and deterministic; the thresholds are config::SuggestionRules.
 //
 // What each label reads (docs/formats.md, "Suggestion rules", has the full table):
-//   noBall       the kicker's ball.know_where_itis / time_since_last_seen / ball distance, and
-//                the teammates' ball where the kicker believes it
+//   noBall       the kicker's ball.know_where_itis / time_since_last_seen / ball distance; a
+//                view older than noBall.seen_now_s is checked first against the teammates' ball
+//                before the kick (before_kick_s): yes when it lies noBall.teammates_off_m or
+//                more from the kicker's ball or its kick spot (noBall.kick_spot_m in front of
+//                it), no within noBall.teammates_on_m; a kicker that saw the ball fresh at its
+//                feet yet delocalized.disagree_m off its teammates is delocalized: no
 //   delocalized  robot_pose.is_valid; the kicker's ball (field) against the teammates' median
 //   fall         fall_down_state (lying_*) from the kick until fall.after_s after it
 //   nokick       executed_motion.type during the kick
 //   moved, balldirection, ballToOppGoal, ballToOwnGoal
-//                the ball's displacement as each robot saw it before and after the kick
+//                the ball's displacement as each robot saw it before (the last before_kick_s)
+//                and after the kick (moved.early_*: still_m / moved_m); moved is no when
+//                noBall is yes (a kick cannot move a ball that is not at the feet)
 //   oppgoal, sideOut, ownOut, oppOut
 //                GameController goals and set plays after the kick (none between: no)
 //   pushed       GameController pushing penalties of the other team around the kick
