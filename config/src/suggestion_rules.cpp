@@ -43,12 +43,12 @@ core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
   try {
     const json j = json::parse(jf::withoutBom(text));
     if (!j.is_object()) return Error{source + ": suggestion rules must be a JSON object"};
-    if (auto e =
-            jf::unknownKey(j,
-                           {"format", "version", "name", "description", "confident_from",
-                            "fresh_ball_age_s", "before_kick_s", "noBall", "delocalized", "fall",
-                            "nokick", "moved", "balldirection", "toward_goal", "game_controller"},
-                           source);
+    if (auto e = jf::unknownKey(
+            j,
+            {"format", "version", "name", "description", "confident_from", "fresh_ball_age_s",
+             "before_kick_s", "noBall", "delocalized", "fall", "nokick", "moved", "touch",
+             "balldirection", "toward_goal", "game_controller"},
+            source);
         !e.empty())
       return Error{e};
     const std::string format = jf::required(j, "format", "", jf::string);
@@ -115,6 +115,9 @@ core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
       return Error{source + ": moved.settle_from_s must be less than moved.settle_to_s"};
     if (r.moved.stillM > r.moved.movedM)
       return Error{source + ": moved.still_m must not exceed moved.moved_m"};
+
+    const json& to = section(j, "touch", {"moving_m"});
+    r.touch.movingM = bounded(to, "moving_m", "touch", r.touch.movingM, 0, 20);
 
     const json& bd = section(j, "balldirection", {"within_deg", "beyond_deg"});
     r.direction.withinDeg =

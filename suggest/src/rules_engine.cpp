@@ -451,7 +451,7 @@ Out touch(const Context& c) {
   const auto late = ballSeen(c.kicker, c.kick.begin - 0.5, c.kick.begin, c.rules);
   if (!early || !late) return unknown("the kicker did not see the ball in the 2 s before the kick");
   const double d = (*late - *early).norm();
-  if (d >= c.rules.moved.movedM)
+  if (d >= c.rules.touch.movingM)
     return yes(0.6, fmt("the ball moved %.2f m in the 2 s before the kick", d));
   return no(0.7, fmt("the ball moved %.2f m in the 2 s before the kick", d));
 }

@@ -249,6 +249,15 @@ TEST(SuggestionRules, AnOldViewOfTheBallAgainstTheTeammates) {
   EXPECT_EQ(h.run().at("noBall").value, SuggestedValue::kYes) << h.run().at("noBall").evidence;
 }
 
+// Issue 16: touch has its own threshold, not moved's.
+TEST(SuggestionRules, TouchFromTheBallRollingBeforeTheKick) {
+  Fixture f;
+  roll(f.ev, {-0.05, 0.0}, {0.2, 0.0}, 8.5);  // 0.25 m in the 2 s before the kick
+  EXPECT_EQ(f.run().at("touch").value, SuggestedValue::kNo) << f.run().at("touch").evidence;
+  f.rules.touch.movingM = 0.2;
+  EXPECT_EQ(f.run().at("touch").value, SuggestedValue::kYes);
+}
+
 TEST(SuggestionRules, ThresholdsComeFromTheRules) {
   Fixture f;
   f.rules.moved.stillM = 0.15;

@@ -56,6 +56,11 @@ struct SuggestionRules {
     double movedM = 0.13;  ///< yes: displaced at least this far in the early window
     double stillM = 0.11;  ///< no: displaced at most this far
   } moved;
+  struct Touch {
+    /// yes: the kicker saw the ball move at least this far in the 2 s before the kick (its own
+    /// threshold: a rolling ball before the kick is a weaker sign than a kicked one after it).
+    double movingM = 0.35;
+  } touch;
   struct Direction {
     double withinDeg = 35.0;  ///< yes: displacement within this of the kick's direction
     double beyondDeg = 55.0;  ///< no: farther off than this (between: unknown)

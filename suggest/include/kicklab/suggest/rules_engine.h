@@ -20,8 +20,8 @@
 //   oppgoal, sideOut, ownOut, oppOut
 //                GameController goals and set plays after the kick (none between: no)
 //   pushed       GameController pushing penalties of the other team around the kick
-//   touch        the ball moving, or a teammate at it, before the kick (weak: below
-//                confident_from)
+//   touch        the ball moving (touch.moving_m), or a teammate at it, before the kick (weak:
+//                below confident_from)
 //   badView      never decided (needs the video)
 
 #include <string>
