@@ -131,14 +131,23 @@ core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
     r.towardGoal.closerM = bounded(tg, "closer_m", "toward_goal", r.towardGoal.closerM, 0, 20);
     r.towardGoal.marginM = bounded(tg, "margin_m", "toward_goal", r.towardGoal.marginM, 0, 20);
 
-    const json& gc =
-        section(j, "game_controller", {"window_s", "pushed_before_s", "pushed_after_s"});
+    const json& gc = section(
+        j, "game_controller",
+        {"window_s", "pushed_before_s", "pushed_after_s", "rest_bin_s", "rest_m", "moved_again_m"});
     r.gameController.windowS =
         bounded(gc, "window_s", "game_controller", r.gameController.windowS, 0, 120);
     r.gameController.pushedBeforeS =
         bounded(gc, "pushed_before_s", "game_controller", r.gameController.pushedBeforeS, 0, 60);
     r.gameController.pushedAfterS =
         bounded(gc, "pushed_after_s", "game_controller", r.gameController.pushedAfterS, 0, 60);
+    r.gameController.restBinS =
+        bounded(gc, "rest_bin_s", "game_controller", r.gameController.restBinS, 0.1, 10);
+    r.gameController.restM = bounded(gc, "rest_m", "game_controller", r.gameController.restM, 0, 5);
+    r.gameController.movedAgainM =
+        bounded(gc, "moved_again_m", "game_controller", r.gameController.movedAgainM, 0, 20);
+    if (r.gameController.restM > r.gameController.movedAgainM)
+      return Error{source +
+                   ": game_controller.rest_m must not exceed game_controller.moved_again_m"};
     return r;
   } catch (const jf::JsonFieldError& e) {
     return Error{source + ": " + e.what()};

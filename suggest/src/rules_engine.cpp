@@ -384,6 +384,30 @@ Out oppGoal(const Context& c) {
                      noOtherKick(c));
 }
 
+/// The time the ball, as the robots saw it (median per bin of rest_bin_s), lay still after the
+/// kick and was then moved again before `until`; < 0 when it did not. A ball that came to rest
+/// and went on later was set going by someone else: what follows is not this kick's result.
+double restedThenMoved(const Context& c, double until) {
+  const auto& g = c.rules.gameController;
+  const double kBin = g.restBinS;
+  Point previous, rest;
+  double restAt = -1.0;
+  for (double t = c.kick.end; t + kBin <= until; t += kBin) {
+    std::vector<Vec2> seen;
+    for (const RobotTrack& r : c.ev.robots)
+      if (auto b = ballSeen(r, t, t + kBin, c.rules)) seen.push_back(*b);
+    const Point now = median(seen);
+    if (!now) continue;
+    if (rest && (*now - *rest).norm() >= g.movedAgainM) return restAt;
+    if (!rest && previous && (*now - *previous).norm() <= g.restM) {
+      rest = now;
+      restAt = t;
+    }
+    previous = now;
+  }
+  return -1.0;
+}
+
 /// Which line the ball left the field over: "side", "own", "opp", or "" when not an out.
 std::string outLine(const Context& c, std::string& evidence) {
   if (!c.ev.hasGameController) return "";
@@ -391,6 +415,11 @@ std::string outLine(const Context& c, std::string& evidence) {
   const GcMoment& m = *c.result;
   evidence = "GameController: " + m.setPlay + (m.side.empty() ? "" : " for " + m.side) +
              afterKick(c, m) + noOtherKick(c);
+  if (const double rested = restedThenMoved(c, m.time); rested >= 0.0) {
+    evidence +=
+        fmt(": the ball lay still %.1f s after the kick and was moved again", rested - c.kick.end);
+    return "later";
+  }
   if (m.setPlay == "kickIn") return "side";
   if (m.setPlay != "goalKick" && m.setPlay != "cornerKick") return "";
   // Over a ground line: which one from where the ball was last seen, else from who gets it.
@@ -412,6 +441,7 @@ Out outOver(const Context& c, const std::string& line, const std::string& which,
   if (!c.ev.hasGameController) return unknown("no GameController log");
   if (which == "?") return unknown(evidence + " (which ground line unknown)");
   if (which == line) return yes(0.9, evidence);
+  if (which == "later") return no(0.8, evidence);
   if (!which.empty()) return no(0.9, evidence);
   if (c.result) return no(0.9, "GameController: goal" + afterKick(c, *c.result));
   return no(0.85, fmt("GameController: no set play within %.0f s", c.rules.gameController.windowS) +

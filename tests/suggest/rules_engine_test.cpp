@@ -249,6 +249,24 @@ TEST(SuggestionRules, AnOldViewOfTheBallAgainstTheTeammates) {
   EXPECT_EQ(h.run().at("noBall").value, SuggestedValue::kYes) << h.run().at("noBall").evidence;
 }
 
+// Issue 16: an out after the ball came to rest and was set going again is not this kick's.
+TEST(SuggestionRules, AnOutAfterTheBallLayStillIsSomeoneElses) {
+  Fixture f;
+  roll(f.ev, {0.2, 0.0}, {1.0, 2.0}, 10.5);  // comes to rest at 11.0
+  for (RobotTrack& r : f.ev.robots)
+    for (Observation& o : r.cycles)
+      if (o.time >= 14.0) o.ball = {1.5, 3.2};  // someone kicks it out at 14 s
+  f.ev.gameController = {{16.0, GcMoment::Kind::kSetPlay, "away", "kickIn", "", 0, ""}};
+  auto s = f.run();
+  EXPECT_EQ(s.at("sideOut").value, SuggestedValue::kNo) << s.at("sideOut").evidence;
+  EXPECT_NE(s.at("sideOut").evidence.find("lay still"), std::string::npos);
+  // Straight out from the kick: its result.
+  Fixture g;
+  roll(g.ev, {0.2, 0.0}, {1.0, 3.2}, 10.5);
+  g.ev.gameController = {{16.0, GcMoment::Kind::kSetPlay, "away", "kickIn", "", 0, ""}};
+  EXPECT_EQ(g.run().at("sideOut").value, SuggestedValue::kYes) << g.run().at("sideOut").evidence;
+}
+
 // Issue 16: touch has its own threshold, not moved's.
 TEST(SuggestionRules, TouchFromTheBallRollingBeforeTheKick) {
   Fixture f;

@@ -52,6 +52,11 @@ TEST(SuggestionRulesFile, NonsenseIsRefusedNamingThePlace) {
   EXPECT_NE(errorOf(head + R"("nokick": {"kick_motions": [1]}})").find("kick_motions[0]"),
             std::string::npos);
   // Issue 16's thresholds.
+  EXPECT_NE(errorOf(head + R"("game_controller": {"rest_bin_s": 0}})").find("rest_bin_s"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + R"("game_controller": {"rest_m": 1, "moved_again_m": 0.5}})")
+                .find("game_controller.rest_m must not exceed"),
+            std::string::npos);
   EXPECT_NE(errorOf(head + R"("touch": {"moving_m": -1}})").find("rules.json: touch.moving_m"),
             std::string::npos);
   EXPECT_NE(errorOf(head + R"("before_kick_s": 0})").find("rules.json: before_kick_s"),

@@ -72,6 +72,10 @@ struct SuggestionRules {
   struct GameController {
     double windowS = 10.0;  ///< a goal or a set play this long after the kick is its result
     double pushedBeforeS = 1.0, pushedAfterS = 3.0;  ///< a pushing penalty around the kick
+    /// A ball that lay still after the kick (the robots' median moved at most restM from one
+    /// bin of restBinS to the next) and then moved movedAgainM or more before a set play was
+    /// set going by someone else: the out is not this kick's.
+    double restBinS = 0.5, restM = 0.05, movedAgainM = 0.25;
   } gameController;
 };
 

@@ -18,7 +18,9 @@
 //                and after the kick (moved.early_*: still_m / moved_m); moved is no when
 //                noBall is yes (a kick cannot move a ball that is not at the feet)
 //   oppgoal, sideOut, ownOut, oppOut
-//                GameController goals and set plays after the kick (none between: no)
+//                GameController goals and set plays after the kick (none between: no); an
+//                out after the ball lay still and moved again (game_controller.rest_*,
+//                moved_again_m) is someone else's: no
 //   pushed       GameController pushing penalties of the other team around the kick
 //   touch        the ball moving (touch.moving_m), or a teammate at it, before the kick (weak:
 //                below confident_from)
