@@ -43,11 +43,12 @@ core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
   try {
     const json j = json::parse(jf::withoutBom(text));
     if (!j.is_object()) return Error{source + ": suggestion rules must be a JSON object"};
-    if (auto e = jf::unknownKey(j,
-                                {"format", "version", "name", "description", "confident_from",
-                                 "fresh_ball_age_s", "noBall", "delocalized", "fall", "nokick",
-                                 "moved", "balldirection", "toward_goal", "game_controller"},
-                                source);
+    if (auto e = jf::unknownKey(
+            j,
+            {"format", "version", "name", "description", "confident_from", "fresh_ball_age_s",
+             "before_kick_s", "noBall", "delocalized", "fall", "nokick", "moved", "touch",
+             "balldirection", "toward_goal", "game_controller"},
+            source);
         !e.empty())
       return Error{e};
     const std::string format = jf::required(j, "format", "", jf::string);
@@ -62,10 +63,20 @@ core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
     r.description = jf::optional(j, "description", "", std::string(), jf::string);
     r.confidentFrom = bounded(j, "confident_from", "", r.confidentFrom, 0, 1);
     r.freshBallAge = bounded(j, "fresh_ball_age_s", "", r.freshBallAge, 0, 10);
+    r.beforeKickS = bounded(j, "before_kick_s", "", r.beforeKickS, 0.05, 10);
 
-    const json& nb = section(j, "noBall", {"lost_age_s", "near_m"});
+    const json& nb = section(
+        j, "noBall",
+        {"lost_age_s", "near_m", "seen_now_s", "teammates_off_m", "teammates_on_m", "kick_spot_m"});
     r.noBall.lostAge = bounded(nb, "lost_age_s", "noBall", r.noBall.lostAge, 0, 60);
     r.noBall.nearM = bounded(nb, "near_m", "noBall", r.noBall.nearM, 0, 10);
+    r.noBall.seenNowS = bounded(nb, "seen_now_s", "noBall", r.noBall.seenNowS, 0, 10);
+    r.noBall.teammatesOffM =
+        bounded(nb, "teammates_off_m", "noBall", r.noBall.teammatesOffM, 0, 20);
+    r.noBall.teammatesOnM = bounded(nb, "teammates_on_m", "noBall", r.noBall.teammatesOnM, 0, 20);
+    r.noBall.kickSpotM = bounded(nb, "kick_spot_m", "noBall", r.noBall.kickSpotM, 0, 1);
+    if (r.noBall.teammatesOnM > r.noBall.teammatesOffM)
+      return Error{source + ": noBall.teammates_on_m must not exceed noBall.teammates_off_m"};
 
     const json& dl =
         section(j, "delocalized", {"window_s", "disagree_m", "agree_m", "min_teammates"});
@@ -105,6 +116,9 @@ core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
     if (r.moved.stillM > r.moved.movedM)
       return Error{source + ": moved.still_m must not exceed moved.moved_m"};
 
+    const json& to = section(j, "touch", {"moving_m"});
+    r.touch.movingM = bounded(to, "moving_m", "touch", r.touch.movingM, 0, 20);
+
     const json& bd = section(j, "balldirection", {"within_deg", "beyond_deg"});
     r.direction.withinDeg =
         bounded(bd, "within_deg", "balldirection", r.direction.withinDeg, 0, 180);
@@ -117,14 +131,23 @@ core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
     r.towardGoal.closerM = bounded(tg, "closer_m", "toward_goal", r.towardGoal.closerM, 0, 20);
     r.towardGoal.marginM = bounded(tg, "margin_m", "toward_goal", r.towardGoal.marginM, 0, 20);
 
-    const json& gc =
-        section(j, "game_controller", {"window_s", "pushed_before_s", "pushed_after_s"});
+    const json& gc = section(
+        j, "game_controller",
+        {"window_s", "pushed_before_s", "pushed_after_s", "rest_bin_s", "rest_m", "moved_again_m"});
     r.gameController.windowS =
         bounded(gc, "window_s", "game_controller", r.gameController.windowS, 0, 120);
     r.gameController.pushedBeforeS =
         bounded(gc, "pushed_before_s", "game_controller", r.gameController.pushedBeforeS, 0, 60);
     r.gameController.pushedAfterS =
         bounded(gc, "pushed_after_s", "game_controller", r.gameController.pushedAfterS, 0, 60);
+    r.gameController.restBinS =
+        bounded(gc, "rest_bin_s", "game_controller", r.gameController.restBinS, 0.1, 10);
+    r.gameController.restM = bounded(gc, "rest_m", "game_controller", r.gameController.restM, 0, 5);
+    r.gameController.movedAgainM =
+        bounded(gc, "moved_again_m", "game_controller", r.gameController.movedAgainM, 0, 20);
+    if (r.gameController.restM > r.gameController.movedAgainM)
+      return Error{source +
+                   ": game_controller.rest_m must not exceed game_controller.moved_again_m"};
     return r;
   } catch (const jf::JsonFieldError& e) {
     return Error{source + ": " + e.what()};

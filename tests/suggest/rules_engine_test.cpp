@@ -198,8 +198,88 @@ TEST(SuggestionRules, FallNoBallAndDelocalizedFromTheKickersSymbols) {
             std::string::npos);
 }
 
+// Issue 16: a kicker's view of the ball that is some cycles old is checked against its
+// teammates' ball before the kick; no ball at the feet means the kick did not move it.
+TEST(SuggestionRules, AnOldViewOfTheBallAgainstTheTeammates) {
+  Fixture f;  // the kicker last saw the ball 0.4 s ago at its feet; it rolled on 0.6 m
+  for (Observation& o : f.ev.robots[0].cycles) o.ballAge = 0.4;
+  for (std::size_t i = 1; i < f.ev.robots.size(); ++i)
+    for (Observation& o : f.ev.robots[i].cycles) o.ball = {0.8, 0.0};
+  auto s = f.run();
+  EXPECT_EQ(s.at("noBall").value, SuggestedValue::kYes) << s.at("noBall").evidence;
+  EXPECT_NE(s.at("noBall").evidence.find("its teammates saw it 0.62 m from the kicker's kick spot"),
+            std::string::npos)
+      << s.at("noBall").evidence;
+  EXPECT_EQ(s.at("moved").value, SuggestedValue::kNo);
+  EXPECT_EQ(s.at("moved").evidence.rfind("no ball at the kicker's feet", 0), 0u)
+      << s.at("moved").evidence;
+  EXPECT_EQ(s.at("balldirection").value, SuggestedValue::kNo);
+  // Teammates that see the ball where the kicker believed it: it is at the feet.
+  for (std::size_t i = 1; i < f.ev.robots.size(); ++i)
+    for (Observation& o : f.ev.robots[i].cycles) o.ball = {0.25, 0.0};
+  EXPECT_EQ(f.run().at("noBall").value, SuggestedValue::kNo) << f.run().at("noBall").evidence;
+  // Between teammates_on_m and teammates_off_m the kicker's own (fresh) view decides.
+  for (std::size_t i = 1; i < f.ev.robots.size(); ++i)
+    for (Observation& o : f.ev.robots[i].cycles) o.ball = {0.5, 0.0};
+  EXPECT_EQ(f.run().at("noBall").value, SuggestedValue::kNo);
+  f.rules.noBall.teammatesOffM = 0.25;
+  EXPECT_EQ(f.run().at("noBall").value, SuggestedValue::kYes);
+  // Seen this very cycle: the kicker's own view alone.
+  f.rules.noBall.seenNowS = 0.5;
+  EXPECT_EQ(f.run().at("noBall").value, SuggestedValue::kNo);
+
+  Fixture g;  // saw the ball at its feet 0.3 s ago, but 2 m off its teammates: delocalized
+  for (Observation& o : g.ev.robots[0].cycles) {
+    o.pose.translation = {2.0, 0.0};
+    o.ball = {2.2, 0.0};
+    o.ballAge = 0.3;
+  }
+  s = g.run();
+  EXPECT_EQ(s.at("noBall").value, SuggestedValue::kNo) << s.at("noBall").evidence;
+  EXPECT_NE(s.at("noBall").evidence.find("its pose is off"), std::string::npos);
+  EXPECT_EQ(s.at("delocalized").value, SuggestedValue::kYes);
+
+  Fixture h;  // the teammates' ball is at the kicker's believed ball but not at its kick spot
+  for (Observation& o : h.ev.robots[0].cycles) {
+    o.ball = {0.0, 0.7};
+    o.ballAge = 0.4;
+  }
+  for (std::size_t i = 1; i < h.ev.robots.size(); ++i)
+    for (Observation& o : h.ev.robots[i].cycles) o.ball = {0.0, 0.7};
+  EXPECT_EQ(h.run().at("noBall").value, SuggestedValue::kYes) << h.run().at("noBall").evidence;
+}
+
+// Issue 16: an out after the ball came to rest and was set going again is not this kick's.
+TEST(SuggestionRules, AnOutAfterTheBallLayStillIsSomeoneElses) {
+  Fixture f;
+  roll(f.ev, {0.2, 0.0}, {1.0, 2.0}, 10.5);  // comes to rest at 11.0
+  for (RobotTrack& r : f.ev.robots)
+    for (Observation& o : r.cycles)
+      if (o.time >= 14.0) o.ball = {1.5, 3.2};  // someone kicks it out at 14 s
+  f.ev.gameController = {{16.0, GcMoment::Kind::kSetPlay, "away", "kickIn", "", 0, ""}};
+  auto s = f.run();
+  EXPECT_EQ(s.at("sideOut").value, SuggestedValue::kNo) << s.at("sideOut").evidence;
+  EXPECT_NE(s.at("sideOut").evidence.find("lay still"), std::string::npos);
+  // Straight out from the kick: its result.
+  Fixture g;
+  roll(g.ev, {0.2, 0.0}, {1.0, 3.2}, 10.5);
+  g.ev.gameController = {{16.0, GcMoment::Kind::kSetPlay, "away", "kickIn", "", 0, ""}};
+  EXPECT_EQ(g.run().at("sideOut").value, SuggestedValue::kYes) << g.run().at("sideOut").evidence;
+}
+
+// Issue 16: touch has its own threshold, not moved's.
+TEST(SuggestionRules, TouchFromTheBallRollingBeforeTheKick) {
+  Fixture f;
+  roll(f.ev, {-0.05, 0.0}, {0.2, 0.0}, 8.5);  // 0.25 m in the 2 s before the kick
+  EXPECT_EQ(f.run().at("touch").value, SuggestedValue::kNo) << f.run().at("touch").evidence;
+  f.rules.touch.movingM = 0.2;
+  EXPECT_EQ(f.run().at("touch").value, SuggestedValue::kYes);
+}
+
 TEST(SuggestionRules, ThresholdsComeFromTheRules) {
   Fixture f;
+  f.rules.moved.stillM = 0.15;
+  f.rules.moved.movedM = 0.35;
   roll(f.ev, {0.2, 0.0}, {0.45, 0.0}, 10.5);  // 0.25 m: between still_m and moved_m
   EXPECT_EQ(f.run().at("moved").value, SuggestedValue::kUnknown);
   f.rules.moved.movedM = 0.2;

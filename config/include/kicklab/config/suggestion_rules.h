@@ -19,10 +19,22 @@ struct SuggestionRules {
   double confidentFrom = 0.8;
   /// A ball observation counts when ball.know_where_itis and ball.time_since_last_seen <= this.
   double freshBallAge = 0.5;
+  /// The ball before the kick (noBall, moved, toward goal): fresh observations in
+  /// [begin - this, begin]; short, so a ball still rolling in is taken where the kick found it.
+  double beforeKickS = 0.3;
 
   struct NoBall {
     double lostAge = 1.5;  ///< yes: the ball not known, or last seen longer ago, at the kick
     double nearM = 0.6;    ///< no: seen fresh and at most this far from the robot
+    /// The kicker's own view decides alone only when ball.time_since_last_seen <= this; an
+    /// older view is checked against the teammates' first (the ball may have rolled since).
+    double seenNowS = 0.15;
+    /// The teammates' ball (median) this far from where the kicker believed it: yes at
+    /// least teammatesOffM, no at most teammatesOnM (between: the kicker's own view decides).
+    double teammatesOffM = 0.38, teammatesOnM = 0.2;
+    /// Where a kick meets the ball: this far in front of the robot's origin (the larger of the
+    /// teammates' distances to it and to the kicker's ball is compared).
+    double kickSpotM = 0.18;
   } noBall;
   struct Delocalized {
     double windowS = 1.0;    ///< teammates' fresh observations this close to the kick's start
@@ -39,11 +51,16 @@ struct SuggestionRules {
   } nokick;
   struct Moved {
     /// After the kick's end: what the kick itself did (before the kicker walks into the ball).
-    double earlyFromS = 0.0, earlyToS = 0.8;
+    double earlyFromS = 0.0, earlyToS = 0.5;
     double settleFromS = 1.0, settleToS = 3.0;  ///< after the kick's end: where the ball lies
-    double movedM = 0.35;  ///< yes: displaced at least this far in the early window
-    double stillM = 0.15;  ///< no: displaced at most this far
+    double movedM = 0.13;  ///< yes: displaced at least this far in the early window
+    double stillM = 0.11;  ///< no: displaced at most this far
   } moved;
+  struct Touch {
+    /// yes: the kicker saw the ball move at least this far in the 2 s before the kick (its own
+    /// threshold: a rolling ball before the kick is a weaker sign than a kicked one after it).
+    double movingM = 0.35;
+  } touch;
   struct Direction {
     double withinDeg = 35.0;  ///< yes: displacement within this of the kick's direction
     double beyondDeg = 55.0;  ///< no: farther off than this (between: unknown)
@@ -55,6 +72,10 @@ struct SuggestionRules {
   struct GameController {
     double windowS = 10.0;  ///< a goal or a set play this long after the kick is its result
     double pushedBeforeS = 1.0, pushedAfterS = 3.0;  ///< a pushing penalty around the kick
+    /// A ball that lay still after the kick (the robots' median moved at most restM from one
+    /// bin of restBinS to the next) and then moved movedAgainM or more before a set play was
+    /// set going by someone else: the out is not this kick's.
+    double restBinS = 0.5, restM = 0.05, movedAgainM = 0.25;
   } gameController;
 };
 
