@@ -47,12 +47,18 @@ core::Result<SuggestionComparison> compareSuggestions(db::Database& db,
   std::map<std::string, SuggestionAgreement> perLabel;
   std::map<std::string, std::vector<std::pair<bool, bool>>> pairs;
   std::vector<std::string> order;
+  std::map<std::string, std::optional<db::LabelScheme>> schemes;  // read once per scheme
   for (const db::EventAnnotation& a : *all) {
     if (a.annotation.annotator != annotator) continue;
     const auto ev = byEvent.find(a.event.id);
     if (ev == byEvent.end()) continue;  // not suggested: nothing to compare
-    auto scheme = db.labelScheme(a.annotation.scheme);
-    if (!scheme) return core::Error{scheme.error()};
+    auto known = schemes.find(a.annotation.scheme);
+    if (known == schemes.end()) {
+      auto read = db.labelScheme(a.annotation.scheme);
+      if (!read) return core::Error{read.error()};
+      known = schemes.emplace(a.annotation.scheme, std::move(*read)).first;
+    }
+    const std::optional<db::LabelScheme>* scheme = &known->second;
     if (!*scheme) continue;
     ++out.events;
     const auto& set = a.annotation.labels;

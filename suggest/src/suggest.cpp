@@ -1,7 +1,6 @@
 #include "kicklab/suggest/suggest.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -18,11 +17,6 @@ namespace kicklab::suggest {
 namespace {
 
 using core::Error;
-
-std::string lower(std::string s) {
-  for (char& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return s;
-}
 
 Observation observe(const log::LoggedState& s) {
   Observation o;
@@ -45,7 +39,7 @@ std::vector<detail::StateChange> stateChanges(const std::vector<log::LoggedState
   for (const log::LoggedState& s : states) {
     if (s.gameState.empty() || s.gameState == last) continue;
     last = s.gameState;
-    out.push_back({s.timeMs / 1000.0, lower(s.gameState)});
+    out.push_back({s.timeMs / 1000.0, s.gameState});  // KickLab names: lower case
   }
   return out;
 }
