@@ -28,14 +28,14 @@ Result<SchemeLabels> schemeLabels(Database::Impl& impl, const std::string& schem
   Query q(*s);
   q.bind(1, scheme);
   SchemeLabels out;
-  int rc = SQLITE_ROW;
+  int rc = detail::kRow;
   bool found = false;
-  while ((rc = q.step()) == SQLITE_ROW) {
+  while ((rc = q.step()) == detail::kRow) {
     found = true;
     out.schemeId = q.i64(0);
     if (!q.isNull(1)) out.idByKey.emplace(q.text(2), q.i64(1));
   }
-  if (rc != SQLITE_DONE) return impl.error("read label scheme " + scheme);
+  if (rc != detail::kDone) return impl.error("read label scheme " + scheme);
   if (!found) return impl.error("label change", "unknown label scheme '" + scheme + "'");
   return out;
 }
@@ -56,7 +56,7 @@ Result<std::int64_t> ensureAnnotation(Database::Impl& impl, const AnnotationRef&
     Query q(*s);
     q.bind(1, ref.eventId).bind(2, ref.annotator);
     const int rc = q.step();
-    if (rc == SQLITE_ROW) {
+    if (rc == detail::kRow) {
       if (q.i64(1) != schemeId) {
         return impl.error("label change", "annotation of event " + std::to_string(ref.eventId) +
                                               " by " + ref.annotator + " uses scheme '" +
@@ -64,7 +64,7 @@ Result<std::int64_t> ensureAnnotation(Database::Impl& impl, const AnnotationRef&
       }
       return q.i64(0);
     }
-    if (rc != SQLITE_DONE) return impl.error("find annotation");
+    if (rc != detail::kDone) return impl.error("find annotation");
   }
   {
     auto s = impl.prepare("SELECT 1 FROM kick_events WHERE id = ?1", "find kick event");
@@ -72,10 +72,10 @@ Result<std::int64_t> ensureAnnotation(Database::Impl& impl, const AnnotationRef&
     Query q(*s);
     q.bind(1, ref.eventId);
     const int rc = q.step();
-    if (rc == SQLITE_DONE) {
+    if (rc == detail::kDone) {
       return impl.error("label change", "unknown kick event " + std::to_string(ref.eventId));
     }
-    if (rc != SQLITE_ROW) return impl.error("find kick event");
+    if (rc != detail::kRow) return impl.error("find kick event");
   }
   auto s = impl.prepare(
       "INSERT INTO annotations(event_id, annotator, scheme_id, updated_ms) VALUES(?1, ?2, ?3, ?4) "
@@ -84,9 +84,9 @@ Result<std::int64_t> ensureAnnotation(Database::Impl& impl, const AnnotationRef&
   if (!s) return Error{s.error()};
   Query q(*s);
   q.bind(1, ref.eventId).bind(2, ref.annotator).bind(3, schemeId).bind(4, impl.nowMs());
-  if (q.step() != SQLITE_ROW) return impl.error("create annotation");
+  if (q.step() != detail::kRow) return impl.error("create annotation");
   const std::int64_t id = q.i64(0);
-  while (q.step() == SQLITE_ROW) {
+  while (q.step() == detail::kRow) {
   }
   return id;
 }
@@ -96,15 +96,15 @@ Status touch(Database::Impl& impl, std::int64_t annotationId) {
   if (!s) return Error{s.error()};
   Query q(*s);
   q.bind(1, annotationId).bind(2, impl.nowMs());
-  if (q.step() != SQLITE_DONE) return impl.error("touch annotation");
+  if (q.step() != detail::kDone) return impl.error("touch annotation");
   return Ok{};
 }
 
 // Sets or clears one label inside the caller's transaction; returns whether it changed.
 Result<bool> applyLabel(Database::Impl& impl, const AnnotationRef& ref, std::int64_t annotationId,
                         std::int64_t labelId, const std::string& key, bool on) {
-  auto s = impl.prepare(on ? "INSERT OR IGNORE INTO annotation_labels(annotation_id, label_id) "
-                             "VALUES(?1, ?2)"
+  auto s = impl.prepare(on ? "INSERT INTO annotation_labels(annotation_id, label_id) "
+                             "VALUES(?1, ?2) ON CONFLICT DO NOTHING"
                            : "DELETE FROM annotation_labels WHERE annotation_id = ?1 AND "
                              "label_id = ?2",
                         on ? "set label" : "clear label");
@@ -112,9 +112,9 @@ Result<bool> applyLabel(Database::Impl& impl, const AnnotationRef& ref, std::int
   {
     Query q(*s);
     q.bind(1, annotationId).bind(2, labelId);
-    if (q.step() != SQLITE_DONE) return impl.error(on ? "set label " : "clear label " + key);
+    if (q.step() != detail::kDone) return impl.error(on ? "set label " : "clear label " + key);
   }
-  if (sqlite3_changes(impl.conn.get()) == 0) return false;
+  if (impl.changes() == 0) return false;
   if (auto a = impl.audit(ref.annotator, on ? "set_label" : "clear_label", "annotations",
                           annotationId, key);
       !a) {
@@ -125,15 +125,16 @@ Result<bool> applyLabel(Database::Impl& impl, const AnnotationRef& ref, std::int
 
 Result<bool> applyComment(Database::Impl& impl, const AnnotationRef& ref, std::int64_t annotationId,
                           const std::string& comment) {
-  auto s = impl.prepare("UPDATE annotations SET comment = ?2 WHERE id = ?1 AND comment IS NOT ?2",
-                        "set comment");
+  auto s = impl.prepare(
+      "UPDATE annotations SET comment = ?2 WHERE id = ?1 AND comment IS DISTINCT FROM ?2",
+      "set comment");
   if (!s) return Error{s.error()};
   {
     Query q(*s);
     q.bind(1, annotationId).bind(2, comment);
-    if (q.step() != SQLITE_DONE) return impl.error("set comment");
+    if (q.step() != detail::kDone) return impl.error("set comment");
   }
-  if (sqlite3_changes(impl.conn.get()) == 0) return false;
+  if (impl.changes() == 0) return false;
   if (auto a = impl.audit(ref.annotator, "set_comment", "annotations", annotationId, comment); !a) {
     return Error{a.error()};
   }
@@ -225,9 +226,9 @@ Result<std::map<std::int64_t, std::vector<std::string>>> labelsByAnnotation(Data
   Query q(*s);
   q.bind(1, eventId);
   std::map<std::int64_t, std::vector<std::string>> out;
-  int rc = SQLITE_ROW;
-  while ((rc = q.step()) == SQLITE_ROW) out[q.i64(0)].push_back(q.text(1));
-  if (rc != SQLITE_DONE) return impl.error("read annotation labels");
+  int rc = detail::kRow;
+  while ((rc = q.step()) == detail::kRow) out[q.i64(0)].push_back(q.text(1));
+  if (rc != detail::kDone) return impl.error("read annotation labels");
   return out;
 }
 
@@ -257,12 +258,12 @@ Result<std::vector<Annotation>> Database::annotations(std::int64_t eventId) {
   Query q(*s);
   q.bind(1, eventId);
   std::vector<Annotation> out;
-  int rc = SQLITE_ROW;
-  while ((rc = q.step()) == SQLITE_ROW) {
+  int rc = detail::kRow;
+  while ((rc = q.step()) == detail::kRow) {
     out.push_back(readAnnotation(q, 0));
     out.back().labels = (*labels)[out.back().id];
   }
-  if (rc != SQLITE_DONE) return impl_->error("list annotations");
+  if (rc != detail::kDone) return impl_->error("list annotations");
   return out;
 }
 
@@ -293,8 +294,8 @@ Result<std::vector<EventAnnotation>> Database::eventAnnotations() {
   if (!s) return Error{s.error()};
   Query q(*s);
   std::vector<EventAnnotation> out;
-  int rc = SQLITE_ROW;
-  while ((rc = q.step()) == SQLITE_ROW) {
+  int rc = detail::kRow;
+  while ((rc = q.step()) == detail::kRow) {
     EventAnnotation ea;
     ea.game = detail::readGameAt(q, 0);
     ea.robotLog = detail::readRobotLogAt(q, 8);
@@ -303,7 +304,7 @@ Result<std::vector<EventAnnotation>> Database::eventAnnotations() {
     ea.annotation.labels = (*labels)[ea.annotation.id];
     out.push_back(std::move(ea));
   }
-  if (rc != SQLITE_DONE) return impl_->error("list event annotations");
+  if (rc != detail::kDone) return impl_->error("list event annotations");
   return out;
 }
 
@@ -316,12 +317,12 @@ Result<std::vector<AuditEntry>> Database::audit(std::int64_t afterId) {
   Query q(*s);
   q.bind(1, afterId);
   std::vector<AuditEntry> out;
-  int rc = SQLITE_ROW;
-  while ((rc = q.step()) == SQLITE_ROW) {
+  int rc = detail::kRow;
+  while ((rc = q.step()) == detail::kRow) {
     out.push_back(
         AuditEntry{q.i64(0), q.i64(1), q.text(2), q.text(3), q.text(4), q.i64(5), q.text(6)});
   }
-  if (rc != SQLITE_DONE) return impl_->error("read audit");
+  if (rc != detail::kDone) return impl_->error("read audit");
   return out;
 }
 

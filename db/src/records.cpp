@@ -31,12 +31,12 @@ Result<std::int64_t> upsertRow(Database& db, Database::Impl& impl, const std::st
     Query q(*s);
     bindUpsert(q);
     const int rc = q.step();
-    if (rc == SQLITE_ROW) {
+    if (rc == detail::kRow) {
       id = q.i64(0);
       changed = true;
-      while (q.step() == SQLITE_ROW) {
+      while (q.step() == detail::kRow) {
       }
-    } else if (rc != SQLITE_DONE) {
+    } else if (rc != detail::kDone) {
       return impl.error("upsert " + entity + " " + detail);
     }
   }
@@ -45,7 +45,7 @@ Result<std::int64_t> upsertRow(Database& db, Database::Impl& impl, const std::st
     if (!sel) return Error{sel.error()};
     Query q(*sel);
     bindSelect(q);
-    if (q.step() != SQLITE_ROW) return impl.error("find " + entity + " " + detail);
+    if (q.step() != detail::kRow) return impl.error("find " + entity + " " + detail);
     id = q.i64(0);
   } else if (auto a = impl.audit("import", "upsert", entity, id, detail); !a) {
     return Error{a.error()};
@@ -56,11 +56,12 @@ Result<std::int64_t> upsertRow(Database& db, Database::Impl& impl, const std::st
 
 // Keeps the stored text when the new one is empty.
 std::string keep(const std::string& column) {
-  return column + " = CASE WHEN excluded." + column + " = '' THEN " + column + " ELSE excluded." +
-         column + " END";
+  return column + " = CASE WHEN excluded." + column + " = '' THEN cur." + column +
+         " ELSE excluded." + column + " END";
 }
 std::string differs(const std::string& column) {
-  return "(excluded." + column + " <> '' AND excluded." + column + " IS NOT " + column + ")";
+  return "(excluded." + column + " <> '' AND excluded." + column + " IS DISTINCT FROM cur." +
+         column + ")";
 }
 
 Game readGame(const Query& q, int c) {
@@ -136,9 +137,9 @@ Result<std::vector<T>> readAll(Database::Impl& impl, const std::string& sql, con
   Query q(*s);
   bind(q);
   std::vector<T> out;
-  int rc = SQLITE_ROW;
-  while ((rc = q.step()) == SQLITE_ROW) out.push_back(read(q));
-  if (rc != SQLITE_DONE) return impl.error(what);
+  int rc = detail::kRow;
+  while ((rc = q.step()) == detail::kRow) out.push_back(read(q));
+  if (rc != detail::kDone) return impl.error(what);
   return out;
 }
 
@@ -156,7 +157,7 @@ const Binder kNoBind = [](Query&) {};
 Result<std::int64_t> Database::upsertGame(const Game& g) {
   if (g.name.empty()) return impl_->error("upsert game", "empty game name");
   const std::string sql =
-      "INSERT INTO games(name, half, event, date, team_a, team_b, group_tag) "
+      "INSERT INTO games AS cur(name, half, event, date, team_a, team_b, group_tag) "
       "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7) ON CONFLICT(name, half) DO UPDATE SET " +
       keep("event") + ", " + keep("date") + ", " + keep("team_a") + ", " + keep("team_b") + ", " +
       keep("group_tag") + " WHERE " + differs("event") + " OR " + differs("date") + " OR " +
@@ -185,11 +186,13 @@ Result<std::int64_t> Database::upsertVideo(const Video& v) {
   auto tx = begin();
   if (!tx) return Error{tx.error()};
   const std::string sql =
-      "INSERT INTO videos(game_id, path, size_bytes, mtime_ns, hash) VALUES(?1, ?2, ?3, ?4, ?5) "
+      "INSERT INTO videos AS cur(game_id, path, size_bytes, mtime_ns, hash) VALUES(?1, ?2, ?3, ?4, "
+      "?5) "
       "ON CONFLICT(game_id, path) DO UPDATE SET size_bytes = excluded.size_bytes, "
       "mtime_ns = excluded.mtime_ns, " +
       keep("hash") +
-      " WHERE size_bytes IS NOT excluded.size_bytes OR mtime_ns IS NOT excluded.mtime_ns OR " +
+      " WHERE cur.size_bytes IS DISTINCT FROM excluded.size_bytes OR cur.mtime_ns IS DISTINCT FROM "
+      "excluded.mtime_ns OR " +
       differs("hash") + " RETURNING id";
   auto id = upsertRow(
       *this, *impl_, sql,
@@ -207,25 +210,26 @@ Result<std::int64_t> Database::upsertVideo(const Video& v) {
   for (size_t c = 0; c < chapters.size(); ++c) {
     const VideoChapter& ch = chapters[c];
     auto up = impl_->prepare(
-        "INSERT INTO video_chapters(video_id, chapter, path, size_bytes, mtime_ns) "
+        "INSERT INTO video_chapters AS cur(video_id, chapter, path, size_bytes, mtime_ns) "
         "VALUES(?1, ?2, ?3, ?4, ?5) ON CONFLICT(video_id, chapter) DO UPDATE SET "
         "path = excluded.path, size_bytes = excluded.size_bytes, mtime_ns = excluded.mtime_ns "
-        "WHERE path IS NOT excluded.path OR size_bytes IS NOT excluded.size_bytes OR "
-        "mtime_ns IS NOT excluded.mtime_ns RETURNING chapter",
+        "WHERE cur.path IS DISTINCT FROM excluded.path OR cur.size_bytes IS DISTINCT FROM "
+        "excluded.size_bytes OR "
+        "cur.mtime_ns IS DISTINCT FROM excluded.mtime_ns RETURNING chapter",
         "upsert video chapter");
     if (!up) return Error{up.error()};
     Query q(*up);
     q.bind(1, *id).bind(2, static_cast<std::int64_t>(c)).bind(3, ch.path);
     q.bind(4, ch.sizeBytes).bind(5, ch.mtimeNs);
     const int rc = q.step();
-    if (rc == SQLITE_ROW) {
-      while (q.step() == SQLITE_ROW) {
+    if (rc == detail::kRow) {
+      while (q.step() == detail::kRow) {
       }
       if (auto a = impl_->audit("import", "upsert", "video_chapters", *id,
                                 "chapter " + std::to_string(c + 1) + ": " + ch.path);
           !a)
         return Error{a.error()};
-    } else if (rc != SQLITE_DONE) {
+    } else if (rc != detail::kDone) {
       return impl_->error("upsert video chapter " + ch.path);
     }
   }
@@ -235,7 +239,7 @@ Result<std::int64_t> Database::upsertVideo(const Video& v) {
     if (!del) return Error{del.error()};
     Query q(*del);
     q.bind(1, *id).bind(2, static_cast<std::int64_t>(chapters.size()));
-    if (q.step() != SQLITE_DONE) return impl_->error("remove surplus chapters of " + v.path);
+    if (q.step() != detail::kDone) return impl_->error("remove surplus chapters of " + v.path);
   }
   // A later chapter stored as a video of its own (imported before chapters were recognised).
   for (size_t c = 1; c < chapters.size(); ++c) {
@@ -246,7 +250,7 @@ Result<std::int64_t> Database::upsertVideo(const Video& v) {
       if (!find) return Error{find.error()};
       Query q(*find);
       q.bind(1, v.gameId).bind(2, chapters[c].path);
-      if (q.step() == SQLITE_ROW) stale = q.i64(0);
+      if (q.step() == detail::kRow) stale = q.i64(0);
     }
     if (stale == 0 || stale == *id) continue;
     for (const char* remove :
@@ -255,7 +259,7 @@ Result<std::int64_t> Database::upsertVideo(const Video& v) {
       if (!del) return Error{del.error()};
       Query q(*del);
       q.bind(1, stale);
-      if (q.step() != SQLITE_DONE) return impl_->error("remove video " + chapters[c].path);
+      if (q.step() != detail::kDone) return impl_->error("remove video " + chapters[c].path);
     }
     if (auto a = impl_->audit(
             "import", "delete", "videos", stale,
@@ -269,7 +273,7 @@ Result<std::int64_t> Database::upsertVideo(const Video& v) {
 
 Result<std::int64_t> Database::upsertRobotLog(const RobotLog& r) {
   const std::string sql =
-      "INSERT INTO robot_logs(game_id, path, content_hash, player_number, robot_name, "
+      "INSERT INTO robot_logs AS cur(game_id, path, content_hash, player_number, robot_name, "
       "first_frame, last_frame, begin_ms, end_ms) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9) "
       "ON CONFLICT(game_id, path) DO UPDATE SET " +
       keep("content_hash") + ", " + keep("robot_name") +
@@ -277,9 +281,11 @@ Result<std::int64_t> Database::upsertRobotLog(const RobotLog& r) {
       "last_frame = excluded.last_frame, begin_ms = excluded.begin_ms, end_ms = excluded.end_ms "
       "WHERE " +
       differs("content_hash") + " OR " + differs("robot_name") +
-      " OR player_number IS NOT excluded.player_number OR first_frame IS NOT "
-      "excluded.first_frame OR last_frame IS NOT excluded.last_frame OR begin_ms IS NOT "
-      "excluded.begin_ms OR end_ms IS NOT excluded.end_ms RETURNING id";
+      " OR cur.player_number IS DISTINCT FROM excluded.player_number OR cur.first_frame IS "
+      "DISTINCT FROM "
+      "excluded.first_frame OR cur.last_frame IS DISTINCT FROM excluded.last_frame OR cur.begin_ms "
+      "IS DISTINCT FROM "
+      "excluded.begin_ms OR cur.end_ms IS DISTINCT FROM excluded.end_ms RETURNING id";
   return upsertRow(
       *this, *impl_, sql,
       [&](Query& q) {
@@ -293,19 +299,23 @@ Result<std::int64_t> Database::upsertRobotLog(const RobotLog& r) {
 
 Result<std::int64_t> Database::upsertKickEvent(const KickEvent& e) {
   const std::string sql =
-      "INSERT INTO kick_events(robot_log_id, begin_frame, end_frame, begin_ms, end_ms, action, "
+      "INSERT INTO kick_events AS cur(robot_log_id, begin_frame, end_frame, begin_ms, end_ms, "
+      "action, "
       "logged_best_action, pose_x, pose_y, pose_rot, ball_x, ball_y) "
       "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12) "
       "ON CONFLICT(robot_log_id, begin_frame) DO UPDATE SET end_frame = excluded.end_frame, "
       "begin_ms = excluded.begin_ms, end_ms = excluded.end_ms, " +
       keep("action") + ", " + keep("logged_best_action") +
       ", pose_x = excluded.pose_x, pose_y = excluded.pose_y, pose_rot = excluded.pose_rot, "
-      "ball_x = excluded.ball_x, ball_y = excluded.ball_y WHERE end_frame IS NOT "
-      "excluded.end_frame OR begin_ms IS NOT excluded.begin_ms OR end_ms IS NOT excluded.end_ms "
+      "ball_x = excluded.ball_x, ball_y = excluded.ball_y WHERE cur.end_frame IS DISTINCT FROM "
+      "excluded.end_frame OR cur.begin_ms IS DISTINCT FROM excluded.begin_ms OR cur.end_ms IS "
+      "DISTINCT FROM excluded.end_ms "
       "OR " +
       differs("action") + " OR " + differs("logged_best_action") +
-      " OR pose_x IS NOT excluded.pose_x OR pose_y IS NOT excluded.pose_y OR pose_rot IS NOT "
-      "excluded.pose_rot OR ball_x IS NOT excluded.ball_x OR ball_y IS NOT excluded.ball_y "
+      " OR cur.pose_x IS DISTINCT FROM excluded.pose_x OR cur.pose_y IS DISTINCT FROM "
+      "excluded.pose_y OR cur.pose_rot IS DISTINCT FROM "
+      "excluded.pose_rot OR cur.ball_x IS DISTINCT FROM excluded.ball_x OR cur.ball_y IS DISTINCT "
+      "FROM excluded.ball_y "
       "RETURNING id";
   return upsertRow(
       *this, *impl_, sql,
@@ -321,11 +331,13 @@ Result<std::int64_t> Database::upsertKickEvent(const KickEvent& e) {
 
 Result<std::int64_t> Database::upsertReplayedDecision(const ReplayedDecision& d) {
   const std::string sql =
-      "INSERT INTO replayed_decisions(event_id, parameter_set, chosen_action, per_action_json, "
+      "INSERT INTO replayed_decisions AS cur(event_id, parameter_set, chosen_action, "
+      "per_action_json, "
       "seed) VALUES(?1, ?2, ?3, ?4, ?5) ON CONFLICT(event_id, parameter_set) DO UPDATE SET "
       "chosen_action = excluded.chosen_action, per_action_json = excluded.per_action_json, "
-      "seed = excluded.seed WHERE chosen_action IS NOT excluded.chosen_action OR "
-      "per_action_json IS NOT excluded.per_action_json OR seed IS NOT excluded.seed RETURNING id";
+      "seed = excluded.seed WHERE cur.chosen_action IS DISTINCT FROM excluded.chosen_action OR "
+      "cur.per_action_json IS DISTINCT FROM excluded.per_action_json OR cur.seed IS DISTINCT FROM "
+      "excluded.seed RETURNING id";
   return upsertRow(
       *this, *impl_, sql,
       [&](Query& q) {
@@ -343,8 +355,10 @@ Result<std::int64_t> Database::upsertLabelScheme(const LabelScheme& scheme) {
   if (!tx) return Error{tx.error()};
   auto id = upsertRow(
       *this, *impl_,
-      "INSERT INTO label_schemes(name, description) VALUES(?1, ?2) ON CONFLICT(name) DO UPDATE "
-      "SET description = excluded.description WHERE description IS NOT excluded.description "
+      "INSERT INTO label_schemes AS cur(name, description) VALUES(?1, ?2) ON CONFLICT(name) DO "
+      "UPDATE "
+      "SET description = excluded.description WHERE cur.description IS DISTINCT FROM "
+      "excluded.description "
       "RETURNING id",
       [&](Query& q) { q.bind(1, scheme.name).bind(2, scheme.description); },
       "SELECT id FROM label_schemes WHERE name = ?1", [&](Query& q) { q.bind(1, scheme.name); },
@@ -354,10 +368,13 @@ Result<std::int64_t> Database::upsertLabelScheme(const LabelScheme& scheme) {
     if (l.key.empty()) return impl_->error("upsert label scheme " + scheme.name, "empty label key");
     auto labelId = upsertRow(
         *this, *impl_,
-        "INSERT INTO labels(scheme_id, key, grp, text, hotkey, ord) VALUES(?1, ?2, ?3, ?4, ?5, ?6) "
+        "INSERT INTO labels AS cur(scheme_id, key, grp, text, hotkey, ord) VALUES(?1, ?2, ?3, ?4, "
+        "?5, ?6) "
         "ON CONFLICT(scheme_id, key) DO UPDATE SET grp = excluded.grp, text = excluded.text, "
-        "hotkey = excluded.hotkey, ord = excluded.ord WHERE grp IS NOT excluded.grp OR text IS "
-        "NOT excluded.text OR hotkey IS NOT excluded.hotkey OR ord IS NOT excluded.ord "
+        "hotkey = excluded.hotkey, ord = excluded.ord WHERE cur.grp IS DISTINCT FROM excluded.grp "
+        "OR cur.text IS "
+        "DISTINCT FROM excluded.text OR cur.hotkey IS DISTINCT FROM excluded.hotkey OR cur.ord IS "
+        "DISTINCT FROM excluded.ord "
         "RETURNING id",
         [&](Query& q) {
           q.bind(1, *id).bind(2, l.key).bind(3, toString(l.group)).bind(4, l.text);
@@ -392,9 +409,9 @@ Result<std::int64_t> Database::addSyncResult(const SyncResult& s) {
     q.bind(5, s.residualMs).bind(6, s.anchorsJson);
     q.bind(7, s.createdMs != 0 ? s.createdMs : impl_->nowMs());
     if (*version >= 5) q.bind(8, s.basis).bind(9, s.uncertaintyMs).bind(10, s.videoWhistles);
-    if (q.step() != SQLITE_ROW) return impl_->error("add sync result");
+    if (q.step() != detail::kRow) return impl_->error("add sync result");
     id = q.i64(0);
-    while (q.step() == SQLITE_ROW) {
+    while (q.step() == detail::kRow) {
     }
   }
   if (auto a = impl_->audit("sync", "add", "sync_results", id, s.method); !a) {
@@ -574,9 +591,9 @@ namespace kicklab::db {
 
 Result<std::int64_t> Database::upsertGameFile(const GameFile& f) {
   const std::string sql =
-      "INSERT INTO game_files(game_id, kind, path) VALUES(?1, ?2, ?3) "
+      "INSERT INTO game_files AS cur(game_id, kind, path) VALUES(?1, ?2, ?3) "
       "ON CONFLICT(game_id, path) DO UPDATE SET kind = excluded.kind "
-      "WHERE kind IS NOT excluded.kind RETURNING id";
+      "WHERE cur.kind IS DISTINCT FROM excluded.kind RETURNING id";
   return upsertRow(
       *this, *impl_, sql, [&](Query& q) { q.bind(1, f.gameId).bind(2, f.kind).bind(3, f.path); },
       "SELECT id FROM game_files WHERE game_id = ?1 AND path = ?2",

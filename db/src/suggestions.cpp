@@ -45,8 +45,8 @@ Result<std::vector<Suggestion>> readSuggestions(Database::Impl& impl, std::int64
   Query q(*s);
   q.bind(1, eventId);
   std::vector<Suggestion> out;
-  int rc = SQLITE_ROW;
-  while ((rc = q.step()) == SQLITE_ROW) {
+  int rc = detail::kRow;
+  while ((rc = q.step()) == detail::kRow) {
     Suggestion g;
     g.eventId = q.i64(0);
     g.key = q.text(1);
@@ -58,7 +58,7 @@ Result<std::vector<Suggestion>> readSuggestions(Database::Impl& impl, std::int64
     g.rules = q.text(5);
     out.push_back(std::move(g));
   }
-  if (rc != SQLITE_DONE) return impl.error("read suggestions");
+  if (rc != detail::kDone) return impl.error("read suggestions");
   return out;
 }
 
@@ -104,9 +104,9 @@ Status Database::putSuggestions(std::int64_t eventId, const std::vector<Suggesti
     Query q(*s);
     q.bind(1, eventId);
     const int rc = q.step();
-    if (rc == SQLITE_DONE)
+    if (rc == detail::kDone)
       return impl_->error(what, "no kick event with id " + std::to_string(eventId));
-    if (rc != SQLITE_ROW) return impl_->error("find kick event");
+    if (rc != detail::kRow) return impl_->error("find kick event");
   }
   auto stored = readSuggestions(*impl_, eventId);
   if (!stored) return Error{stored.error()};
@@ -126,7 +126,7 @@ Status Database::putSuggestions(std::int64_t eventId, const std::vector<Suggesti
     Query q(*s);
     q.bind(1, eventId).bind(2, key).bind(3, toString(g->value)).bind(4, g->confidence);
     q.bind(5, g->evidence).bind(6, g->rules);
-    if (q.step() != SQLITE_DONE) return impl_->error("store suggestion");
+    if (q.step() != detail::kDone) return impl_->error("store suggestion");
     const std::string detail = key + ": " +
                                (it == old.end() ? std::string("none") : describe(it->second)) +
                                " -> " + describe(*g) + "; " + g->evidence;
@@ -140,7 +140,7 @@ Status Database::putSuggestions(std::int64_t eventId, const std::vector<Suggesti
     if (!s) return Error{s.error()};
     Query q(*s);
     q.bind(1, eventId).bind(2, key);
-    if (q.step() != SQLITE_DONE) return impl_->error("remove suggestion");
+    if (q.step() != detail::kDone) return impl_->error("remove suggestion");
     if (auto a = impl_->audit(kSuggestionAnnotator, "suggest", "kick_event", eventId,
                               key + ": " + describe(g) + " -> none");
         !a)

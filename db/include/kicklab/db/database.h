@@ -1,21 +1,28 @@
 #pragma once
-// The KickLab database: one SQLite file (WAL mode, foreign keys on, busy timeout) with typed
-// access. No SQLite type appears here.
+// The KickLab database: one SQLite file (WAL mode, foreign keys on, busy timeout) or a database
+// on a PostgreSQL server (a `postgresql://` URI, libpq syntax), with typed access. No SQLite or
+// libpq type appears here.
 //
 // Contracts
-// - open() creates a new file (OpenMode::kCreate only) or migrates an older KickLab schema
-//   (PRAGMA user_version) in one transaction, keeping all data (not kReadOnly). A newer schema
-//   version, a foreign SQLite database or a corrupt file is refused with a one-line error and left
-//   byte-for-byte unchanged.
+// - open() creates a new file or initialises an empty server database (OpenMode::kCreate only)
+//   or migrates an older KickLab schema (SQLite: PRAGMA user_version; PostgreSQL: the
+//   kicklab_schema table) in one transaction, keeping all data (not kReadOnly). Both backends
+//   get the same tables through the same numbered migrations. A newer schema version, a foreign
+//   database or a corrupt file is refused with a one-line error and left byte-for-byte
+//   unchanged.
+// - PostgreSQL credentials come only from libpq (~/.pgpass, PGPASSFILE, service files, the
+//   environment); a URI with a password is refused. path() and every error show the URI as
+//   given. A lost server connection is re-established on the next call outside a transaction.
 // - Every label change (setLabel, setComment, putAnnotation) is its own committed transaction
 //   with audit rows, durable before the call returns (synchronous=FULL unless
 //   OpenOptions::syncEveryCommit is false). Called inside an open
 //   Transaction it becomes a savepoint of that transaction instead.
 // - Upserts use natural keys (see records.h): re-importing never duplicates rows and never
 //   drops annotations. Each upsert that changes a row appends an audit row.
-// - Concurrency: several processes may use one file; writers serialise through SQLite's lock
-//   with a busy timeout (OpenOptions::busyTimeoutMs). A Database object is not thread-safe:
-//   use one per thread.
+// - Concurrency: several processes may use one database; writers serialise through SQLite's
+//   lock with a busy timeout (OpenOptions::busyTimeoutMs), on PostgreSQL through one advisory
+//   lock per database taken by every write transaction (readers never wait). A Database object is
+//   not thread-safe: use one per thread.
 // - All SQL runs through prepared statements with bound parameters.
 
 #include <cstdint>
@@ -49,6 +56,10 @@ enum class OpenMode {
   /// no -wal file exists, creates no -wal/-shm either (works in a read-only folder). An older
   /// schema is refused (migrating would write). For report and labels export.
   kReadOnly,
+  /// The database must be new: a missing or 0-byte file; on a server, a database with no
+  /// tables, or a KickLab schema with no games, label schemes or audit rows (left by a failed
+  /// copy). Anything else is refused unchanged. For `replay db copy`.
+  kNew,
 };
 
 struct OpenOptions {
@@ -64,7 +75,13 @@ struct OpenOptions {
   bool syncEveryCommit = true;
   /// Wall clock (ms since the Unix epoch) for updated/created/audit times; empty = system clock.
   std::function<std::int64_t()> nowMs;
+  /// false: migrating writes no "migrate" audit rows (for copyDatabase, which copies the
+  /// source's own audit trail).
+  bool recordMigrations = true;
 };
+
+/// `spec` names a PostgreSQL database (starts with postgresql:// or postgres://), not a file.
+bool isServerUri(const std::string& spec);
 
 class Database {
  public:
@@ -75,7 +92,10 @@ class Database {
   Database& operator=(Database&&) noexcept;
   ~Database();
 
+  /// The file or the server URI, as given to open().
   const std::string& path() const;
+  /// The database is on a PostgreSQL server.
+  bool isServer() const;
   Result<int> schemaVersion();
   /// PRAGMA integrity_check; an error lists the first problems.
   Status integrityCheck();
@@ -147,10 +167,26 @@ class Database {
   /// Every suggestion, by event id and label key.
   Result<std::vector<Suggestion>> allSuggestions();
 
+  // --- Other writers' changes (live collaboration). ---
+  /// Starts watching for changes committed through other connections: LISTEN on PostgreSQL
+  /// (every audit row notifies channel "kicklab_changes" at commit), PRAGMA data_version on
+  /// SQLite.
+  Status watchChanges();
+  /// A socket that becomes readable when a PostgreSQL notification arrives; -1 for SQLite
+  /// (poll othersChanged() on a timer instead).
+  int changeSocket() const;
+  /// Whether anything was committed (by others, on SQLite; by anyone, on PostgreSQL) since the
+  /// last call, or the connection was re-established (changes may have been missed). An error
+  /// when the server cannot be reached.
+  Result<bool> othersChanged();
+
   struct Impl;
+  /// The backend, for db/'s own functions (copy.h); opaque elsewhere.
+  Impl& impl() { return *impl_; }
 
  private:
   explicit Database(std::unique_ptr<Impl> impl);
+  Status migrate(int target, bool record);
   friend class Transaction;
   std::unique_ptr<Impl> impl_;
 };
