@@ -19,16 +19,26 @@ function(kicklab_configure_target target)
 endfunction()
 
 # kicklab_add_test(<name> SOURCES ... LIBS ...): one GoogleTest binary, registered with ctest.
+# POSTGRES: the tests need the suite's PostgreSQL server (tests/pg): ctest starts it first
+# (fixture pg_server) and the binary gets its URI as KICKLAB_TEST_PG.
 function(kicklab_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "POSTGRES" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
                                              KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
   kicklab_configure_target(${name})
   include(GoogleTest)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR}")
+  if(ARG_POSTGRES)
+    target_compile_definitions(${name} PRIVATE KICKLAB_TEST_PG="${KICKLAB_TEST_PG}"
+                                               KICKLAB_TEST_PG_DIR="${KICKLAB_TEST_PG_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT "KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR}"
+                                    FIXTURES_REQUIRED pg_server)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT "KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR}")
+  endif()
 endfunction()
 
 # kicklab_add_fuzz(<name> SOURCES ... LIBS ...): one libFuzzer binary (clang with KICKLAB_FUZZ=ON
