@@ -22,7 +22,7 @@ Result<std::unique_ptr<Database::Impl>> openPostgres(const std::string& uri,
                                                      const OpenOptions& options, int& version,
                                                      bool& fresh) {
   auto impl = std::make_unique<Database::Impl>();
-  impl->path = uri;
+  impl->path = displayUri(uri);
   impl->readOnly = options.mode == OpenMode::kReadOnly;
   auto conn = PgConnection::connect(uri, impl->readOnly);
   if (!conn) return impl->error("connect", conn.error());

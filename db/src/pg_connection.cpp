@@ -209,16 +209,39 @@ class PgStatement final : public Statement {
   int row_ = -1;
 };
 
-Result<std::unique_ptr<PgConnection>> PgConnection::connect(const std::string& uri, bool readOnly) {
+namespace {
+
+// The URI's options by keyword (only those given); `valid` false when libpq cannot parse it.
+std::map<std::string, std::string> uriOptions(const std::string& uri, bool& valid) {
+  std::map<std::string, std::string> out;
   PQconninfoOption* options = PQconninfoParse(uri.c_str(), nullptr);
-  if (options == nullptr) return Error{"not a valid PostgreSQL connection URI"};
-  bool password = false;
+  valid = options != nullptr;
+  if (options == nullptr) return out;
   for (PQconninfoOption* o = options; o->keyword != nullptr; ++o) {
-    if (std::string(o->keyword) == "password" && o->val != nullptr && *o->val != '\0')
-      password = true;
+    if (o->val != nullptr && *o->val != '\0') out[o->keyword] = o->val;
   }
   PQconninfoFree(options);
-  if (password) {
+  return out;
+}
+
+}  // namespace
+
+std::string displayUri(const std::string& uri) {
+  bool valid = false;
+  auto options = uriOptions(uri, valid);
+  if (options.count("password") == 0) return uri;
+  std::string shown = "postgresql://";
+  if (options.count("user") > 0) shown += options["user"] + "@";
+  if (options.count("host") > 0) shown += options["host"];
+  if (options.count("port") > 0) shown += ":" + options["port"];
+  return shown + "/" + options["dbname"] + " (password not shown)";
+}
+
+Result<std::unique_ptr<PgConnection>> PgConnection::connect(const std::string& uri, bool readOnly) {
+  bool valid = false;
+  const auto options = uriOptions(uri, valid);
+  if (!valid) return Error{"not a valid PostgreSQL connection URI"};
+  if (options.count("password") > 0) {
     return Error{
         "the connection URI carries a password, which KickLab refuses to take (it would show in "
         "shell history and process lists); put it in ~/.pgpass or PGPASSFILE, or use a service "

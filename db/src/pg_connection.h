@@ -61,6 +61,10 @@ class PgConnection final : public Connection {
   friend class PgStatement;
 };
 
+/// How `uri` is shown in messages: as given, or, when it carries a password (which connect()
+/// refuses), rebuilt from its user, host, port and database name without it.
+std::string displayUri(const std::string& uri);
+
 /// `sql` with SQLite's `?N` and `?` placeholders written as PostgreSQL's `$N`; `params` is set
 /// to the highest parameter number.
 std::string toPostgresPlaceholders(const std::string& sql, int& params);

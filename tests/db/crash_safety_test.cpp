@@ -1,6 +1,8 @@
-// Crash safety and multi-process labeling with real processes: a writer child is killed with
-// SIGKILL at random moments; every change it reported as committed must be present afterwards
-// and the file must pass PRAGMA integrity_check. Two writers labeling at once lose nothing.
+// Crash safety and multi-process labeling with real processes, on both backends: a writer child
+// is killed with SIGKILL at random moments; every change it reported as committed must be
+// present afterwards (and a SQLite file must pass PRAGMA integrity_check). Two writers labeling
+// the same annotations at once, and eight writers making 1,000 changes each on one game, lose
+// nothing.
 
 #include <fcntl.h>
 #include <poll.h>
@@ -9,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <random>
 #include <set>
@@ -102,9 +105,13 @@ std::set<std::string> labelsOf(Database& db, std::int64_t event, const std::stri
   return {(*a)->labels.begin(), (*a)->labels.end()};
 }
 
-TEST(CrashSafety, KilledWriterLosesNoReportedChange) {
-  test::TempDir dir;
-  const std::string file = dir.file("crash.db").string();
+class CrashSafety : public test::OnBothBackends {};
+INSTANTIATE_TEST_SUITE_P(Both, CrashSafety,
+                         ::testing::Values(test::Backend::kSqlite, test::Backend::kPostgres),
+                         test::backendName);
+
+TEST_P(CrashSafety, KilledWriterLosesNoReportedChange) {
+  const std::string file = store_.spec();
   std::vector<std::int64_t> events;
   {
     auto db = Database::open(file);
@@ -159,9 +166,8 @@ TEST(CrashSafety, KilledWriterLosesNoReportedChange) {
   EXPECT_GT(totalReported, 0) << "writers were killed before committing anything";
 }
 
-TEST(CrashSafety, TwoProcessesLabelingAtOnceLoseNothing) {
-  test::TempDir dir;
-  const std::string file = dir.file("two.db").string();
+TEST_P(CrashSafety, TwoProcessesLabelingAtOnceLoseNothing) {
+  const std::string file = store_.spec();
   std::vector<std::int64_t> events;
   {
     auto db = Database::open(file);
@@ -200,6 +206,59 @@ TEST(CrashSafety, TwoProcessesLabelingAtOnceLoseNothing) {
   }
   EXPECT_EQ(labelRows, 2 * kCount);
   EXPECT_EQ(commentRows, 2 * kCount);
+}
+
+// Issue 17: eight annotators (one process each) make 1,000 label changes each on the same game at
+// once; every change each reported is stored, with its audit row. The elapsed time is printed
+// as the 8-writer throughput figure (no timing assertion).
+TEST_P(CrashSafety, EightWritersThousandChangesEachLoseNothing) {
+  const std::string file = store_.spec();
+  constexpr int kWriters = 8;
+  constexpr long kChanges = 1000;
+  constexpr int kManyEvents = 400;  // 3 keys x 400 events >= 1,000 cells per annotator
+  std::vector<std::int64_t> events;
+  {
+    auto db = Database::open(file);
+    ASSERT_TRUE(db) << db.error();
+    events = test::seed(*db, kManyEvents).events;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Writer> writers;
+  for (int w = 0; w < kWriters; ++w)
+    writers.push_back(spawn(file, "writer" + std::to_string(w), 0, 1, kChanges, false));
+  std::vector<bool> open(kWriters, true);
+  for (bool any = true; any;) {
+    any = false;
+    for (int w = 0; w < kWriters; ++w) {
+      if (open[static_cast<std::size_t>(w)])
+        open[static_cast<std::size_t>(w)] = pump(writers[static_cast<std::size_t>(w)], 2);
+      any = any || open[static_cast<std::size_t>(w)];
+    }
+  }
+  for (auto& w : writers) {
+    const int status = finish(w);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << w.text.substr(0, 400);
+    ASSERT_EQ(parse(w.text).cells.size(), static_cast<std::size_t>(kChanges));
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("8 writers x %ld label changes (%s): %.2f s, %.0f changes/s\n", kChanges,
+              store_.isServer() ? "postgres" : "sqlite", seconds, kWriters * kChanges / seconds);
+
+  auto db = Database::open(file);
+  ASSERT_TRUE(db) << db.error();
+  ASSERT_TRUE(db->integrityCheck());
+  for (int w = 0; w < kWriters; ++w) {
+    const std::string annotator = "writer" + std::to_string(w);
+    std::size_t stored = 0;
+    for (std::int64_t e : events) stored += labelsOf(*db, e, annotator).size();
+    EXPECT_EQ(stored, static_cast<std::size_t>(kChanges)) << annotator;
+  }
+  auto audit = db->audit();
+  ASSERT_TRUE(audit);
+  long labelRows = 0;
+  for (const auto& row : *audit) labelRows += row.action == "set_label" ? 1 : 0;
+  EXPECT_EQ(labelRows, kWriters * kChanges);
 }
 
 }  // namespace

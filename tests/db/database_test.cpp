@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+
 #include "db_fixture.h"
 #include "kicklab/db/transaction.h"
 
@@ -10,27 +12,21 @@ namespace {
 
 using test::seed;
 
-Database openMemory() {
-  OpenOptions o;
-  std::int64_t clock = 1000;
-  o.nowMs = [clock]() mutable { return clock++; };
-  auto db = Database::open(":memory:", o);
-  EXPECT_TRUE(db) << db.error();
-  return std::move(db).value();
-}
+class DatabaseTest : public test::OnBothBackends {};
+INSTANTIATE_TEST_SUITE_P(Both, DatabaseTest,
+                         ::testing::Values(test::Backend::kSqlite, test::Backend::kPostgres),
+                         test::backendName);
 
-TEST(Database, CreatesLatestSchema) {
-  test::TempDir dir;
-  auto db = Database::open(dir.file("k.db").string());
-  ASSERT_TRUE(db) << db.error();
-  auto v = db->schemaVersion();
+TEST_P(DatabaseTest, CreatesLatestSchema) {
+  Database db = openStore();
+  auto v = db.schemaVersion();
   ASSERT_TRUE(v);
   EXPECT_EQ(*v, kSchemaVersion);
-  EXPECT_TRUE(db->integrityCheck());
+  EXPECT_TRUE(db.integrityCheck());
 }
 
-TEST(Database, UpsertsAreIdempotentAndKeepLabels) {
-  Database db = openMemory();
+TEST_P(DatabaseTest, UpsertsAreIdempotentAndKeepLabels) {
+  Database db = openStore();
   const auto s = seed(db);
   const AnnotationRef ref{s.events[1], "anna", "test"};
   ASSERT_TRUE(db.setLabel(ref, "moved", true));
@@ -49,8 +45,8 @@ TEST(Database, UpsertsAreIdempotentAndKeepLabels) {
   EXPECT_EQ((*a)->comment, "nice kick");
 }
 
-TEST(Database, UpsertUpdatesChangedFieldsAndKeepsGroupTag) {
-  Database db = openMemory();
+TEST_P(DatabaseTest, UpsertUpdatesChangedFieldsAndKeepsGroupTag) {
+  Database db = openStore();
   const auto s = seed(db);
   Game g;
   g.name = "2015-07-22_RC15_NaoDevils";
@@ -80,8 +76,8 @@ TEST(Database, UpsertUpdatesChangedFieldsAndKeepsGroupTag) {
   EXPECT_EQ((*found)->action, "kick_long");
 }
 
-TEST(Database, UnchangedUpsertWritesNoAudit) {
-  Database db = openMemory();
+TEST_P(DatabaseTest, UnchangedUpsertWritesNoAudit) {
+  Database db = openStore();
   seed(db);
   auto before = db.audit();
   ASSERT_TRUE(before);
@@ -91,8 +87,8 @@ TEST(Database, UnchangedUpsertWritesNoAudit) {
   EXPECT_EQ(after->size(), before->size());
 }
 
-TEST(Database, LabelChangesAreAudited) {
-  Database db = openMemory();
+TEST_P(DatabaseTest, LabelChangesAreAudited) {
+  Database db = openStore();
   const auto s = seed(db);
   auto start = db.audit();
   ASSERT_TRUE(start);
@@ -118,8 +114,8 @@ TEST(Database, LabelChangesAreAudited) {
   EXPECT_EQ((*a)->labels, std::vector<std::string>{"oppgoal"});
 }
 
-TEST(Database, BadLabelChangesAreRejectedWithoutChange) {
-  Database db = openMemory();
+TEST_P(DatabaseTest, BadLabelChangesAreRejectedWithoutChange) {
+  Database db = openStore();
   const auto s = seed(db);
   auto start = db.audit();
   ASSERT_TRUE(start);
@@ -142,8 +138,8 @@ TEST(Database, BadLabelChangesAreRejectedWithoutChange) {
   EXPECT_TRUE(a->empty());
 }
 
-TEST(Database, PutAnnotationReplacesTheLabelSet) {
-  Database db = openMemory();
+TEST_P(DatabaseTest, PutAnnotationReplacesTheLabelSet) {
+  Database db = openStore();
   const auto s = seed(db);
   const AnnotationRef ref{s.events[2], "carl", "test"};
   ASSERT_TRUE(db.putAnnotation(ref, {"moved", "oppgoal"}, "first"));
@@ -155,8 +151,8 @@ TEST(Database, PutAnnotationReplacesTheLabelSet) {
   EXPECT_EQ((*a)->comment, "second");
 }
 
-TEST(Database, SchemeMismatchIsRejected) {
-  Database db = openMemory();
+TEST_P(DatabaseTest, SchemeMismatchIsRejected) {
+  Database db = openStore();
   const auto s = seed(db);
   LabelScheme other = test::smallScheme();
   other.name = "other";
@@ -167,8 +163,8 @@ TEST(Database, SchemeMismatchIsRejected) {
   EXPECT_NE(r.error().find("uses scheme 'test'"), std::string::npos);
 }
 
-TEST(Database, LabelSchemeRoundTrip) {
-  Database db = openMemory();
+TEST_P(DatabaseTest, LabelSchemeRoundTrip) {
+  Database db = openStore();
   ASSERT_TRUE(db.upsertLabelScheme(test::smallScheme()));
   auto s = db.labelScheme("test");
   ASSERT_TRUE(s && s->has_value());
@@ -182,8 +178,8 @@ TEST(Database, LabelSchemeRoundTrip) {
   EXPECT_FALSE(missing->has_value());
 }
 
-TEST(Database, TransactionGuardRollsBackUnlessCommitted) {
-  Database db = openMemory();
+TEST_P(DatabaseTest, TransactionGuardRollsBackUnlessCommitted) {
+  Database db = openStore();
   const auto s = seed(db);
   {
     auto tx = db.begin();
@@ -204,8 +200,8 @@ TEST(Database, TransactionGuardRollsBackUnlessCommitted) {
   EXPECT_EQ(a->size(), 1u);
 }
 
-TEST(Database, SyncHistoryAndReplayedDecisions) {
-  Database db = openMemory();
+TEST_P(DatabaseTest, SyncHistoryAndReplayedDecisions) {
+  Database db = openStore();
   const auto s = seed(db);
   SyncResult a;
   a.robotLogId = s.log;
@@ -236,18 +232,21 @@ TEST(Database, SyncHistoryAndReplayedDecisions) {
   EXPECT_EQ((*all)[0].seed, 7u);
 }
 
-TEST(Database, ForeignKeysAreEnforced) {
-  Database db = openMemory();
+TEST_P(DatabaseTest, ForeignKeysAreEnforced) {
+  Database db = openStore();
   RobotLog r;
   r.gameId = 4242;
   r.path = "x/game.log";
   auto id = db.upsertRobotLog(r);
   ASSERT_FALSE(id);
-  EXPECT_NE(id.error().find("FOREIGN KEY"), std::string::npos);
+  // SQLite: "FOREIGN KEY constraint failed"; PostgreSQL: "violates foreign key constraint".
+  std::string message = id.error();
+  for (char& c : message) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  EXPECT_NE(message.find("foreign key"), std::string::npos) << id.error();
 }
 
-TEST(Database, EventAnnotationsJoinContext) {
-  Database db = openMemory();
+TEST_P(DatabaseTest, EventAnnotationsJoinContext) {
+  Database db = openStore();
   const auto s = seed(db);
   ASSERT_TRUE(db.setLabel({s.events[0], "anna", "test"}, "moved", true));
   ASSERT_TRUE(db.setLabel({s.events[0], "bob", "test"}, "oppgoal", true));
@@ -271,8 +270,8 @@ namespace {
 
 // Issue 12: a video recorded in chapters is one video with its files in order; chapters an
 // earlier import stored as videos of their own are folded into it.
-TEST(Database, ChapteredVideoKeepsItsFilesInOrderAndReplacesSeparateRows) {
-  auto db = Database::open(":memory:");
+TEST_P(DatabaseTest, ChapteredVideoKeepsItsFilesInOrderAndReplacesSeparateRows) {
+  auto db = Database::open(store_.spec());
   ASSERT_TRUE(db);
   const auto s = test::seed(*db, 1);
   for (const char* path : {"videos/GH010042.MP4", "videos/GH020042.MP4", "videos/GH030042.MP4"}) {
@@ -315,10 +314,10 @@ TEST(Database, ChapteredVideoKeepsItsFilesInOrderAndReplacesSeparateRows) {
   EXPECT_TRUE(db->integrityCheck());
 }
 
-TEST(Database, ChaptersNeedSchemaVersion4) {
+TEST_P(DatabaseTest, ChaptersNeedSchemaVersion4) {
   OpenOptions v3;
   v3.schemaVersion = 3;
-  auto db = Database::open(":memory:", v3);
+  auto db = Database::open(store_.spec(), v3);
   ASSERT_TRUE(db);
   const auto s = test::seed(*db, 1);
   Video v;

@@ -16,15 +16,19 @@ Suggestion make(std::int64_t event, const std::string& key, SuggestedValue v, do
   return {event, key, v, c, evidence, "default v1"};
 }
 
+class Suggestions : public test::OnBothBackends {};
+INSTANTIATE_TEST_SUITE_P(Both, Suggestions,
+                         ::testing::Values(test::Backend::kSqlite, test::Backend::kPostgres),
+                         test::backendName);
+
 std::size_t auditRows(Database& db) {
   auto a = db.audit();
   EXPECT_TRUE(a) << a.error();
   return a ? a->size() : 0;
 }
 
-TEST(Suggestions, StoredReadBackAndRecomputedIdempotently) {
-  test::TempDir dir;
-  auto db = Database::open(dir.file("k.db").string());
+TEST_P(Suggestions, StoredReadBackAndRecomputedIdempotently) {
+  auto db = Database::open(store_.spec());
   ASSERT_TRUE(db) << db.error();
   const auto s = test::seed(*db);
   const std::int64_t e = s.events[0];
@@ -64,9 +68,8 @@ TEST(Suggestions, StoredReadBackAndRecomputedIdempotently) {
   EXPECT_EQ(all->size(), 2u);
 }
 
-TEST(Suggestions, NeverTouchAnnotations) {
-  test::TempDir dir;
-  auto db = Database::open(dir.file("k.db").string());
+TEST_P(Suggestions, NeverTouchAnnotations) {
+  auto db = Database::open(store_.spec());
   ASSERT_TRUE(db);
   const auto s = test::seed(*db);
   const AnnotationRef anna{s.events[1], "anna", "test"};
@@ -81,9 +84,8 @@ TEST(Suggestions, NeverTouchAnnotations) {
   EXPECT_EQ(all->size(), 1u);
 }
 
-TEST(Suggestions, NonsenseIsRefusedAndChangesNothing) {
-  test::TempDir dir;
-  auto db = Database::open(dir.file("k.db").string());
+TEST_P(Suggestions, NonsenseIsRefusedAndChangesNothing) {
+  auto db = Database::open(store_.spec());
   ASSERT_TRUE(db);
   const auto s = test::seed(*db);
   const std::int64_t e = s.events[0];
@@ -110,9 +112,8 @@ TEST(Suggestions, NonsenseIsRefusedAndChangesNothing) {
   EXPECT_EQ((*back)[0].value, SuggestedValue::kYes);
 }
 
-TEST(Suggestions, TheReservedAnnotatorCannotLabel) {
-  test::TempDir dir;
-  auto db = Database::open(dir.file("k.db").string());
+TEST_P(Suggestions, TheReservedAnnotatorCannotLabel) {
+  auto db = Database::open(store_.spec());
   ASSERT_TRUE(db);
   const auto s = test::seed(*db);
   auto r = db->setLabel({s.events[0], kSuggestionAnnotator, "test"}, "moved", true);
@@ -125,9 +126,8 @@ TEST(Suggestions, TheReservedAnnotatorCannotLabel) {
   EXPECT_TRUE(a->empty());
 }
 
-TEST(Suggestions, AVersion5DatabaseMigratesKeepingItsAnnotations) {
-  test::TempDir dir;
-  const std::string path = dir.file("v5.db").string();
+TEST_P(Suggestions, AVersion5DatabaseMigratesKeepingItsAnnotations) {
+  const std::string path = store_.spec();
   std::int64_t event = 0;
   {
     OpenOptions o;
