@@ -245,7 +245,8 @@ core::Result<std::string> fileFingerprint(const fs::path& path) {
 
 namespace {
 
-// Imports one robot log in one transaction; problems go to `summary`, nothing half-done stays.
+// Imports one robot log in one savepoint of the import; problems go to `summary`, nothing
+// half-done stays.
 core::Status importRobotLog(const fs::path& path, std::int64_t gameId, db::Database& db,
                             const log::KickRules& rules, const ImportOptions& options,
                             ImportSummary& summary) {
@@ -313,6 +314,10 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
   auto rules = config::loadKickRules();
   if (!rules) return core::Error{rules.error()};
 
+  // The whole import is one transaction (each robot log a savepoint of it, so a skipped log
+  // leaves nothing behind): an interrupted or failed import stores nothing.
+  auto tx = db.begin();
+  if (!tx) return core::Error{tx.error()};
   ImportSummary summary;
   const auto skip = [&](const std::string& problem) {
     ++summary.skipped;
@@ -413,6 +418,7 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
     for (const fs::path& l : g.robotLogs)
       if (auto s = importRobotLog(l, *gameId, db, *rules, options, summary); !s) skip(s.error());
   }
+  if (auto s = tx->commit(); !s) return core::Error{s.error()};
   return summary;
 }
 

@@ -39,6 +39,7 @@ inline db::OpenOptions openMode(db::OpenMode mode) {
   return options;
 }
 
+void addDbCommand(CLI::App& app, int& exitCode);
 void addDecideCommand(CLI::App& app, int& exitCode);
 void addDemoCommand(CLI::App& app, int& exitCode);
 void addImportCommand(CLI::App& app, int& exitCode);

@@ -18,7 +18,8 @@ void addImportCommand(CLI::App& app, int& exitCode) {
       app.add_subcommand("import", "Import a game folder (logs, videos, GameController logs)");
   cmd->add_option("GAME_DIR", opt->dir, "A game folder, or a folder of games")->required();
   cmd->add_option("--db", opt->db,
-                  "KickLab database (created when missing; a 0-byte file is initialised)")
+                  "KickLab database: a file (created when missing; a 0-byte file is initialised) "
+                  "or a postgresql:// URI (an empty server database is initialised)")
       ->required();
   cmd->add_option("--group", opt->group, "Group tag for reports, e.g. old/new or GO15/RC15");
   cmd->add_option("--event", opt->event, "Competition name (default: guessed from the name)");

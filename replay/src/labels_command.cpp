@@ -25,7 +25,8 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
   auto* imp = labels->add_subcommand(
       "import", "Import labels-<annotator>.json, the merged label archive, or CSV");
   imp->add_option("FILE", in->file, "Label file")->required();
-  imp->add_option("--db", in->db, "Database file (created when missing)")->required();
+  imp->add_option("--db", in->db, "Database file (created when missing) or postgresql:// URI")
+      ->required();
   imp->add_option("--group", in->groups, "GAME_PATTERN=TAG (glob on <game>-<half>), repeatable");
   imp->add_option("--annotator", in->annotator, "Annotator name (overrides the file's)");
   imp->add_option("--scheme", in->scheme, "Label scheme of JSON imports")->capture_default_str();
@@ -71,7 +72,7 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
   };
   auto ex = std::make_shared<ExportOptions>();
   auto* exp = labels->add_subcommand("export", "Export every annotation");
-  exp->add_option("--db", ex->db, "Database file")->required();
+  exp->add_option("--db", ex->db, "Database file or postgresql:// URI")->required();
   exp->add_option("--format", ex->format, "videologlabeling or csv")->capture_default_str();
   auto* outOpt = exp->add_option("--out", ex->out, "Output file (default: stdout)");
   exp->add_option("--out-dir", ex->outDir,

@@ -16,7 +16,7 @@ void addReportCommand(CLI::App& app, int& exitCode) {
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("report", "Table 4.1 statistics per group from the labels");
-  cmd->add_option("--db", opt->db, "Database file")->required();
+  cmd->add_option("--db", opt->db, "Database file or postgresql:// URI")->required();
   cmd->add_option("--group-by", opt->groupBy, "tag, event, robot or annotator")
       ->capture_default_str();
   cmd->add_option("--format", opt->format, "md, csv, json or html")->capture_default_str();

@@ -66,7 +66,7 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("sync", "Synchronise every robot log with its game's video");
-  cmd->add_option("--db", opt->db, "KickLab database")->required();
+  cmd->add_option("--db", opt->db, "KickLab database: a file or a postgresql:// URI")->required();
   cmd->add_option("--game", opt->game, "Only this game");
   cmd->add_flag("--json", opt->json, "Print JSON (with every anchor and its residual)");
   cmd->add_option("--whistle-latency", opt->latency,

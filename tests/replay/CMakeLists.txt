@@ -17,3 +17,10 @@ kicklab_add_test(kicklab_replay_db_rules_tests
   LIBS kicklab_db nlohmann_json::nlohmann_json)
 target_compile_definitions(kicklab_replay_db_rules_tests PRIVATE KICKLAB_REPLAY="$<TARGET_FILE:replay>")
 add_dependencies(kicklab_replay_db_rules_tests replay)
+
+# Issue 17: the same session on the suite's PostgreSQL server and on a file; replay db copy.
+kicklab_add_test(kicklab_replay_server_tests POSTGRES
+  SOURCES server_cli_test.cpp
+  LIBS kicklab_test_pg)
+target_compile_definitions(kicklab_replay_server_tests PRIVATE KICKLAB_REPLAY="$<TARGET_FILE:replay>")
+add_dependencies(kicklab_replay_server_tests replay)
