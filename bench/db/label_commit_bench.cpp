@@ -1,5 +1,7 @@
 // One label change committed (its own transaction, audit row, synchronous=FULL in WAL mode) on
-// a database file on disk. Reports p50/p99/max latency per change as counters (aim: p99 < 5 ms).
+// a database file on disk, and (issue 17) the same on a PostgreSQL server database when
+// $KICKLAB_BENCH_PG names one (an empty database; bench/db/server_vs_file.sh starts a local
+// durable server for it). Reports p50/p99/max latency per change as counters (aim: p99 < 5 ms).
 // The file lives in $KICKLAB_BENCH_DIR or the current directory (the disk under test).
 // Baseline in the same process: appending 4 KiB to a file and fdatasync()ing it, the least a
 // durable commit costs on this disk.
@@ -40,13 +42,17 @@ void reportPercentiles(benchmark::State& state, std::vector<double>& ms) {
   state.counters["max_ms"] = ms.back();
 }
 
-Fixture makeFixture(const std::filesystem::path& file, int events, bool syncEveryCommit) {
-  std::filesystem::remove(file);
-  std::filesystem::remove(file.string() + "-wal");
-  std::filesystem::remove(file.string() + "-shm");
+// `spec` is a file (recreated) or a server URI (upserts are idempotent, so a database filled by
+// an earlier run of the benchmark is reused as it is).
+Fixture makeFixture(const std::string& spec, int events, bool syncEveryCommit) {
+  if (!kicklab::db::isServerUri(spec)) {
+    std::filesystem::remove(spec);
+    std::filesystem::remove(spec + "-wal");
+    std::filesystem::remove(spec + "-shm");
+  }
   kicklab::db::OpenOptions options;
   options.syncEveryCommit = syncEveryCommit;
-  auto db = Database::open(file.string(), options);
+  auto db = Database::open(spec, options);
   if (!db) std::abort();
   kicklab::db::LabelScheme s;
   s.name = "bench";
@@ -76,9 +82,7 @@ Fixture makeFixture(const std::filesystem::path& file, int events, bool syncEver
   return f;
 }
 
-void BM_LabelChangeCommitted(benchmark::State& state) {
-  const auto file = benchFile("kicklab-bench-labels.db");
-  Fixture f = makeFixture(file, 400, state.range(0) != 0);
+void measureLabelChanges(benchmark::State& state, Fixture& f) {
   std::vector<double> ms;
   ms.reserve(100000);
   std::size_t i = 0;
@@ -97,12 +101,28 @@ void BM_LabelChangeCommitted(benchmark::State& state) {
     ++i;
   }
   reportPercentiles(state, ms);
+}
+
+void BM_LabelChangeCommitted(benchmark::State& state) {
+  const auto file = benchFile("kicklab-bench-labels.db");
+  Fixture f = makeFixture(file.string(), 400, state.range(0) != 0);
+  measureLabelChanges(state, f);
   std::filesystem::remove(file);
   std::filesystem::remove(file.string() + "-wal");
   std::filesystem::remove(file.string() + "-shm");
 }
 // Arg 1: synchronous=FULL (default, fsync per commit); arg 0: synchronous=NORMAL.
 BENCHMARK(BM_LabelChangeCommitted)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+// The same label change on the server ($KICKLAB_BENCH_PG): a round trip per statement over the
+// socket and the server's own WAL flush per commit.
+void BM_LabelChangeCommittedOnServer(benchmark::State& state) {
+  const char* uri = std::getenv("KICKLAB_BENCH_PG");
+  if (uri == nullptr) return state.SkipWithError("KICKLAB_BENCH_PG not set (no server)");
+  Fixture f = makeFixture(uri, 400, true);
+  measureLabelChanges(state, f);
+}
+BENCHMARK(BM_LabelChangeCommittedOnServer)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 void BM_RawFdatasyncBaseline(benchmark::State& state) {
   const auto file = benchFile("kicklab-bench-fsync.tmp");
