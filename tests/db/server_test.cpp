@@ -6,6 +6,8 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <thread>
 
@@ -233,6 +235,60 @@ TEST(Server, ReadOnlyNeverWrites) {
   auto a = db->annotations(event);
   ASSERT_TRUE(a);
   EXPECT_TRUE(a->empty());
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The documented set-up (data/postgres/annotator_roles.sql, docs/team-server.md): an annotator's
+// role labels through KickLab but cannot delete games or audit rows, nor import.
+TEST(Server, TheDocumentedAnnotatorRoleLabelsButCannotDeleteGamesOrAudit) {
+  kicklab::test::TestServerDatabase server;
+  test::Seeded s;
+  {
+    auto db = Database::open(server.uri());
+    ASSERT_TRUE(db) << db.error();
+    s = test::seed(*db);
+  }
+  const std::string roles =
+      readText(std::string(KICKLAB_DATA_DIR) + "/postgres/annotator_roles.sql");
+  ASSERT_NE(roles.find("kicklab_annotators"), std::string::npos);
+  ASSERT_EQ(server.exec(roles), "");
+  const std::string anna = "anna_" + std::to_string(::getpid());
+  ASSERT_EQ(server.exec("DROP ROLE IF EXISTS " + anna + "; CREATE ROLE " + anna +
+                        " LOGIN IN ROLE kicklab_annotators"),
+            "");
+  {
+    auto db = Database::open(server.uriAs(anna));
+    ASSERT_TRUE(db) << db.error();
+    ASSERT_TRUE(db->setLabel({s.events[0], "anna", "test"}, "moved", true));
+    ASSERT_TRUE(db->setComment({s.events[0], "anna", "test"}, "seen from the corner"));
+    ASSERT_TRUE(db->setLabel({s.events[0], "anna", "test"}, "moved", false));
+    auto a = db->annotation(s.events[0], "anna");
+    ASSERT_TRUE(a && *a);
+    EXPECT_EQ((*a)->comment, "seen from the corner");
+    Game g;
+    g.name = "not allowed";
+    auto imported = db->upsertGame(g);
+    ASSERT_FALSE(imported);
+    EXPECT_NE(imported.error().find("permission denied"), std::string::npos) << imported.error();
+  }
+  EXPECT_NE(server.exec("DELETE FROM games", anna), "");
+  EXPECT_NE(server.exec("DELETE FROM audit", anna), "");
+  EXPECT_NE(server.exec("UPDATE audit SET actor = 'x'", anna), "");
+  EXPECT_NE(server.exec("DELETE FROM kick_events", anna), "");
+  EXPECT_NE(server.exec("UPDATE annotations SET annotator = 'someone else'", anna), "");
+  // The owner can label too; its audit rows are there with the annotator's.
+  auto db = Database::open(server.uri());
+  ASSERT_TRUE(db) << db.error();
+  auto audit = db->audit();
+  ASSERT_TRUE(audit);
+  int byAnna = 0;
+  for (const auto& row : *audit) byAnna += row.actor == "anna" ? 1 : 0;
+  EXPECT_EQ(byAnna, 3);
+  EXPECT_EQ(server.exec("DROP OWNED BY " + anna + "; DROP ROLE " + anna), "");
 }
 
 // The server restarts while a client holds its connection: the next label change reconnects

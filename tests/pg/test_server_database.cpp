@@ -47,8 +47,12 @@ TestServerDatabase::~TestServerDatabase() {
   (void)run(KICKLAB_TEST_PG, "DROP DATABASE IF EXISTS " + name_ + " WITH (FORCE)");
 }
 
-std::string TestServerDatabase::exec(const std::string& sql) const {
-  return run(uri_, sql);
+std::string TestServerDatabase::exec(const std::string& sql, const std::string& user) const {
+  return run(uriAs(user), sql);
+}
+
+std::string TestServerDatabase::uriAs(const std::string& user) const {
+  return "postgresql:///" + name_ + "?host=" + testServerDir() + "&user=" + user;
 }
 
 }  // namespace kicklab::test

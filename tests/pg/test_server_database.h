@@ -20,8 +20,11 @@ class TestServerDatabase {
   const std::string& uri() const { return uri_; }
   const std::string& name() const { return name_; }
 
-  /// Runs SQL on this database as the suite's superuser; the error message, or "" on success.
-  std::string exec(const std::string& sql) const;
+  /// Runs SQL on this database as the suite's superuser (or as `user`); the error message, or
+  /// "" on success.
+  std::string exec(const std::string& sql, const std::string& user = "kicklab") const;
+  /// The URI of this database for another role.
+  std::string uriAs(const std::string& user) const;
 
  private:
   std::string name_, uri_;
