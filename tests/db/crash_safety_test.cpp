@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 
+#include "backends.h"
 #include "db_fixture.h"
 
 namespace kicklab::db {

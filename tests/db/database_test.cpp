@@ -4,6 +4,7 @@
 
 #include <cctype>
 
+#include "backends.h"
 #include "db_fixture.h"
 #include "kicklab/db/transaction.h"
 

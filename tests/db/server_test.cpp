@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "backends.h"
 #include "db_fixture.h"
 #include "kicklab/db/copy.h"
 #include "kicklab/db/database.h"

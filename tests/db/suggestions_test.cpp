@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "backends.h"
 #include "db_fixture.h"
 #include "kicklab/db/database.h"
 
