@@ -12,11 +12,14 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "expect_one_line.h"
 #include "kicklab/db/database.h"
 #include "run_replay.h"
 
 namespace kicklab {
 namespace {
+
+using cli_test::expectOneLine;
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
@@ -33,13 +36,6 @@ std::string q(const fs::path& p) {
 }
 
 // Exactly one line on stderr containing `text`, the exit code, no crash text.
-void expectOneLine(const cli_test::Run& r, int exitCode, const std::string& text) {
-  EXPECT_EQ(r.exitCode, exitCode) << r.err;
-  EXPECT_NE(r.err.find(text), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_EQ(r.err.find("terminate called"), std::string::npos) << r.err;
-}
-
 void expectNoDatabaseFiles(const fs::path& db) {
   for (const char* suffix : {"", "-wal", "-shm", "-journal"})
     EXPECT_FALSE(fs::exists(db.string() + suffix)) << db.string() + suffix;

@@ -8,21 +8,18 @@
 
 #include <unistd.h>
 
+#include "expect_one_line.h"
 #include "run_replay.h"
 #include "test_server_database.h"
 
 namespace kicklab {
 namespace {
+
+using cli_test::expectOneLine;
 namespace fs = std::filesystem;
 
 std::string q(const std::string& s) {
   return "'" + s + "'";
-}
-
-void expectOneLine(const cli_test::Run& r, int exitCode, const std::string& text) {
-  EXPECT_EQ(r.exitCode, exitCode) << r.err;
-  EXPECT_NE(r.err.find(text), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 class ServerCli : public ::testing::Test {

@@ -8,21 +8,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "expect_one_line.h"
 #include "kicklab/db/database.h"
 #include "run_replay.h"
 
 namespace kicklab {
 namespace {
+
+using cli_test::expectOneLine;
 namespace fs = std::filesystem;
 
 std::string q(const fs::path& p) {
   return "'" + p.string() + "'";
-}
-
-void expectOneLine(const cli_test::Run& r, int exitCode, const std::string& text) {
-  EXPECT_EQ(r.exitCode, exitCode) << r.err;
-  EXPECT_NE(r.err.find(text), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 // One 2-minute demo game with its truth labels imported, shared by the tests (made once).
