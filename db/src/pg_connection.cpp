@@ -160,6 +160,7 @@ class PgStatement final : public Statement {
   // Prepares (once per parameter-type signature) and executes; retries once on a fresh
   // connection when the connection was lost outside a transaction.
   bool execute() {
+    if (!owner_->ensureConnected()) return false;
     for (int attempt = 0; attempt < 2; ++attempt) {
       PGconn* conn = owner_->s_->conn;
       const bool idle = PQtransactionStatus(conn) == PQTRANS_IDLE;
@@ -301,6 +302,13 @@ bool PgConnection::reconnect() {
   return configure();
 }
 
+bool PgConnection::ensureConnected() {
+  // A connection lost earlier (and not re-established then) is tried again before a statement;
+  // a transaction it held is gone, so this only happens between transactions.
+  if (PQstatus(s_->conn) != CONNECTION_BAD) return true;
+  return reconnect();
+}
+
 void PgConnection::fail(const PGresult* result) {
   const char* m = result == nullptr ? nullptr : PQresultErrorMessage(result);
   if (m == nullptr || *m == '\0') m = PQerrorMessage(s_->conn);
@@ -321,6 +329,7 @@ bool PgConnection::run(const std::string& sql) {
     error_ = "the transaction failed earlier and was rolled back";
     return false;
   }
+  if (!ensureConnected()) return false;
   for (int attempt = 0; attempt < 2; ++attempt) {
     const bool idle = PQtransactionStatus(s_->conn) == PQTRANS_IDLE;
     PGresult* r = PQexec(s_->conn, sql.c_str());

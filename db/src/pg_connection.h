@@ -53,6 +53,8 @@ class PgConnection final : public Connection {
   bool configure();
   /// PQreset; every prepared statement is prepared again on its next use.
   bool reconnect();
+  /// Reconnects first when the connection was lost earlier.
+  bool ensureConnected();
   /// Records the error of `result` (or of the connection).
   void fail(const ::pg_result* result);
   std::unique_ptr<State> s_;
