@@ -4,6 +4,7 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets)
 
 add_library(kicklab_app STATIC
   src/annotation_model.cpp
+  src/database_watch.cpp
   src/event_list_model.cpp
   src/field_view.cpp
   src/hotkey_focus.cpp

@@ -1,5 +1,6 @@
 #include "annotation_model.h"
 
+#include "database_watch.h"
 #include "session.h"
 
 namespace kicklab::app {
@@ -11,6 +12,14 @@ void AnnotationModel::showEvent(std::int64_t eventId) {
   eventId_ = eventId;
   reload();
   emit changed();
+}
+
+void AnnotationModel::refresh() {
+  const bool confirmed = confirmed_;
+  const std::set<std::string> labels = labels_;
+  const std::string comment = comment_;
+  reload();
+  if (confirmed != confirmed_ || labels != labels_ || comment != comment_) emit changed();
 }
 
 void AnnotationModel::reload() {
@@ -29,10 +38,24 @@ void AnnotationModel::reload() {
   comment_ = (*a)->comment;
 }
 
+void AnnotationModel::writeFailed(std::int64_t eventId, const QString& change,
+                                  const std::string& error) {
+  const QString line = QString::fromStdString(error);
+  if (isConnectionLost(error)) {
+    emit connectionLost(line);
+    emit failed(tr("Server connection lost — the change to %1 of event %2 was NOT saved; "
+                   "reconnecting…")
+                    .arg(change)
+                    .arg(session_.eventIndex(eventId) + 1));
+  } else {
+    emit failed(line);
+  }
+}
+
 bool AnnotationModel::writeLabel(std::int64_t eventId, const std::string& key, bool on) {
   const db::AnnotationRef ref{eventId, session_.annotator(), session_.scheme().name};
   if (auto s = session_.db().setLabel(ref, key, on); !s) {
-    emit failed(QString::fromStdString(s.error()));
+    writeFailed(eventId, QString::fromStdString(key), s.error());
     return false;
   }
   session_.refreshEvent(eventId);
@@ -47,7 +70,7 @@ bool AnnotationModel::writeLabel(std::int64_t eventId, const std::string& key, b
 bool AnnotationModel::writeComment(std::int64_t eventId, const std::string& comment) {
   const db::AnnotationRef ref{eventId, session_.annotator(), session_.scheme().name};
   if (auto s = session_.db().setComment(ref, comment); !s) {
-    emit failed(QString::fromStdString(s.error()));
+    writeFailed(eventId, tr("the comment"), s.error());
     return false;
   }
   session_.refreshEvent(eventId);
@@ -64,12 +87,12 @@ bool AnnotationModel::writeLabels(std::int64_t eventId, const std::set<std::stri
   const db::AnnotationRef ref{eventId, session_.annotator(), session_.scheme().name};
   auto stored = session_.db().annotation(eventId, session_.annotator());
   if (!stored) {
-    emit failed(QString::fromStdString(stored.error()));
+    writeFailed(eventId, tr("the labels (%1)").arg(what), stored.error());
     return false;
   }
   const std::string comment = stored->has_value() ? (*stored)->comment : std::string();
   if (auto s = session_.db().putAnnotation(ref, {labels.begin(), labels.end()}, comment); !s) {
-    emit failed(QString::fromStdString(s.error()));
+    writeFailed(eventId, tr("the labels (%1)").arg(what), s.error());
     return false;
   }
   session_.refreshEvent(eventId);

@@ -4,7 +4,9 @@
 // crash or kill right after never loses it. Edits come from the undo commands in
 // label_commands.h, never from views directly.
 //
-// Errors (database busy, constraint): the change is not applied, failed() carries one line.
+// Errors (database busy, constraint): the change is not applied, failed() carries one line. A
+// lost server connection: "Server connection lost — the change to KEY of event N was NOT saved;
+// reconnecting…" and connectionLost().
 // GUI thread only; the Session must outlive the model.
 
 #include <QObject>
@@ -25,6 +27,9 @@ class AnnotationModel : public QObject {
 
   /// Loads the annotator's annotation of `eventId` (0 = none).
   void showEvent(std::int64_t eventId);
+  /// Re-reads the current event's annotation (another session changed the database); emits
+  /// changed() only when the labels, the comment or the confirmed state differ. Only reads.
+  void refresh();
   std::int64_t eventId() const { return eventId_; }
   /// The annotator has an annotation of the current event (a database row, even with no label
   /// set): its labels are the person's. Before that the label panel shows the suggestions.
@@ -47,9 +52,16 @@ class AnnotationModel : public QObject {
   /// A change was stored; `what` says which ("balldirection on", "comment").
   void saved(const QString& what);
   void failed(const QString& message);
+  /// A write failed because the server connection is gone (failed() has said which change was
+  /// not saved); `error` is the database's line.
+  void connectionLost(const QString& error);
 
  private:
   void reload();
+  /// A write of `change` to event `eventId` failed with `error`: failed() (and connectionLost())
+  /// with one line; the model keeps what is stored
+  /// (the label panel shows that; a comment field keeps its text for another try).
+  void writeFailed(std::int64_t eventId, const QString& change, const std::string& error);
 
   Session& session_;
   std::int64_t eventId_ = 0;

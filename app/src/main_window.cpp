@@ -16,6 +16,7 @@
 #include <QPointer>
 #include <QSettings>
 #include <QStatusBar>
+#include <cstdio>
 #include <set>
 
 #include "background_job.h"
@@ -38,6 +39,25 @@ namespace kicklab::app {
 
 namespace {
 constexpr int kMaxRecent = 8;
+
+// What the title calls a database: a file's name, or "NAME on HOST" for a server URI
+// (postgresql://[user@]host[:port]/NAME?host=... — libpq's URI form; no password, Database::open
+// refuses one).
+QString databaseName(const QString& spec) {
+  if (!db::isServerUri(spec.toStdString())) return QFileInfo(spec).fileName();
+  const int scheme = spec.indexOf(QStringLiteral("://")) + 3;
+  const int query = spec.indexOf(QLatin1Char('?'), scheme);
+  const QString base = spec.mid(scheme, query < 0 ? -1 : query - scheme);
+  const int slash = base.indexOf(QLatin1Char('/'));
+  QString host = slash < 0 ? base : base.left(slash);
+  host = host.section(QLatin1Char('@'), -1);
+  const QString name = slash < 0 ? QString() : base.mid(slash + 1);
+  for (const QString& p : spec.mid(query < 0 ? spec.size() : query + 1).split(QLatin1Char('&')))
+    if (p.startsWith(QStringLiteral("host="))) host = p.mid(5);
+  return (name.isEmpty() ? QStringLiteral("?") : name) + QStringLiteral(" on ") +
+         (host.isEmpty() ? QStringLiteral("localhost") : host);
+}
+
 }  // namespace
 
 MainWindow::MainWindow(WindowOptions options, QWidget* parent)
@@ -74,6 +94,7 @@ void MainWindow::buildMenus() {
         if (!path.isEmpty()) openDatabase(path);
       },
       QKeySequence::Open);
+  file->addAction(tr("Open &server database…"), this, &MainWindow::openServerDatabase);
   recentMenu_ = file->addMenu(tr("Open &recent"));
   rebuildRecentMenu();
   file->addAction(tr("&Import game folder…"), this, &MainWindow::importFolder);
@@ -229,13 +250,21 @@ bool MainWindow::openDatabase(const QString& path) {
   auto* placeholder = new QLabel(this);
   setCentralWidget(placeholder);
   workspace_ = std::make_unique<Workspace>(std::move(*session), options_.preset.toStdString());
-  connect(workspace_.get(), &Workspace::problem, this, &MainWindow::showProblem);
+  connect(workspace_.get(), &Workspace::problem, this, [this](const QString& message) {
+    showProblem(message);
+    if (options_.verbose) std::fprintf(stderr, "kicklab: %s\n", message.toUtf8().constData());
+  });
+  connect(workspace_.get(), &Workspace::reconnected, this, [this](const QString& message) {
+    showStatus(message);
+    if (options_.verbose) std::fprintf(stderr, "kicklab: %s\n", message.toUtf8().constData());
+  });
+  connect(workspace_.get(), &Workspace::labelsRefreshed, this, &MainWindow::reportRefresh);
   placeViews();
   installShortcuts();
   rebuildGameMenu();
   connect(&workspace_->session(), &Session::gameChanged, this, &MainWindow::rebuildGameMenu);
   rememberRecent(path);
-  dbName_ = QFileInfo(path).fileName();
+  dbName_ = databaseName(path);
   VideoController* video = &workspace_->video();
   connect(&workspace_->events(), &EventListModel::currentChanged, this, &MainWindow::updateTitle);
   connect(&workspace_->session(), &Session::gameChanged, this, &MainWindow::updateTitle);
@@ -321,12 +350,47 @@ void MainWindow::showStatus(const QString& text) {
 void MainWindow::rememberRecent(const QString& path) {
   QSettings settings;
   QStringList recent = settings.value("recent").toStringList();
-  const QString full = QFileInfo(path).absoluteFilePath();
+  // A server URI as given (it carries no password: Database::open refuses one).
+  const QString full =
+      db::isServerUri(path.toStdString()) ? path : QFileInfo(path).absoluteFilePath();
   recent.removeAll(full);
   recent.prepend(full);
   while (recent.size() > kMaxRecent) recent.removeLast();
   settings.setValue("recent", recent);
   rebuildRecentMenu();
+}
+
+void MainWindow::openServerDatabase() {
+  bool ok = false;
+  const QString uri = QInputDialog::getText(
+                          this, tr("Open server database"),
+                          tr("PostgreSQL connection URI, e.g. postgresql://host/kicklab?user=NAME\n"
+                             "(no password here: libpq takes it from ~/.pgpass or PGPASSFILE)"),
+                          QLineEdit::Normal, QStringLiteral("postgresql://"), &ok)
+                          .trimmed();
+  if (!ok || uri.isEmpty()) return;
+  if (!db::isServerUri(uri.toStdString()))
+    return showProblem(
+        tr("%1: not a PostgreSQL URI (postgresql://…); open a file with File ▸ Open").arg(uri));
+  openDatabase(uri);
+}
+
+void MainWindow::reportRefresh(const QList<int>& events) const {
+  if (!options_.verbose || !workspace_) return;
+  const Session& s = workspace_->session();
+  for (int i : events) {
+    const EventEntry& e = s.events()[static_cast<std::size_t>(i)];
+    QStringList who;
+    for (const auto& a : e.annotations) {
+      QStringList labels;
+      for (const auto& l : a.labels) labels << QString::fromStdString(l);
+      who << QStringLiteral("%1 [%2]").arg(QString::fromStdString(a.annotator), labels.join(' '));
+    }
+    std::fprintf(stderr, "kicklab: refreshed event %d/%zu (id %lld): %s\n", i + 1,
+                 s.events().size(), static_cast<long long>(e.event.id),
+                 who.join(QStringLiteral("; ")).toUtf8().constData());
+  }
+  std::fflush(stderr);
 }
 
 void MainWindow::rebuildRecentMenu() {

@@ -1,12 +1,12 @@
 #pragma once
-// The main window: menus (File: open, recent, import a game folder, quit; Edit: undo/redo;
-// Game: which game of the database; Replay: run a preset, automatic sync, export the report;
-// View: the docks, other robots' beliefs; Settings: annotator), the window-wide hotkeys, and the
-// docks holding the Workspace's views. Remembers the window layout, recent
-// databases and the annotator name in QSettings. The keyboard belongs to the hotkeys: no widget
-// but the comment field, while the user edits it, takes the focus (HotkeyFocus). The title shows
-// where the user is: "KickLab — DB — GAME — event 3/11 · frame 412 · paused · 1× · loop on".
-// GUI thread only.
+// The main window: menus (File: open a file, open a server database by its PostgreSQL URI, recent,
+// import a game folder, quit; Edit: undo/redo; Game: which game of the database; Replay: run a
+// preset, automatic sync, export the report; View: the docks, other robots' beliefs; Settings:
+// annotator), the window-wide hotkeys, and the docks holding the Workspace's views. Remembers the
+// window layout, recent databases and the annotator name in QSettings. The keyboard belongs to the
+// hotkeys: no widget but the comment field, while the user edits it, takes the focus (HotkeyFocus).
+// The title shows where the user is: "KickLab — DB — GAME — event 3/11 · frame 412 · paused · 1× ·
+// loop on". GUI thread only.
 
 #include <QMainWindow>
 #include <QString>
@@ -29,6 +29,10 @@ struct WindowOptions {
   QString annotator;  ///< empty: from QSettings, else the user name
   QString scheme = QString::fromLatin1(config::kDefaultLabelScheme);
   QString preset = QString::fromLatin1(config::kDefaultPreset);
+  /// One line on stderr for every refresh that brought in another session's changes ("kicklab:
+  /// refreshed event 3/11 (id 17): alice [badView]; bob []"), every lost connection and every
+  /// reconnect (`kicklab --verbose`).
+  bool verbose = false;
 };
 
 class MainWindow : public QMainWindow {
@@ -38,8 +42,8 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(WindowOptions options, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  /// Opens a database (closing the current one); false with a message box-free status line on
-  /// failure (the message is returned through lastError()).
+  /// Opens a database file or a `postgresql://` URI (closing the current one); false with a message
+  /// box-free status line on failure (the message is returned through lastError()).
   bool openDatabase(const QString& path);
   Workspace* workspace() const { return workspace_.get(); }
   /// The newest problem shown in the status line (a failed open, import, replay, sync or
@@ -59,6 +63,9 @@ class MainWindow : public QMainWindow {
   void installShortcuts();
   void placeViews();
   void rememberRecent(const QString& path);
+  void openServerDatabase();
+  /// --verbose: the events a refresh brought in, as the session now holds them.
+  void reportRefresh(const QList<int>& events) const;
   void rebuildRecentMenu();
   void rebuildGameMenu();
   void chooseAnnotator();

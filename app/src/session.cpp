@@ -18,6 +18,21 @@ std::vector<double> whistleAnchors(const std::string& anchorsJson) {
   return out;
 }
 
+// The same annotations, as far as a view shows them (the row id and clock aside).
+bool sameAnnotations(const std::vector<db::Annotation>& a, const std::vector<db::Annotation>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const auto& x, const auto& y) {
+    return x.annotator == y.annotator && x.scheme == y.scheme && x.labels == y.labels &&
+           x.comment == y.comment && x.updatedMs == y.updatedMs;
+  });
+}
+
+bool sameSuggestions(const std::vector<db::Suggestion>& a, const std::vector<db::Suggestion>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const auto& x, const auto& y) {
+    return x.key == y.key && x.value == y.value && x.confidence == y.confidence &&
+           x.evidence == y.evidence && x.rules == y.rules;
+  });
+}
+
 }  // namespace
 
 core::Result<std::unique_ptr<Session>> Session::open(const std::string& dbPath,
@@ -141,14 +156,52 @@ void Session::applyClock(LogEntry& entry, const std::optional<db::SyncResult>& s
 }
 
 void Session::updateLabeled(EventEntry& e) {
+  auto annotations = db_.annotations(e.event.id);
+  applyAnnotations(e, annotations ? std::move(*annotations) : std::vector<db::Annotation>{});
+}
+
+void Session::applyAnnotations(EventEntry& e, std::vector<db::Annotation> annotations) {
+  e.annotations = std::move(annotations);
   e.labeled = false;
   e.annotators.clear();
-  auto annotations = db_.annotations(e.event.id);
-  if (!annotations) return;
-  for (const auto& a : *annotations) {
+  for (const auto& a : e.annotations) {
     e.annotators.push_back(a.annotator);
     if (a.annotator == annotator_) e.labeled = true;
   }
+}
+
+core::Result<std::vector<int>> Session::refreshLabels() {
+  std::map<std::int64_t, int> byId;
+  for (int i = 0; i < static_cast<int>(events_.size()); ++i) byId[events_[i].event.id] = i;
+  auto all = db_.eventAnnotations();
+  if (!all) return core::Error{all.error()};
+  auto suggestions = db_.allSuggestions();
+  if (!suggestions) return core::Error{suggestions.error()};
+  std::vector<std::vector<db::Annotation>> annotations(events_.size());
+  for (auto& a : *all)
+    if (auto it = byId.find(a.event.id); it != byId.end())
+      annotations[it->second].push_back(std::move(a.annotation));
+  std::vector<std::vector<db::Suggestion>> suggested(events_.size());
+  for (auto& s : *suggestions)
+    if (auto it = byId.find(s.eventId); it != byId.end())
+      suggested[it->second].push_back(std::move(s));
+  std::vector<int> changed;
+  for (int i = 0; i < static_cast<int>(events_.size()); ++i) {
+    EventEntry& e = events_[i];
+    // eventAnnotations() orders by annotator, as annotations(eventId) does.
+    const bool annotationsDiffer = !sameAnnotations(e.annotations, annotations[i]);
+    auto ofScheme = suggestionsOfScheme(std::move(suggested[i]), scheme_);
+    const bool suggestionsDiffer = !sameSuggestions(e.suggestions, ofScheme);
+    if (!annotationsDiffer && !suggestionsDiffer) continue;
+    if (annotationsDiffer) applyAnnotations(e, std::move(annotations[i]));
+    if (suggestionsDiffer) {
+      e.suggestions = std::move(ofScheme);
+      e.suggestionState = app::suggestionState(e.suggestions, scheme_);
+    }
+    changed.push_back(i);
+  }
+  for (int i : changed) emit eventLabelsChanged(i);
+  return changed;
 }
 
 int Session::eventIndex(std::int64_t eventId) const {

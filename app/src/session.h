@@ -57,6 +57,8 @@ struct EventEntry {
   /// never make an event labeled; "next unlabeled" means not confirmed by this person.
   bool labeled = false;
   std::vector<std::string> annotators;  ///< everyone with an annotation of the event
+  /// Everyone's annotations of the event as last read (to see what a refresh changed).
+  std::vector<db::Annotation> annotations;
   /// `replay suggest`'s suggestions for the scheme's labels, in scheme order (label_suggestions.h;
   /// keys of other schemes left out); empty when there are none. Read when the game is selected.
   std::vector<db::Suggestion> suggestions;
@@ -108,6 +110,11 @@ class Session : public QObject {
   core::Status reloadSync();
   /// Re-reads one event's annotations (after a label change); emits eventLabelsChanged().
   void refreshEvent(std::int64_t eventId);
+  /// Re-reads the annotations and suggestions of every event of the game (after another
+  /// annotator's change, database_watch.h); emits eventLabelsChanged(i) for each event whose
+  /// annotations (anyone's) or suggestions differ from what was read before and returns those
+  /// indices. Only reads; a read error leaves everything as it was.
+  core::Result<std::vector<int>> refreshLabels();
   /// True once the log tracks of the current game are in (tracksLoaded() was emitted).
   bool hasTracks() const { return tracksLoaded_; }
 
@@ -121,6 +128,8 @@ class Session : public QObject {
   Session(db::Database db, db::LabelScheme scheme, std::string annotator);
   void applyClock(LogEntry& entry, const std::optional<db::SyncResult>& sync);
   void updateLabeled(EventEntry& e);
+  /// Sets e.annotations and what follows from them (labeled, annotators).
+  void applyAnnotations(EventEntry& e, std::vector<db::Annotation> annotations);
   void startTrackLoading();
   void stopTrackLoading();
 

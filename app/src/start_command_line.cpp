@@ -17,9 +17,13 @@ StartCommandLine::StartCommandLine(QCommandLineParser& cli)
               QStringLiteral("Decision preset the field view shows (default: %1)")
                   .arg(config::kDefaultPreset),
               "name", config::kDefaultPreset),
-      event_("event", "Start at this event (index in time order)", "n", "0") {
-  cli.addPositionalArgument("db", "KickLab database to open");
-  for (const auto& o : {annotator_, scheme_, preset_, event_}) cli.addOption(o);
+      event_("event", "Start at this event (index in time order)", "n", "0"),
+      verbose_("verbose",
+               "One line on stderr per refresh that brought in other annotators' changes, per "
+               "lost connection and per reconnect") {
+  cli.addPositionalArgument(
+      "db", "KickLab database to open: a file, or a PostgreSQL URI (postgresql://host/NAME)");
+  for (const auto& o : {annotator_, scheme_, preset_, event_, verbose_}) cli.addOption(o);
 }
 
 WindowOptions StartCommandLine::windowOptions() const {
@@ -27,6 +31,7 @@ WindowOptions StartCommandLine::windowOptions() const {
   options.annotator = cli_.value(annotator_);
   options.scheme = cli_.value(scheme_);
   options.preset = cli_.value(preset_);
+  options.verbose = cli_.isSet(verbose_);
   return options;
 }
 

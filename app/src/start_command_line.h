@@ -1,7 +1,8 @@
 #pragma once
 // The command line of `kicklab` (shared with its scripted twin `kicklab-scripted`, which adds
 // the test and benchmark options): `kicklab [DB] [--annotator NAME] [--scheme NAME]
-// [--preset NAME] [--event N]`.
+// [--preset NAME] [--event N] [--verbose]`.
+// DB is a database file or a PostgreSQL connection URI (postgresql://…, no password in it).
 
 #include <QCommandLineOption>
 #include <QCommandLineParser>
@@ -24,7 +25,7 @@ class StartCommandLine {
 
  private:
   QCommandLineParser& cli_;
-  QCommandLineOption annotator_, scheme_, preset_, event_;
+  QCommandLineOption annotator_, scheme_, preset_, event_, verbose_;
 };
 
 /// Opens the command line's database in `window` (when one was given) and goes to its start

@@ -15,7 +15,8 @@ Workspace::Workspace(std::unique_ptr<Session> session, const std::string& preset
       session_(std::move(session)),
       annotations_(*session_),
       events_(*session_),
-      video_(cursor_) {
+      video_(cursor_),
+      watch_(session_->db()) {
   if (auto p = config::loadPreset(preset))
     params_ = std::move(*p);
   else
@@ -55,6 +56,20 @@ Workspace::Workspace(std::unique_ptr<Session> session, const std::string& preset
     if (!session_->videoPath().empty()) video_.open(videoChapters());
     events_.next();
   });
+
+  connect(&annotations_, &AnnotationModel::failed, this, &Workspace::problem);
+  connect(&annotations_, &AnnotationModel::connectionLost, &watch_,
+          &DatabaseWatch::noteConnectionLost);
+  connect(&watch_, &DatabaseWatch::changed, this, &Workspace::refreshLabels);
+  connect(&watch_, &DatabaseWatch::lost, this, [this](const QString& error) {
+    emit problem(tr("Server connection lost (%1); reconnecting…").arg(error));
+  });
+  connect(&watch_, &DatabaseWatch::reconnected, this, [this] {
+    emit reconnected(tr("Reconnected to %1").arg(QString::fromStdString(session_->dbPath())));
+  });
+  if (auto s = watch_.start(); !s)
+    problems_
+        << tr("other annotators' changes will not show: %1").arg(QString::fromStdString(s.error()));
 
   if (session_->videoPath().empty())
     problems_ << tr("this game has no video");
@@ -115,6 +130,20 @@ void Workspace::onCurrentEvent(int event) {
   fieldView_->setEvent(&e.event, decision_ ? &*decision_ : nullptr);
   seekToCurrentEvent();
   prefetchAround(event);
+}
+
+void Workspace::refreshLabels() {
+  auto changed = session_->refreshLabels();
+  if (!changed) {
+    if (isConnectionLost(changed.error()))
+      watch_.noteConnectionLost(QString::fromStdString(changed.error()));
+    else
+      emit problem(QString::fromStdString(changed.error()));
+    return;
+  }
+  if (changed->empty()) return;
+  annotations_.refresh();
+  emit labelsRefreshed(QList<int>(changed->begin(), changed->end()));
 }
 
 void Workspace::seekToCurrentEvent() {

@@ -18,6 +18,7 @@
 #include <string>
 
 #include "annotation_model.h"
+#include "database_watch.h"
 #include "event_list_model.h"
 #include "kicklab/core/decision.h"
 #include "kicklab/core/field.h"
@@ -48,6 +49,10 @@ class Workspace : public QObject {
   AnnotationModel& annotations() { return annotations_; }
   EventListModel& events() { return events_; }
   VideoController& video() { return video_; }
+  /// Other sessions' changes and the server connection (database_watch.h), started by the
+  /// constructor: their label changes show in the event list, the label panel and the timeline
+  /// within DatabaseWatch::kPollMs (SQLite) or at once (PostgreSQL), never writing anything.
+  DatabaseWatch& watch() { return watch_; }
 
   VideoView* videoView() const;
   LabelPanel* labelPanel() const;
@@ -68,6 +73,11 @@ class Workspace : public QObject {
 
  signals:
   void problem(const QString& message);
+  /// Another session's changes were read in: the events (session indices) whose annotations or
+  /// suggestions changed.
+  void labelsRefreshed(const QList<int>& events);
+  /// The database can be reached again after problem() said the connection was lost.
+  void reconnected(const QString& message);
 
  private:
   /// The session's video files (its chapters in order) for the player.
@@ -75,6 +85,8 @@ class Workspace : public QObject {
   void onCurrentEvent(int event);
   void onCursor(double t);
   void prefetchAround(int event);
+  /// Reads other sessions' changes into the session and the models (DatabaseWatch::changed).
+  void refreshLabels();
 
   std::unique_ptr<Session> session_;
   TimeCursor cursor_;
@@ -82,6 +94,7 @@ class Workspace : public QObject {
   AnnotationModel annotations_;
   EventListModel events_;
   VideoController video_;
+  DatabaseWatch watch_;
   std::optional<core::DecisionParams> params_;
   core::FieldGeometry field_;
   std::optional<EventDecision> decision_;
