@@ -48,3 +48,23 @@ set_tests_properties(app_real_input_tests PROPERTIES
   ENVIRONMENT "KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
   SKIP_RETURN_CODE 77
   TIMEOUT 900)
+
+# Live collaboration (issue 17): two sessions on one database of the suite's PostgreSQL server
+# (fixture pg_server) or one SQLite file, and a private server halted and resumed. Offscreen.
+add_executable(app_live_tests
+  test_main.cpp
+  demo_fixture.cpp
+  live_test.cpp
+)
+target_link_libraries(app_live_tests PRIVATE kicklab_app kicklab_demo kicklab_render kicklab_test_pg
+                                             Qt5::Test GTest::gtest)
+target_compile_definitions(app_live_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
+                                                  KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
+                                                  KICKLAB_DEMO_FOLDER="demo-s7-0.5min-2019-v3-live"
+                                                  KICKLAB_PG_TEST_SERVER="${KICKLAB_PG_TEST_SERVER}")
+kicklab_configure_target(app_live_tests)
+add_test(NAME app_live_tests COMMAND app_live_tests)
+set_tests_properties(app_live_tests PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
+  FIXTURES_REQUIRED pg_server
+  TIMEOUT 300)
