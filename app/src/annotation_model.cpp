@@ -53,6 +53,7 @@ void AnnotationModel::writeFailed(std::int64_t eventId, const QString& change,
 }
 
 bool AnnotationModel::writeLabel(std::int64_t eventId, const std::string& key, bool on) {
+  if (beforeWrite_) beforeWrite_();
   const db::AnnotationRef ref{eventId, session_.annotator(), session_.scheme().name};
   if (auto s = session_.db().setLabel(ref, key, on); !s) {
     writeFailed(eventId, QString::fromStdString(key), s.error());
@@ -68,6 +69,7 @@ bool AnnotationModel::writeLabel(std::int64_t eventId, const std::string& key, b
 }
 
 bool AnnotationModel::writeComment(std::int64_t eventId, const std::string& comment) {
+  if (beforeWrite_) beforeWrite_();
   const db::AnnotationRef ref{eventId, session_.annotator(), session_.scheme().name};
   if (auto s = session_.db().setComment(ref, comment); !s) {
     writeFailed(eventId, tr("the comment"), s.error());
@@ -84,6 +86,7 @@ bool AnnotationModel::writeComment(std::int64_t eventId, const std::string& comm
 
 bool AnnotationModel::writeLabels(std::int64_t eventId, const std::set<std::string>& labels,
                                   const QString& what) {
+  if (beforeWrite_) beforeWrite_();
   const db::AnnotationRef ref{eventId, session_.annotator(), session_.scheme().name};
   auto stored = session_.db().annotation(eventId, session_.annotator());
   if (!stored) {

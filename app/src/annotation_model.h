@@ -12,6 +12,7 @@
 #include <QObject>
 #include <QString>
 #include <cstdint>
+#include <functional>
 #include <set>
 #include <string>
 
@@ -24,6 +25,10 @@ class AnnotationModel : public QObject {
 
  public:
   explicit AnnotationModel(Session& session, QObject* parent = nullptr);
+  /// Called before every write: the Workspace re-establishes a lost server connection there
+  /// (DatabaseWatch::poll), so the first change after the server is back is saved even before the
+  /// watch's timer noticed (the db layer does not retry on a connection whose reconnect failed).
+  void setBeforeWrite(std::function<void()> beforeWrite) { beforeWrite_ = std::move(beforeWrite); }
 
   /// Loads the annotator's annotation of `eventId` (0 = none).
   void showEvent(std::int64_t eventId);
@@ -68,6 +73,7 @@ class AnnotationModel : public QObject {
   bool confirmed_ = false;
   std::set<std::string> labels_;
   std::string comment_;
+  std::function<void()> beforeWrite_;
 };
 
 }  // namespace kicklab::app

@@ -58,6 +58,9 @@ Workspace::Workspace(std::unique_ptr<Session> session, const std::string& preset
   });
 
   connect(&annotations_, &AnnotationModel::failed, this, &Workspace::problem);
+  annotations_.setBeforeWrite([this] {
+    if (watch_.isLost()) watch_.poll();
+  });
   connect(&annotations_, &AnnotationModel::connectionLost, &watch_,
           &DatabaseWatch::noteConnectionLost);
   connect(&watch_, &DatabaseWatch::changed, this, &Workspace::refreshLabels);

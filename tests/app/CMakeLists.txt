@@ -68,3 +68,28 @@ set_tests_properties(app_live_tests PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
   FIXTURES_REQUIRED pg_server
   TIMEOUT 300)
+
+# Issue 17 on the real binary under real X input: two kicklab instances on one database of the
+# suite's PostgreSQL server, and one across a restart of a server of its own. Skipped (77) as
+# app_real_input_tests is.
+add_executable(app_live_input_tests
+  real_input_main.cpp
+  real_input_live_test.cpp
+  x_input.cpp
+  demo_fixture.cpp
+)
+target_link_libraries(app_live_input_tests PRIVATE kicklab_app kicklab_demo kicklab_render
+                                                   kicklab_test_pg Qt5::Test GTest::gtest)
+target_compile_definitions(app_live_input_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
+                                                        KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
+                                                        KICKLAB_APP_EXE="$<TARGET_FILE:kicklab>"
+                                                        KICKLAB_DEMO_FOLDER="demo-s7-0.5min-2019-v3-live-x"
+                                                        KICKLAB_PG_TEST_SERVER="${KICKLAB_PG_TEST_SERVER}")
+add_dependencies(app_live_input_tests kicklab)
+kicklab_configure_target(app_live_input_tests)
+add_test(NAME app_live_input_tests COMMAND app_live_input_tests)
+set_tests_properties(app_live_input_tests PROPERTIES
+  ENVIRONMENT "KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
+  FIXTURES_REQUIRED pg_server
+  SKIP_RETURN_CODE 77
+  TIMEOUT 600)
