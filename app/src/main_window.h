@@ -5,8 +5,8 @@
 // annotator), the window-wide hotkeys, and the docks holding the Workspace's views. Remembers the
 // window layout, recent databases and the annotator name in QSettings. The keyboard belongs to the
 // hotkeys: no widget but the comment field, while the user edits it, takes the focus (HotkeyFocus).
-// The title shows where the user is: "KickLab — DB — GAME — event 3/11 · frame 412 · paused · 1× ·
-// loop on". GUI thread only.
+// The title shows where the user is (DB: the file's name, or "NAME on HOST" for a server):
+// "KickLab — DB — GAME — event 3/11 · frame 412 · paused · 1× · loop on". GUI thread only.
 
 #include <QMainWindow>
 #include <QString>

@@ -119,6 +119,11 @@ class LiveTest : public ::testing::TestWithParam<bool> {
 
 TEST_P(LiveTest, AnotherAnnotatorsLabelAppearsInTheEventListAndPanelWithinASecond) {
   openBoth("alice", "bob");
+  if (server_) {  // the title names a server database "NAME on HOST"
+    EXPECT_TRUE(a_->windowTitle().contains(
+        QString::fromStdString(server_->name() + " on " + kicklab::test::testServerDir())))
+        << a_->windowTitle().toStdString();
+  }
   // Alice is on the last event of the list (the table scrolled down to it); bob labels it and the
   // one before.
   ASSERT_TRUE(waitFor([this] { return A().session().hasTracks(); }));
