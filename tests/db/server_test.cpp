@@ -302,7 +302,7 @@ TEST(Server, AfterAServerRestartTheNextChangeIsSaved) {
   {
     auto db = Database::open(uri);
     ASSERT_TRUE(db) << db.error();
-    const auto s = test::seed(*db);
+    const auto s = test::seed(*db, 4);
     ASSERT_TRUE(db->setLabel({s.events[0], "anna", "test"}, "moved", true));
     ASSERT_EQ(std::system((script + " restart " + dir).c_str()), 0);
     auto after = db->setLabel({s.events[1], "anna", "test"}, "moved", true);
@@ -310,6 +310,23 @@ TEST(Server, AfterAServerRestartTheNextChangeIsSaved) {
     auto a = db->annotation(s.events[1], "anna");
     ASSERT_TRUE(a && *a) << (a ? "" : a.error());
     EXPECT_EQ((*a)->labels, std::vector<std::string>{"moved"});
+
+    // While the server is away a change fails with one line (and is not saved), also a second
+    // attempt whose reconnect fails; once the server is back the next change is saved.
+    ASSERT_EQ(std::system((script + " halt " + dir).c_str()), 0);
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      auto down = db->setLabel({s.events[2], "anna", "test"}, "moved", true);
+      ASSERT_FALSE(down);
+      EXPECT_NE(down.error().find("connection to the server lost"), std::string::npos)
+          << down.error();
+      EXPECT_EQ(down.error().find('\n'), std::string::npos) << down.error();
+    }
+    ASSERT_EQ(std::system((script + " resume " + dir).c_str()), 0);
+    auto back = db->setLabel({s.events[3], "anna", "test"}, "moved", true);
+    EXPECT_TRUE(back) << back.error();
+    auto stored = db->annotation(s.events[2], "anna");
+    ASSERT_TRUE(stored);
+    EXPECT_FALSE(stored->has_value());  // the change made while the server was away is not there
   }
   EXPECT_EQ(std::system((script + " stop " + dir).c_str()), 0);
 }
