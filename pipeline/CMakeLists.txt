@@ -6,6 +6,7 @@ add_library(kicklab_pipeline
   src/decision_report.cpp
   src/gc_events.cpp
   src/import.cpp
+  src/media.cpp
   src/replay_run.cpp
   src/sync.cpp
   src/sync_model.cpp

@@ -9,5 +9,5 @@ add_library(kicklab_suggest
 target_include_directories(kicklab_suggest PUBLIC include)
 target_link_libraries(kicklab_suggest
   PUBLIC kicklab_core kicklab_db kicklab_config
-  PRIVATE kicklab_logparsing)
+  PRIVATE kicklab_logparsing kicklab_pipeline)
 kicklab_configure_target(kicklab_suggest)

@@ -63,6 +63,15 @@ std::string differs(const std::string& column) {
   return "(excluded." + column + " <> '' AND excluded." + column + " IS DISTINCT FROM cur." +
          column + ")";
 }
+// The same for a number where 0 means unknown (sizes stored before v7).
+std::string keepNonZero(const std::string& column) {
+  return column + " = CASE WHEN excluded." + column + " = 0 THEN cur." + column +
+         " ELSE excluded." + column + " END";
+}
+std::string differsNonZero(const std::string& column) {
+  return "(excluded." + column + " <> 0 AND excluded." + column + " IS DISTINCT FROM cur." +
+         column + ")";
+}
 
 Game readGame(const Query& q, int c) {
   Game g;
@@ -95,6 +104,15 @@ RobotLog readRobotLog(const Query& q, int c) {
 const char* const kRobotLogColumns =
     "id, game_id, path, content_hash, player_number, robot_name, first_frame, last_frame, "
     "begin_ms, end_ms";
+// kRobotLogColumns and the size (v7; 0 = unknown before) as column 10.
+std::string robotLogColumnsWithSize(int version) {
+  return std::string(kRobotLogColumns) + (version >= 7 ? ", size_bytes" : ", 0");
+}
+RobotLog readRobotLogWithSize(const Query& q) {
+  RobotLog r = readRobotLog(q, 0);
+  r.sizeBytes = q.i64(10);
+  return r;
+}
 
 KickEvent readKickEvent(const Query& q, int c) {
   KickEvent e;
@@ -176,7 +194,7 @@ Result<std::int64_t> Database::upsertGame(const Game& g) {
 
 Result<std::int64_t> Database::upsertVideo(const Video& v) {
   std::vector<VideoChapter> chapters = v.chapters;
-  if (chapters.empty()) chapters.push_back({v.path, v.sizeBytes, v.mtimeNs});
+  if (chapters.empty()) chapters.push_back({v.path, v.sizeBytes, v.mtimeNs, v.hash});
   if (chapters.front().path != v.path)
     return impl_->error("upsert video " + v.path, "its first chapter is " + chapters.front().path);
   auto version = schemaVersion();
@@ -207,20 +225,31 @@ Result<std::int64_t> Database::upsertVideo(const Video& v) {
     return id;
   }
   // Chapter rows: changed ones are audited, surplus ones (fewer chapters found) removed.
+  // v7: each chapter's content hash ("" keeps the stored one).
+  const std::string chapterSql =
+      *version >= 7
+          ? "INSERT INTO video_chapters AS cur(video_id, chapter, path, size_bytes, mtime_ns, "
+            "hash) VALUES(?1, ?2, ?3, ?4, ?5, ?6) ON CONFLICT(video_id, chapter) DO UPDATE SET "
+            "path = excluded.path, size_bytes = excluded.size_bytes, mtime_ns = "
+            "excluded.mtime_ns, " +
+                keep("hash") +
+                " WHERE cur.path IS DISTINCT FROM excluded.path OR cur.size_bytes IS DISTINCT "
+                "FROM excluded.size_bytes OR cur.mtime_ns IS DISTINCT FROM excluded.mtime_ns OR " +
+                differs("hash") + " RETURNING chapter"
+          : "INSERT INTO video_chapters AS cur(video_id, chapter, path, size_bytes, mtime_ns) "
+            "VALUES(?1, ?2, ?3, ?4, ?5) ON CONFLICT(video_id, chapter) DO UPDATE SET "
+            "path = excluded.path, size_bytes = excluded.size_bytes, mtime_ns = excluded.mtime_ns "
+            "WHERE cur.path IS DISTINCT FROM excluded.path OR cur.size_bytes IS DISTINCT FROM "
+            "excluded.size_bytes OR "
+            "cur.mtime_ns IS DISTINCT FROM excluded.mtime_ns RETURNING chapter";
   for (size_t c = 0; c < chapters.size(); ++c) {
     const VideoChapter& ch = chapters[c];
-    auto up = impl_->prepare(
-        "INSERT INTO video_chapters AS cur(video_id, chapter, path, size_bytes, mtime_ns) "
-        "VALUES(?1, ?2, ?3, ?4, ?5) ON CONFLICT(video_id, chapter) DO UPDATE SET "
-        "path = excluded.path, size_bytes = excluded.size_bytes, mtime_ns = excluded.mtime_ns "
-        "WHERE cur.path IS DISTINCT FROM excluded.path OR cur.size_bytes IS DISTINCT FROM "
-        "excluded.size_bytes OR "
-        "cur.mtime_ns IS DISTINCT FROM excluded.mtime_ns RETURNING chapter",
-        "upsert video chapter");
+    auto up = impl_->prepare(chapterSql, "upsert video chapter");
     if (!up) return Error{up.error()};
     Query q(*up);
     q.bind(1, *id).bind(2, static_cast<std::int64_t>(c)).bind(3, ch.path);
     q.bind(4, ch.sizeBytes).bind(5, ch.mtimeNs);
+    if (*version >= 7) q.bind(6, ch.hash);
     const int rc = q.step();
     if (rc == detail::kRow) {
       while (q.step() == detail::kRow) {
@@ -272,11 +301,18 @@ Result<std::int64_t> Database::upsertVideo(const Video& v) {
 }
 
 Result<std::int64_t> Database::upsertRobotLog(const RobotLog& r) {
+  auto version = schemaVersion();
+  if (!version) return Error{version.error()};
+  const bool v7 = *version >= 7;
+  // v7 adds the size (0 keeps the stored one); before, the statement is v6's.
   const std::string sql =
-      "INSERT INTO robot_logs AS cur(game_id, path, content_hash, player_number, robot_name, "
-      "first_frame, last_frame, begin_ms, end_ms) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9) "
-      "ON CONFLICT(game_id, path) DO UPDATE SET " +
-      keep("content_hash") + ", " + keep("robot_name") +
+      std::string(
+          "INSERT INTO robot_logs AS cur(game_id, path, content_hash, player_number, "
+          "robot_name, first_frame, last_frame, begin_ms, end_ms") +
+      (v7 ? ", size_bytes) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10) "
+          : ") VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9) ") +
+      "ON CONFLICT(game_id, path) DO UPDATE SET " + keep("content_hash") + ", " +
+      keep("robot_name") + (v7 ? ", " + keepNonZero("size_bytes") : std::string()) +
       ", player_number = excluded.player_number, first_frame = excluded.first_frame, "
       "last_frame = excluded.last_frame, begin_ms = excluded.begin_ms, end_ms = excluded.end_ms "
       "WHERE " +
@@ -285,13 +321,15 @@ Result<std::int64_t> Database::upsertRobotLog(const RobotLog& r) {
       "DISTINCT FROM "
       "excluded.first_frame OR cur.last_frame IS DISTINCT FROM excluded.last_frame OR cur.begin_ms "
       "IS DISTINCT FROM "
-      "excluded.begin_ms OR cur.end_ms IS DISTINCT FROM excluded.end_ms RETURNING id";
+      "excluded.begin_ms OR cur.end_ms IS DISTINCT FROM excluded.end_ms" +
+      (v7 ? " OR " + differsNonZero("size_bytes") : std::string()) + " RETURNING id";
   return upsertRow(
       *this, *impl_, sql,
       [&](Query& q) {
         q.bind(1, r.gameId).bind(2, r.path).bind(3, r.contentHash).bind(4, r.playerNumber);
         q.bind(5, r.robotName).bind(6, r.firstFrame).bind(7, r.lastFrame).bind(8, r.beginMs);
         q.bind(9, r.endMs);
+        if (v7) q.bind(10, r.sizeBytes);
       },
       "SELECT id FROM robot_logs WHERE game_id = ?1 AND path = ?2",
       [&](Query& q) { q.bind(1, r.gameId).bind(2, r.path); }, "robot_logs", r.path);
@@ -450,44 +488,49 @@ Result<std::vector<Video>> Database::videos(std::int64_t gameId) {
     if (*version >= 4) {
       auto chapters = readAll<VideoChapter>(
           *impl_,
-          "SELECT path, size_bytes, mtime_ns FROM video_chapters WHERE video_id = ?1 "
-          "ORDER BY chapter",
+          std::string("SELECT path, size_bytes, mtime_ns, ") + (*version >= 7 ? "hash" : "''") +
+              " FROM video_chapters WHERE video_id = ?1 ORDER BY chapter",
           [&](Query& q) { q.bind(1, v.id); }, "list video chapters",
           [](const Query& q) {
-            return VideoChapter{q.text(0), q.i64(1), q.i64(2)};
+            return VideoChapter{q.text(0), q.i64(1), q.i64(2), q.text(3)};
           });
       if (!chapters) return Error{chapters.error()};
       v.chapters = std::move(*chapters);
     }
-    if (v.chapters.empty()) v.chapters.push_back({v.path, v.sizeBytes, v.mtimeNs});
+    if (v.chapters.empty()) v.chapters.push_back({v.path, v.sizeBytes, v.mtimeNs, v.hash});
+    // Before v7 the first chapter's hash lives on the video only.
+    if (v.chapters.front().hash.empty()) v.chapters.front().hash = v.hash;
   }
   return videos;
 }
 
 Result<std::vector<RobotLog>> Database::robotLogs(std::int64_t gameId) {
+  auto version = schemaVersion();
+  if (!version) return Error{version.error()};
   return readAll<RobotLog>(
       *impl_,
-      std::string("SELECT ") + kRobotLogColumns +
+      "SELECT " + robotLogColumnsWithSize(*version) +
           " FROM robot_logs WHERE game_id = ?1 ORDER BY player_number, path",
-      [&](Query& q) { q.bind(1, gameId); }, "list robot logs",
-      [](const Query& q) { return readRobotLog(q, 0); });
+      [&](Query& q) { q.bind(1, gameId); }, "list robot logs", readRobotLogWithSize);
 }
 
 Result<std::optional<RobotLog>> Database::findRobotLog(std::int64_t gameId,
                                                        const std::string& path) {
+  auto version = schemaVersion();
+  if (!version) return Error{version.error()};
   return first(readAll<RobotLog>(
       *impl_,
-      std::string("SELECT ") + kRobotLogColumns +
+      "SELECT " + robotLogColumnsWithSize(*version) +
           " FROM robot_logs WHERE game_id = ?1 AND path = ?2",
-      [&](Query& q) { q.bind(1, gameId).bind(2, path); }, "find robot log",
-      [](const Query& q) { return readRobotLog(q, 0); }));
+      [&](Query& q) { q.bind(1, gameId).bind(2, path); }, "find robot log", readRobotLogWithSize));
 }
 
 Result<std::optional<RobotLog>> Database::robotLog(std::int64_t id) {
+  auto version = schemaVersion();
+  if (!version) return Error{version.error()};
   return first(readAll<RobotLog>(
-      *impl_, std::string("SELECT ") + kRobotLogColumns + " FROM robot_logs WHERE id = ?1",
-      [&](Query& q) { q.bind(1, id); }, "find robot log",
-      [](const Query& q) { return readRobotLog(q, 0); }));
+      *impl_, "SELECT " + robotLogColumnsWithSize(*version) + " FROM robot_logs WHERE id = ?1",
+      [&](Query& q) { q.bind(1, id); }, "find robot log", readRobotLogWithSize));
 }
 
 Result<std::vector<KickEvent>> Database::kickEvents(std::int64_t robotLogId) {
@@ -590,22 +633,40 @@ KickEvent readKickEventAt(const Query& q, int c) {
 namespace kicklab::db {
 
 Result<std::int64_t> Database::upsertGameFile(const GameFile& f) {
+  auto version = schemaVersion();
+  if (!version) return Error{version.error()};
+  const bool v7 = *version >= 7;
   const std::string sql =
-      "INSERT INTO game_files AS cur(game_id, kind, path) VALUES(?1, ?2, ?3) "
-      "ON CONFLICT(game_id, path) DO UPDATE SET kind = excluded.kind "
-      "WHERE cur.kind IS DISTINCT FROM excluded.kind RETURNING id";
+      v7 ? "INSERT INTO game_files AS cur(game_id, kind, path, size_bytes, content_hash) "
+           "VALUES(?1, ?2, ?3, ?4, ?5) ON CONFLICT(game_id, path) DO UPDATE SET kind = "
+           "excluded.kind, " +
+               keepNonZero("size_bytes") + ", " + keep("content_hash") +
+               " WHERE cur.kind IS DISTINCT FROM excluded.kind OR " + differsNonZero("size_bytes") +
+               " OR " + differs("content_hash") + " RETURNING id"
+         : "INSERT INTO game_files AS cur(game_id, kind, path) VALUES(?1, ?2, ?3) "
+           "ON CONFLICT(game_id, path) DO UPDATE SET kind = excluded.kind "
+           "WHERE cur.kind IS DISTINCT FROM excluded.kind RETURNING id";
   return upsertRow(
-      *this, *impl_, sql, [&](Query& q) { q.bind(1, f.gameId).bind(2, f.kind).bind(3, f.path); },
+      *this, *impl_, sql,
+      [&](Query& q) {
+        q.bind(1, f.gameId).bind(2, f.kind).bind(3, f.path);
+        if (v7) q.bind(4, f.sizeBytes).bind(5, f.contentHash);
+      },
       "SELECT id FROM game_files WHERE game_id = ?1 AND path = ?2",
       [&](Query& q) { q.bind(1, f.gameId).bind(2, f.path); }, "game_files", f.path);
 }
 
 Result<std::vector<GameFile>> Database::gameFiles(std::int64_t gameId) {
+  auto version = schemaVersion();
+  if (!version) return Error{version.error()};
   return readAll<GameFile>(
-      *impl_, "SELECT id, game_id, kind, path FROM game_files WHERE game_id = ?1 ORDER BY path",
+      *impl_,
+      std::string("SELECT id, game_id, kind, path, ") +
+          (*version >= 7 ? "size_bytes, content_hash" : "0, ''") +
+          " FROM game_files WHERE game_id = ?1 ORDER BY path",
       [&](Query& q) { q.bind(1, gameId); }, "list game files",
       [](const Query& q) {
-        return GameFile{q.i64(0), q.i64(1), q.text(2), q.text(3)};
+        return GameFile{q.i64(0), q.i64(1), q.text(2), q.text(3), q.i64(4), q.text(5)};
       });
 }
 

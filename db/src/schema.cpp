@@ -159,11 +159,21 @@ const std::vector<std::string_view> kVersion6 = {
          PRIMARY KEY(event_id, label_key)) WITHOUT ROWID)",
 };
 
+// Version 7: every media file known by size and content hash (issue 17), so that a shared
+// database finds a machine's own copy of the game folder (pipeline/media.h). Rows stored
+// before: size 0 and hash '' = unknown, found by their stored path only.
+const std::vector<std::string_view> kVersion7 = {
+    R"(ALTER TABLE robot_logs ADD COLUMN size_bytes INTEGER NOT NULL DEFAULT 0)",
+    R"(ALTER TABLE game_files ADD COLUMN size_bytes INTEGER NOT NULL DEFAULT 0)",
+    R"(ALTER TABLE game_files ADD COLUMN content_hash TEXT NOT NULL DEFAULT '')",
+    R"(ALTER TABLE video_chapters ADD COLUMN hash TEXT NOT NULL DEFAULT '')",
+};
+
 }  // namespace
 
 const std::vector<std::vector<std::string_view>>& migrationSteps() {
-  static const std::vector<std::vector<std::string_view>> steps = {kVersion1, kVersion2, kVersion3,
-                                                                   kVersion4, kVersion5, kVersion6};
+  static const std::vector<std::vector<std::string_view>> steps = {
+      kVersion1, kVersion2, kVersion3, kVersion4, kVersion5, kVersion6, kVersion7};
   return steps;
 }
 

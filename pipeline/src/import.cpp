@@ -267,6 +267,9 @@ core::Status importRobotLog(const fs::path& path, std::int64_t gameId, db::Datab
   record.gameId = gameId;
   record.path = fs::absolute(path).lexically_normal().string();
   record.contentHash = *hash;
+  std::error_code sizeError;
+  record.sizeBytes = static_cast<std::int64_t>(fs::file_size(path, sizeError));
+  if (sizeError) return core::Error{path.string() + ": " + sizeError.message()};
   parseRobotFolder(path.parent_path().filename().string(), record.playerNumber, record.robotName);
   record.firstFrame = analysis.states.front().frame;
   record.lastFrame = analysis.states.back().frame;
@@ -387,12 +390,20 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
           break;
         }
         c.mtimeNs = mtime;
+        auto hash = fileFingerprint(file);
+        if (!hash) {
+          skip(hash.error());
+          readable = false;
+          break;
+        }
+        c.hash = *hash;
         video.chapters.push_back(std::move(c));
       }
       if (!readable) continue;
       video.path = video.chapters.front().path;
       video.sizeBytes = video.chapters.front().sizeBytes;
       video.mtimeNs = video.chapters.front().mtimeNs;
+      video.hash = video.chapters.front().hash;
       if (auto id = db.upsertVideo(video); !id) return core::Error{id.error()};
       ++summary.videos;
     }
@@ -404,8 +415,17 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
                   : std::string("not a regular file")));
         continue;
       }
-      if (auto id = db.upsertGameFile(
-              {0, *gameId, "gc_log", fs::absolute(gc).lexically_normal().string()});
+      // Size and hash (schema v7) let another machine find its own copy (media.h).
+      std::error_code ec;
+      const auto size = fs::file_size(gc, ec);
+      auto hash = fileFingerprint(gc);
+      if (ec || !hash) {
+        skip(ec ? gc.string() + ": " + ec.message() : hash.error());
+        continue;
+      }
+      if (auto id =
+              db.upsertGameFile({0, *gameId, "gc_log", fs::absolute(gc).lexically_normal().string(),
+                                 static_cast<std::int64_t>(size), *hash});
           !id)
         return core::Error{id.error()};
       ++summary.gcLogs;

@@ -12,6 +12,7 @@
 #include "kicklab/db/transaction.h"
 #include "kicklab/log/log_analysis.h"
 #include "kicklab/pipeline/decision_report.h"
+#include "kicklab/pipeline/media.h"
 
 namespace kicklab::pipeline {
 namespace fs = std::filesystem;
@@ -29,6 +30,8 @@ core::Result<std::vector<ReplayedState>> collectStates(db::Database& db, const R
   if (!games) return core::Error{games.error()};
   std::vector<ReplayedState> out;
   std::optional<log::KickRules> rules;
+  MediaLocator storedPaths;
+  MediaLocator& media = o.media != nullptr ? *o.media : storedPaths;
   bool found = false;
   for (const auto& g : *games) {
     if (!o.game.empty() && g.name != o.game) continue;
@@ -60,7 +63,9 @@ core::Result<std::vector<ReplayedState>> collectStates(db::Database& db, const R
         if (!r) return core::Error{r.error()};
         rules = std::move(*r);
       }
-      auto reader = log::LogReader::open(l.path);
+      auto local = media.locate(mediaRef(l));
+      if (!local) return core::Error{local.error()};
+      auto reader = log::LogReader::open(*local);
       if (!reader) return core::Error{reader.error()};
       const auto analysis = log::analyzeLog(*reader, *rules);
       for (const auto& st : analysis.states) {

@@ -12,6 +12,7 @@
 #include "kicklab/db/database.h"
 #include "kicklab/log/log_analysis.h"
 #include "kicklab/pipeline/gc_events.h"
+#include "kicklab/pipeline/media.h"
 #include "kicklab/video/audio.h"
 #include "kicklab/video/whistle_detector.h"
 
@@ -195,6 +196,8 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
   const auto rules = config::loadKickRules();
   if (!rules) return core::Error{rules.error()};
   std::vector<RobotSync> out;
+  MediaLocator storedPaths;
+  MediaLocator& media = options.media != nullptr ? *options.media : storedPaths;
   bool found = false;
   for (const auto& game : *games) {
     if (!options.game.empty() && game.name != options.game) continue;
@@ -210,8 +213,18 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
         options.report("game " + game.name + ": no video; only video-start anchors");
     } else {
       std::vector<fs::path> chapters;
-      for (const auto& c : videos->front().chapters) chapters.push_back(c.path);
-      auto whistles = detectVideoWhistles(chapters);
+      std::string missing;
+      for (const auto& c : videos->front().chapters) {
+        auto local = media.locate(mediaRef(c));
+        if (!local) {
+          missing = local.error();
+          break;
+        }
+        chapters.push_back(*local);
+      }
+      auto whistles = missing.empty() ? detectVideoWhistles(chapters)
+                                      : core::Result<std::vector<VideoMoment>>(
+                                            core::Error{missing + " (no video whistles)"});
       if (!whistles) {
         if (options.report) options.report(whistles.error());
       } else {
@@ -229,7 +242,12 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
     std::optional<GcPlacement> gcPlacement;
     for (const auto& f : *files) {
       if (f.kind != "gc_log") continue;
-      auto gc = gameControllerMoments(f.path, videoMoments, options.operatorDelay);
+      auto local = media.locate(mediaRef(f));
+      if (!local) {
+        if (options.report) options.report(local.error() + " (no GameController anchors)");
+        continue;
+      }
+      auto gc = gameControllerMoments(*local, videoMoments, options.operatorDelay);
       if (!gc) {
         if (options.report) options.report(gc.error());
         continue;
@@ -252,7 +270,9 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
 
     for (const auto& l : *logs) {
       RobotSync rs{l.id, game.name, l.path, l.playerNumber, std::nullopt, "", ""};
-      auto moments = logMoments(l.path, *rules);
+      auto local = media.locate(mediaRef(l));
+      auto moments = local ? logMoments(*local, *rules)
+                           : core::Result<std::vector<LogMoment>>(core::Error{local.error()});
       if (!moments) {
         rs.error = moments.error();
       } else {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "kicklab/db/database.h"
+#include "kicklab/pipeline/media.h"
 
 namespace kicklab::cli {
 
@@ -37,6 +38,21 @@ inline db::OpenOptions openMode(db::OpenMode mode) {
   db::OpenOptions options;
   options.mode = mode;
   return options;
+}
+
+/// Adds `--media DIR` to a command that opens stored media (videos, robot logs, GameController
+/// logs): where this machine keeps its copy of the game folders (pipeline/media.h).
+inline CLI::Option* addMediaOption(CLI::App* cmd, std::string& dir) {
+  return cmd->add_option("--media", dir,
+                         "Folder holding this machine's copy of the game folders: media not at "
+                         "their stored paths are found below it by size and content hash");
+}
+
+/// The locator for `--media DIR` ("" = stored paths only). A missing DIR or one that is not a
+/// folder is a usage error: one line, to be reported before anything is opened.
+inline core::Result<pipeline::MediaLocator> mediaLocator(const std::string& dir) {
+  if (dir.empty()) return pipeline::MediaLocator{};
+  return pipeline::MediaLocator::open(dir);
 }
 
 void addDecideCommand(CLI::App& app, int& exitCode);

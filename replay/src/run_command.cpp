@@ -15,7 +15,7 @@ namespace kicklab::cli {
 void addRunCommand(CLI::App& app, int& exitCode) {
   struct Options {
     std::string db, preset = config::kDefaultPreset, params, name, events = "kicks", out, game,
-                    field = config::kDefaultField;
+                    field = config::kDefaultField, media;
     bool overwrite = false;
     int threads = 0;
     std::uint64_t seed = 1;
@@ -32,6 +32,7 @@ void addRunCommand(CLI::App& app, int& exitCode) {
       ->check(CLI::Range(0, 256));
   cmd->add_option("--seed", opt->seed, "Base seed")->capture_default_str();
   cmd->add_option("--game", opt->game, "Only this game");
+  addMediaOption(cmd, opt->media);
   cmd->add_option("--field", opt->field, "Field geometry name or JSON file")->capture_default_str();
   cmd->add_option("--out", opt->out, "Also write every replayed state to FILE.csv or FILE.json");
   cmd->add_option("--name", opt->name,
@@ -39,10 +40,12 @@ void addRunCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--overwrite", opt->overwrite,
                 "Replace stored results of the same name that this run changes");
   cmd->callback([opt, &exitCode] {
-    const auto fail = [&exitCode](const std::string& m) {
+    const auto fail = [&exitCode](const std::string& m, int code = 1) {
       std::cerr << "replay run: " << m << "\n";
-      exitCode = 1;
+      exitCode = code;
     };
+    auto media = mediaLocator(opt->media);
+    if (!media) return fail(media.error(), kUsageExit);
     auto params = config::loadPreset(opt->params.empty() ? opt->preset : opt->params);
     if (!params) return fail(params.error());
     if (!opt->name.empty()) params->name = opt->name;
@@ -62,6 +65,7 @@ void addRunCommand(CLI::App& app, int& exitCode) {
     o.seed = opt->seed;
     o.game = opt->game;
     o.overwrite = opt->overwrite;
+    o.media = &*media;
     if (isatty(fileno(stderr)))
       o.progress = [](std::size_t done, std::size_t total) {
         std::fprintf(stderr, "\rreplaying %zu/%zu", done, total);

@@ -12,7 +12,8 @@ namespace kicklab::cli {
 
 void addSuggestCommand(CLI::App& app, int& exitCode) {
   struct Options {
-    std::string db, game, rules = config::kDefaultSuggestionRules, field = config::kDefaultField;
+    std::string db, game, rules = config::kDefaultSuggestionRules, field = config::kDefaultField,
+                          media;
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
@@ -25,11 +26,18 @@ void addSuggestCommand(CLI::App& app, int& exitCode) {
                   "GameController log)")
       ->required();
   cmd->add_option("--game", opt->game, "only this game (name)");
+  addMediaOption(cmd, opt->media);
   cmd->add_option("--rules", opt->rules, "suggestion rules: a name in the data folder or a file")
       ->capture_default_str();
   cmd->add_option("--field", opt->field, "field geometry: a name or a file")->capture_default_str();
   cmd->add_flag("--quiet", opt->quiet, "print only problems and the one-line total");
   cmd->callback([opt, &exitCode] {
+    auto media = mediaLocator(opt->media);
+    if (!media) {
+      std::cerr << "replay suggest: " << media.error() << "\n";
+      exitCode = kUsageExit;
+      return;
+    }
     auto rules = config::loadSuggestionRules(opt->rules);
     if (!rules) {
       std::cerr << "replay suggest: " << rules.error() << "\n";
@@ -50,6 +58,7 @@ void addSuggestCommand(CLI::App& app, int& exitCode) {
     }
     suggest::SuggestOptions options;
     options.game = opt->game;
+    options.media = &*media;
     options.report = [](const std::string& line) {
       std::cerr << "replay suggest: " << line << "\n";
     };

@@ -57,7 +57,7 @@ void printTable(const std::vector<pipeline::RobotSync>& rows) {
 
 void addSyncCommand(CLI::App& app, int& exitCode) {
   struct Options {
-    std::string db, game;
+    std::string db, game, media;
     bool json = false, replaceBetter = false;
     double latency = 0.067;
     double operatorDelay = 0.65;
@@ -68,6 +68,7 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
   auto* cmd = app.add_subcommand("sync", "Synchronise every robot log with its game's video");
   cmd->add_option("--db", opt->db, "KickLab database")->required();
   cmd->add_option("--game", opt->game, "Only this game");
+  addMediaOption(cmd, opt->media);
   cmd->add_flag("--json", opt->json, "Print JSON (with every anchor and its residual)");
   cmd->add_option("--whistle-latency", opt->latency,
                   "s from a whistle's start to the robot's detection frame")
@@ -103,6 +104,8 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
     if (manual && points.empty()) return fail("--log needs at least one --point", kUsageExit);
     if (auto bad = pipeline::checkManualPoints(points); !bad.empty())
       return fail("--point: " + bad + "; nothing stored", kUsageExit);
+    auto media = mediaLocator(opt->media);
+    if (!media) return fail(media.error(), kUsageExit);
     auto db = db::Database::open(opt->db, openMode(db::OpenMode::kExisting));
     if (!db) return fail(db.error());
     std::vector<pipeline::RobotSync> rows;
@@ -116,6 +119,7 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
       o.whistleLatency = opt->latency;
       o.operatorDelay = opt->operatorDelay;
       o.replaceBetter = opt->replaceBetter;
+      o.media = &*media;
       if (!opt->json) o.report = [](const std::string& line) { std::cerr << line << "\n"; };
       auto r = pipeline::syncGames(*db, o);
       if (!r) return fail(r.error());

@@ -12,6 +12,7 @@
 #include "kicklab/log/gc_log.h"
 #include "kicklab/log/log_analysis.h"
 #include "kicklab/log/log_reader.h"
+#include "kicklab/pipeline/media.h"
 
 namespace kicklab::suggest {
 namespace {
@@ -71,7 +72,10 @@ std::string ownSideFromGoals(const GameEvidence& ev, const core::FieldGeometry& 
 }  // namespace
 
 core::Result<GameInput> gatherEvidence(db::Database& db, const db::Game& game,
-                                       const std::function<void(const std::string&)>& report) {
+                                       const std::function<void(const std::string&)>& report,
+                                       pipeline::MediaLocator* media) {
+  pipeline::MediaLocator storedPaths;
+  pipeline::MediaLocator& locator = media != nullptr ? *media : storedPaths;
   const auto say = [&](const std::string& line) {
     if (report) report(line);
   };
@@ -81,7 +85,12 @@ core::Result<GameInput> gatherEvidence(db::Database& db, const db::Game& game,
   std::vector<log::GcEvent> gcEvents;
   for (const db::GameFile& f : *files) {
     if (f.kind != "gc_log") continue;
-    auto gc = log::readGcLog(f.path);
+    auto local = locator.locate(pipeline::mediaRef(f));
+    if (!local) {
+      say(local.error() + " (suggestions without the GameController log)");
+      continue;
+    }
+    auto gc = log::readGcLog(*local);
     if (!gc) {
       say(gc.error() + " (suggestions without the GameController log)");
       continue;
@@ -101,7 +110,12 @@ core::Result<GameInput> gatherEvidence(db::Database& db, const db::Game& game,
   auto logs = db.robotLogs(game.id);
   if (!logs) return Error{logs.error()};
   for (const db::RobotLog& l : *logs) {
-    auto reader = log::LogReader::open(l.path);
+    auto local = locator.locate(pipeline::mediaRef(l));
+    if (!local) {
+      say(local.error() + " (left out of the suggestions)");
+      continue;
+    }
+    auto reader = log::LogReader::open(*local);
     if (!reader) {
       say(reader.error() + " (left out of the suggestions)");
       continue;
@@ -181,7 +195,7 @@ core::Result<SuggestSummary> suggestGames(db::Database& db, const SuggestOptions
   for (const db::Game& game : *games) {
     if (!options.game.empty() && game.name != options.game) continue;
     found = true;
-    auto input = gatherEvidence(db, game, report);
+    auto input = gatherEvidence(db, game, report, options.media);
     if (!input) return Error{input.error()};
     input->evidence.ownSide = ownSideFromGoals(input->evidence, field);
     // One transaction per game: all of its events' suggestions, or none.

@@ -39,7 +39,7 @@
 namespace kicklab::db {
 
 /// The schema version this build writes.
-inline constexpr int kSchemaVersion = 6;
+inline constexpr int kSchemaVersion = 7;
 
 /// Who may create a database, and who may write it (issue 14: only the commands that fill a
 /// database create one; commands that only read never write).

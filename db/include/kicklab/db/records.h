@@ -26,6 +26,7 @@ struct VideoChapter {
   std::string path;
   std::int64_t sizeBytes = 0;
   std::int64_t mtimeNs = 0;  ///< file modification time, ns since the Unix epoch
+  std::string hash;          ///< content hash (hex, pipeline::fileFingerprint); "" = unknown (v7)
 };
 
 /// A match video of a game: one recording, stored as one file or as chapter files that form one
@@ -37,7 +38,7 @@ struct Video {
   std::string path;
   std::int64_t sizeBytes = 0;
   std::int64_t mtimeNs = 0;  ///< file modification time, ns since the Unix epoch
-  std::string hash;          ///< content hash (hex), may be empty
+  std::string hash;          ///< content hash (hex) of the first file, may be empty
   /// Its files in recording order, the first being `path` (v4). Read back, a one-file video (and
   /// every video stored before v4) has one chapter: itself. Empty on upsert means one file.
   std::vector<VideoChapter> chapters;
@@ -50,6 +51,8 @@ struct GameFile {
   std::int64_t gameId = 0;
   std::string kind;
   std::string path;
+  std::int64_t sizeBytes = 0;  ///< 0 = unknown (stored before v7); 0 on upsert keeps the stored
+  std::string contentHash;     ///< hex; "" = unknown (before v7); "" on upsert keeps the stored
 };
 
 /// One robot's behavior log of a game. Natural key: (gameId, path).
@@ -62,6 +65,8 @@ struct RobotLog {
   std::string robotName;  ///< e.g. "Nao0225"
   std::int64_t firstFrame = 0, lastFrame = 0;
   std::int64_t beginMs = 0, endMs = 0;  ///< log time span (ms since robot start)
+  /// File size (v7); 0 = unknown (stored before v7), and 0 on upsert keeps the stored size.
+  std::int64_t sizeBytes = 0;
 };
 
 /// A clock mapping for one robot log: t_video = (1 + drift) * t_log + offset. Append-only

@@ -19,6 +19,8 @@ class Database;
 
 namespace kicklab::pipeline {
 
+class MediaLocator;
+
 enum class EventSelection {
   Kicks,      ///< kick events (not turns)
   All,        ///< kick and turn events
@@ -37,6 +39,9 @@ struct RunOptions {
   /// values under the same name, or another seed), replayRun stores nothing and fails; an
   /// identical re-run is idempotent. true: this run's results replace the stored ones.
   bool overwrite = false;
+  /// Where the robot logs are found when they are read (EventSelection::Decisions; `--media`,
+  /// media.h); nullptr = at their stored paths. Not owned.
+  MediaLocator* media = nullptr;
 };
 
 /// One replayed state.

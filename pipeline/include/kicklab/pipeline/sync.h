@@ -18,6 +18,8 @@ class Database;
 
 namespace kicklab::pipeline {
 
+class MediaLocator;
+
 /// The moments of a robot log that anchors are made of: frames whose WhistlePercept reports a
 /// whistle (first frame of each run) and game.state changes ("state:<element>").
 core::Result<std::vector<LogMoment>> readLogMoments(const std::filesystem::path& log);
@@ -40,6 +42,10 @@ struct SyncOptions {
   /// video whistles or anchors, or with a far smaller residual) keeps it (RobotSync::kept).
   /// true: every new result is stored.
   bool replaceBetter = false;
+  /// Where the video chapters, GameController logs and robot logs are found (`--media`,
+  /// media.h); nullptr = at their stored paths. Not owned. One not found is reported like an
+  /// unreadable one (a robot log: RobotSync::error).
+  MediaLocator* media = nullptr;
 };
 
 struct RobotSync {

@@ -19,6 +19,9 @@
 namespace kicklab::db {
 class Database;
 }
+namespace kicklab::pipeline {
+class MediaLocator;
+}
 
 namespace kicklab::suggest {
 
@@ -31,12 +34,17 @@ struct GameInput {
   GameEvidence evidence;
   std::vector<KickOnClock> kicks;
 };
+/// Files are found through `media` (nullptr: at their stored paths); one that is not found is
+/// a problem reported like an unreadable one.
 core::Result<GameInput> gatherEvidence(db::Database& db, const db::Game& game,
-                                       const std::function<void(const std::string&)>& report);
+                                       const std::function<void(const std::string&)>& report,
+                                       pipeline::MediaLocator* media = nullptr);
 
 struct SuggestOptions {
   std::string game;                                ///< only this game (name); "" = all games
   std::function<void(const std::string&)> report;  ///< problems, one line each
+  /// Where the logs are found (`--media`); nullptr = at their stored paths. Not owned.
+  pipeline::MediaLocator* media = nullptr;
 };
 
 struct SuggestSummary {
