@@ -91,8 +91,8 @@ core::Result<std::string> MediaLocator::locate(const MediaRef& ref) {
       (ref.hash.empty() ? "" : ", hash " + ref.hash) + ")";
   if (dir_.empty())
     return core::Error{what + ": " + storedProblem +
-                       " and no media folder given; copy the game folder here and give "
-                       "--media DIR"};
+                       ", and no media folder given; copy the game folder to this machine and "
+                       "give --media DIR"};
   if (ref.sizeBytes <= 0)
     return core::Error{what + ": " + storedProblem +
                        "; stored before schema v7 without its size, so it is not looked for "

@@ -103,10 +103,34 @@ TEST(Migration, EveryOlderVersionUpgradesKeepingData) {
     auto replayed = db->replayedDecisions(s.events[1]);
     ASSERT_TRUE(replayed) << replayed.error();
     EXPECT_EQ(replayed->size(), version >= 2 ? 1u : 0u);
-    ASSERT_TRUE(db->upsertGameFile({0, s.game, "gamecontroller", "gc/game.yaml"}));
+    // v7 (issue 17): rows stored before know no sizes of logs and no hashes of GameController
+    // logs and chapters (0 / ""); what import stores now is kept, and re-read.
+    auto log = db->robotLog(s.log);
+    ASSERT_TRUE(log && log->has_value()) << (log ? "" : log.error());
+    EXPECT_EQ((**log).sizeBytes, 0);
+    EXPECT_EQ((**log).path, "game_logs/1_93_Nao0225_150722-1201/game.log");
+    RobotLog sized = **log;
+    sized.sizeBytes = 1152280;
+    sized.contentHash = "ab54e923c2401a17";
+    ASSERT_TRUE(db->upsertRobotLog(sized));
+    log = db->robotLog(s.log);
+    EXPECT_EQ((**log).sizeBytes, 1152280);
+    EXPECT_EQ((**log).contentHash, "ab54e923c2401a17");
+    sized.sizeBytes = 0;  // unknown on upsert keeps the stored size
+    ASSERT_TRUE(db->upsertRobotLog(sized));
+    EXPECT_EQ((**db->robotLog(s.log)).sizeBytes, 1152280);
+    ASSERT_TRUE(db->upsertGameFile({0, s.game, "gamecontroller", "gc/game.yaml", 0, ""}));
     auto files = db->gameFiles(s.game);
     ASSERT_TRUE(files);
-    EXPECT_EQ(files->size(), 1u);
+    ASSERT_EQ(files->size(), 1u);
+    EXPECT_EQ((*files)[0].sizeBytes, 0);
+    ASSERT_TRUE(db->upsertGameFile(
+        {0, s.game, "gamecontroller", "gc/game.yaml", 3862, "bf6bddcde7b796cf"}));
+    files = db->gameFiles(s.game);
+    ASSERT_TRUE(files);
+    ASSERT_EQ(files->size(), 1u);
+    EXPECT_EQ((*files)[0].sizeBytes, 3862);
+    EXPECT_EQ((*files)[0].contentHash, "bf6bddcde7b796cf");
     // v4 (issue 12): a video stored before is one file, its own first chapter.
     auto videos = db->videos(s.game);
     ASSERT_TRUE(videos) << videos.error();
@@ -115,13 +139,15 @@ TEST(Migration, EveryOlderVersionUpgradesKeepingData) {
     EXPECT_EQ((*videos)[0].chapters[0].path, "videos/half1.mp4");
     EXPECT_EQ((*videos)[0].chapters[0].sizeBytes, 1234);
     EXPECT_EQ((*videos)[0].chapters[0].mtimeNs, 99);
+    EXPECT_EQ((*videos)[0].chapters[0].hash, "");
     Video two = (*videos)[0];
-    two.chapters.push_back({"videos/half1-2.mp4", 5, 6});
+    two.chapters.push_back({"videos/half1-2.mp4", 5, 6, "00112233aabbccdd"});
     ASSERT_TRUE(db->upsertVideo(two));
     videos = db->videos(s.game);
     ASSERT_TRUE(videos);
     ASSERT_EQ(videos->size(), 1u);
-    EXPECT_EQ((*videos)[0].chapters.size(), 2u);
+    ASSERT_EQ((*videos)[0].chapters.size(), 2u);
+    EXPECT_EQ((*videos)[0].chapters[1].hash, "00112233aabbccdd");
     EXPECT_TRUE(db->integrityCheck());
   }
 }
@@ -150,11 +176,14 @@ TEST(BadFile, NewerSchemaIsRefusedUnchanged) {
     ASSERT_TRUE(db);
     test::seed(*db);
   }
-  rawExec(file, "PRAGMA user_version = 7");
+  const int newer = kSchemaVersion + 1;
+  rawExec(file, "PRAGMA user_version = " + std::to_string(newer));
   const std::string before = readBytes(file);
   auto db = Database::open(file.string());
   ASSERT_FALSE(db);
-  EXPECT_NE(db.error().find("schema version 7 is newer"), std::string::npos) << db.error();
+  EXPECT_NE(db.error().find("schema version " + std::to_string(newer) + " is newer"),
+            std::string::npos)
+      << db.error();
   EXPECT_EQ(db.error().find('\n'), std::string::npos);
   EXPECT_EQ(readBytes(file), before);
 }

@@ -2,6 +2,8 @@
 // Plain record structs stored in the KickLab database. `id` is the row id (0 = not stored yet);
 // foreign ids name the parent row. Units are SI and field coordinates (origin at the centre, +x
 // towards the opponent goal) unless a name says otherwise (`Ms` = milliseconds, `Ns` = ns).
+// Fields added later carry a default (`= {}`), so brace-initialisations that name only the
+// earlier ones stay valid.
 
 #include <cstdint>
 #include <string>
@@ -26,7 +28,7 @@ struct VideoChapter {
   std::string path;
   std::int64_t sizeBytes = 0;
   std::int64_t mtimeNs = 0;  ///< file modification time, ns since the Unix epoch
-  std::string hash;          ///< content hash (hex, pipeline::fileFingerprint); "" = unknown (v7)
+  std::string hash = {};     ///< content hash (hex, pipeline::fileFingerprint); "" = unknown (v7)
 };
 
 /// A match video of a game: one recording, stored as one file or as chapter files that form one
@@ -51,8 +53,8 @@ struct GameFile {
   std::int64_t gameId = 0;
   std::string kind;
   std::string path;
-  std::int64_t sizeBytes = 0;  ///< 0 = unknown (stored before v7); 0 on upsert keeps the stored
-  std::string contentHash;     ///< hex; "" = unknown (before v7); "" on upsert keeps the stored
+  std::int64_t sizeBytes = 0;    ///< 0 = unknown (stored before v7); 0 on upsert keeps the stored
+  std::string contentHash = {};  ///< hex; "" = unknown (before v7); "" on upsert keeps the stored
 };
 
 /// One robot's behavior log of a game. Natural key: (gameId, path).
