@@ -4,6 +4,7 @@
 // the `kicklab` users run has none of these options.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <cstdio>
 
 #include "main_window.h"
 #include "scripted_run.h"
@@ -28,6 +29,10 @@ int main(int argc, char** argv) {
                                 "file");
   for (const auto& o : {hotkey, jumps, play, shot}) cli.addOption(o);
   cli.process(app);
+  if (const QString problem = start.mediaProblem(); !problem.isEmpty()) {
+    std::fprintf(stderr, "kicklab: %s\n", problem.toUtf8().constData());
+    return 2;
+  }
 
   kicklab::app::MainWindow window(start.windowOptions());
   window.show();

@@ -2,6 +2,7 @@
 // Test and benchmark hooks live in the separate `kicklab-scripted` (app/scripted/), not here.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <cstdio>
 
 #include "main_window.h"
 #include "start_command_line.h"
@@ -15,6 +16,10 @@ int main(int argc, char** argv) {
   cli.addHelpOption();
   const kicklab::app::StartCommandLine start(cli);
   cli.process(app);
+  if (const QString problem = start.mediaProblem(); !problem.isEmpty()) {
+    std::fprintf(stderr, "kicklab: %s\n", problem.toUtf8().constData());
+    return 2;
+  }
 
   kicklab::app::MainWindow window(start.windowOptions());
   window.show();

@@ -25,6 +25,7 @@
 #include "kicklab/config/presets.h"
 #include "kicklab/db/database.h"
 #include "kicklab/pipeline/import.h"
+#include "kicklab/pipeline/media.h"
 #include "kicklab/pipeline/replay_run.h"
 #include "kicklab/pipeline/sync.h"
 #include "kicklab/report/report.h"
@@ -46,6 +47,7 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
   if (options_.annotator.isEmpty())
     options_.annotator =
         settings.value("annotator", qEnvironmentVariable("USER", "annotator")).toString();
+  if (options_.mediaDir.isEmpty()) options_.mediaDir = settings.value("media/dir").toString();
   setWindowTitle(tr("KickLab"));
   hotkeyFocus_ = new HotkeyFocus(*this);
   status_ = new QLabel(this);
@@ -88,6 +90,7 @@ void MainWindow::buildMenus() {
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   auto* settingsMenu = menuBar()->addMenu(tr("&Settings"));
   settingsMenu->addAction(tr("&Annotator name…"), this, &MainWindow::chooseAnnotator);
+  settingsMenu->addAction(tr("&Media folder…"), this, &MainWindow::chooseMediaFolder);
 }
 
 QAction* MainWindow::addKey(const QString& text, const QList<QKeySequence>& keys,
@@ -220,7 +223,7 @@ void MainWindow::placeViews() {
 
 bool MainWindow::openDatabase(const QString& path) {
   auto session = Session::open(path.toStdString(), options_.annotator.toStdString(),
-                               options_.scheme.toStdString());
+                               options_.scheme.toStdString(), options_.mediaDir.toStdString());
   if (!session) {
     showProblem(QString::fromStdString(session.error()));
     return false;
@@ -337,6 +340,29 @@ void MainWindow::rebuildRecentMenu() {
   recentMenu_->setEnabled(!recentMenu_->isEmpty());
 }
 
+void MainWindow::chooseMediaFolder() {
+  const QString dir = QFileDialog::getExistingDirectory(
+      this, tr("Media folder: this machine's copy of the game folders"), options_.mediaDir);
+  if (!dir.isEmpty()) setMediaFolder(dir);
+}
+
+bool MainWindow::setMediaFolder(const QString& dir) {
+  if (auto folder = pipeline::MediaLocator::open(dir.toStdString()); !folder) {
+    showProblem(QString::fromStdString(folder.error()));
+    return false;
+  }
+  options_.mediaDir = dir;
+  QSettings().setValue("media/dir", dir);
+  if (workspace_) {
+    if (auto s = workspace_->session().setMediaFolder(dir.toStdString()); !s) {
+      showProblem(QString::fromStdString(s.error()));
+      return false;
+    }
+  }
+  showStatus(tr("media folder: %1").arg(dir));
+  return true;
+}
+
 void MainWindow::chooseAnnotator() {
   bool ok = false;
   const QString name = QInputDialog::getText(this, tr("Annotator"), tr("Your name:"),
@@ -427,10 +453,17 @@ void MainWindow::runAutoSync() {
   const std::string dbPath = workspace_->session().dbPath();
   runInBackground(
       this, tr("Synchronising every robot log"),
-      [dbPath](const JobProgress& progress) -> core::Result<std::string> {
+      [dbPath, mediaDir = options_.mediaDir.toStdString()](
+          const JobProgress& progress) -> core::Result<std::string> {
         auto db = db::Database::open(dbPath);
         if (!db) return core::Error{db.error()};
+        // The job's own locator (not thread-safe, so not shared with the GUI's session).
+        auto media = mediaDir.empty()
+                         ? core::Result<pipeline::MediaLocator>(pipeline::MediaLocator{})
+                         : pipeline::MediaLocator::open(mediaDir);
+        if (!media) return core::Error{media.error()};
         pipeline::SyncOptions options;
+        options.media = &*media;
         int lines = 0;
         options.report = [&](const std::string& line) { progress(++lines, 0, line); };
         auto synced = pipeline::syncGames(*db, options);

@@ -29,6 +29,9 @@ struct WindowOptions {
   QString annotator;  ///< empty: from QSettings, else the user name
   QString scheme = QString::fromLatin1(config::kDefaultLabelScheme);
   QString preset = QString::fromLatin1(config::kDefaultPreset);
+  /// Where this machine keeps its copy of the game folders (videos and logs not at their
+  /// stored paths are found below it, pipeline/media.h); empty: from QSettings "media/dir".
+  QString mediaDir;
 };
 
 class MainWindow : public QMainWindow {
@@ -50,6 +53,12 @@ class MainWindow : public QMainWindow {
   /// The window's action bound to `key` (e.g. "Q", "Space", "Ctrl+Z"), or null.
   QAction* actionFor(const QKeySequence& key) const;
   QString annotator() const { return options_.annotator; }
+  /// The media folder in use ("" = stored paths only).
+  QString mediaFolder() const { return options_.mediaDir; }
+  /// Uses `dir` as the media folder from now on (stored in QSettings "media/dir") and re-opens
+  /// the current game's video and logs through it. False (status line) when `dir` is not a
+  /// folder; nothing changes then.
+  bool setMediaFolder(const QString& dir);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -62,6 +71,7 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   void rebuildGameMenu();
   void chooseAnnotator();
+  void chooseMediaFolder();
   void importFolder();
   void runReplay();
   void runAutoSync();

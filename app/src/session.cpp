@@ -4,6 +4,7 @@
 #include <map>
 
 #include "kicklab/labels/scheme.h"
+#include "kicklab/pipeline/media.h"
 #include "kicklab/pipeline/sync.h"
 
 namespace kicklab::app {
@@ -18,16 +19,28 @@ std::vector<double> whistleAnchors(const std::string& anchorsJson) {
   return out;
 }
 
+// A fresh locator (each lists its folder once: one per game selection sees new copies). A
+// media folder that is gone since it was chosen: stored paths only, and the problem said.
+pipeline::MediaLocator locatorFor(const std::string& dir, std::string& problem) {
+  if (dir.empty()) return {};
+  auto locator = pipeline::MediaLocator::open(dir);
+  if (locator) return std::move(*locator);
+  problem = locator.error();
+  return {};
+}
+
 }  // namespace
 
 core::Result<std::unique_ptr<Session>> Session::open(const std::string& dbPath,
                                                      const std::string& annotator,
-                                                     const std::string& scheme) {
+                                                     const std::string& scheme,
+                                                     const std::string& mediaDir) {
   auto db = db::Database::open(dbPath);
   if (!db) return core::Error{db.error()};
   auto labels = labels::ensureLabelScheme(*db, scheme);
   if (!labels) return core::Error{labels.error()};
   std::unique_ptr<Session> session(new Session(std::move(*db), std::move(*labels), annotator));
+  session->mediaDir_ = mediaDir;
   if (auto s = session->reload(); !s) return core::Error{s.error()};
   return session;
 }
@@ -47,6 +60,11 @@ void Session::setAnnotator(const std::string& name) {
   }
 }
 
+core::Status Session::setMediaFolder(const std::string& dir) {
+  mediaDir_ = dir;
+  return selectGame(game_);
+}
+
 core::Status Session::reload() {
   auto games = db_.games();
   if (!games) return core::Error{games.error()};
@@ -64,6 +82,7 @@ core::Status Session::selectGame(int index) {
   logs_.clear();
   events_.clear();
   video_.clear();
+  videoProblem_.clear();
   videoChapters_.clear();
   game_ = -1;
   tracksLoaded_ = false;
@@ -76,8 +95,17 @@ core::Status Session::selectGame(int index) {
   auto videos = db_.videos(game.id);
   if (!videos) return core::Error{videos.error()};
   if (!videos->empty()) {
-    video_ = videos->front().path;
-    for (const auto& c : videos->front().chapters) videoChapters_.push_back(c.path);
+    auto media = locatorFor(mediaDir_, videoProblem_);
+    for (const auto& c : videos->front().chapters) {
+      auto local = media.locate(pipeline::mediaRef(c));
+      if (!local) {
+        videoProblem_ = local.error();
+        videoChapters_.clear();
+        break;
+      }
+      videoChapters_.push_back(*local);
+    }
+    if (!videoChapters_.empty()) video_ = videoChapters_.front();
   }
   auto logs = db_.robotLogs(game.id);
   if (!logs) return core::Error{logs.error()};
@@ -185,14 +213,17 @@ void Session::refreshEvent(std::int64_t eventId) {
 }
 
 void Session::startTrackLoading() {
-  std::vector<std::string> paths;
-  for (const auto& l : logs_) paths.push_back(l.log.path);
+  std::vector<pipeline::MediaRef> refs;
+  for (const auto& l : logs_) refs.push_back(pipeline::mediaRef(l.log));
   const std::uint64_t generation = ++generation_;
-  trackThread_ = QThread::create([this, paths, generation] {
+  trackThread_ = QThread::create([this, refs, dir = mediaDir_, generation] {
     std::vector<std::shared_ptr<const LogTrack>> tracks;
     std::vector<std::string> errors;
-    for (const auto& p : paths) {
-      auto t = loadLogTrack(p);
+    std::string folderProblem;
+    auto media = locatorFor(dir, folderProblem);  // this thread's own: locators are not shared
+    for (const auto& ref : refs) {
+      auto local = media.locate(ref);
+      auto t = local ? loadLogTrack(*local) : core::Result<LogTrack>(core::Error{local.error()});
       tracks.push_back(t ? std::make_shared<const LogTrack>(std::move(*t)) : nullptr);
       errors.push_back(t ? std::string() : t.error());
     }

@@ -46,7 +46,7 @@ struct LogEntry {
   /// this robot's (its "whistle" anchors); empty without one.
   std::vector<double> syncWhistlesS;
   std::shared_ptr<const LogTrack> track;  ///< null until loaded (or when unreadable)
-  std::string trackError;
+  std::string trackError;  ///< why it is unreadable: also a log not found (pipeline/media.h)
 };
 
 struct EventEntry {
@@ -69,9 +69,12 @@ class Session : public QObject {
  public:
   /// Opens (or creates) the database, makes sure `scheme` is stored and selects the first game.
   /// Errors: the database cannot be opened, the scheme is unknown.
+  /// `mediaDir`: where this machine keeps its copy of the game folders (pipeline/media.h);
+  /// "" = media at their stored paths only.
   static core::Result<std::unique_ptr<Session>> open(const std::string& dbPath,
                                                      const std::string& annotator,
-                                                     const std::string& scheme);
+                                                     const std::string& scheme,
+                                                     const std::string& mediaDir = "");
   ~Session() override;
 
   db::Database& db() { return db_; }
@@ -92,8 +95,15 @@ class Session : public QObject {
   const std::vector<EventEntry>& events() const { return events_; }
   /// Index into events() of the event with row id `eventId`, -1 if not in this game.
   int eventIndex(std::int64_t eventId) const;
-  /// The game's first video file, "" when it has none.
+  /// The media folder videos and logs are found under (`--media`, setting "media/dir"); "" =
+  /// stored paths only. Setting it re-selects the current game.
+  const std::string& mediaFolder() const { return mediaDir_; }
+  core::Status setMediaFolder(const std::string& dir);
+  /// The game's first video file on this machine, "" when it has none or it was not found.
   const std::string& videoPath() const { return video_; }
+  /// Why the game's video is not there (one line: the file, its size, where it was looked
+  /// for); "" when it was found or the game has none.
+  const std::string& videoProblem() const { return videoProblem_; }
   /// That video's files in recording order (several when it was recorded in chapters; one clock
   /// over all of them, video/recording.h); empty when the game has no video.
   const std::vector<std::string>& videoChapters() const { return videoChapters_; }
@@ -131,7 +141,8 @@ class Session : public QObject {
   int game_ = -1;
   std::vector<LogEntry> logs_;
   std::vector<EventEntry> events_;
-  std::string video_;
+  std::string mediaDir_;
+  std::string video_, videoProblem_;
   std::vector<std::string> videoChapters_;
   QThread* trackThread_ = nullptr;
   std::uint64_t generation_ = 0;

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "kicklab/config/defaults.h"
+#include "kicklab/pipeline/media.h"
 #include "workspace.h"
 
 namespace kicklab::app {
@@ -17,9 +18,14 @@ StartCommandLine::StartCommandLine(QCommandLineParser& cli)
               QStringLiteral("Decision preset the field view shows (default: %1)")
                   .arg(config::kDefaultPreset),
               "name", config::kDefaultPreset),
-      event_("event", "Start at this event (index in time order)", "n", "0") {
+      event_("event", "Start at this event (index in time order)", "n", "0"),
+      media_("media",
+             "Folder holding this machine's copy of the game folders: videos and logs not at "
+             "their stored paths are found below it by size and content hash (default: the "
+             "media folder setting)",
+             "dir") {
   cli.addPositionalArgument("db", "KickLab database to open");
-  for (const auto& o : {annotator_, scheme_, preset_, event_}) cli.addOption(o);
+  for (const auto& o : {annotator_, scheme_, preset_, event_, media_}) cli.addOption(o);
 }
 
 WindowOptions StartCommandLine::windowOptions() const {
@@ -27,6 +33,7 @@ WindowOptions StartCommandLine::windowOptions() const {
   options.annotator = cli_.value(annotator_);
   options.scheme = cli_.value(scheme_);
   options.preset = cli_.value(preset_);
+  options.mediaDir = cli_.value(media_);
   return options;
 }
 
@@ -37,6 +44,12 @@ QString StartCommandLine::database() const {
 
 int StartCommandLine::event() const {
   return cli_.value(event_).toInt();
+}
+
+QString StartCommandLine::mediaProblem() const {
+  if (!cli_.isSet(media_)) return {};
+  auto folder = pipeline::MediaLocator::open(cli_.value(media_).toStdString());
+  return folder ? QString() : QString::fromStdString(folder.error());
 }
 
 bool openStartDatabase(MainWindow& window, const StartCommandLine& start) {

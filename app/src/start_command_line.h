@@ -1,7 +1,7 @@
 #pragma once
 // The command line of `kicklab` (shared with its scripted twin `kicklab-scripted`, which adds
 // the test and benchmark options): `kicklab [DB] [--annotator NAME] [--scheme NAME]
-// [--preset NAME] [--event N]`.
+// [--preset NAME] [--event N] [--media DIR]`.
 
 #include <QCommandLineOption>
 #include <QCommandLineParser>
@@ -21,10 +21,13 @@ class StartCommandLine {
   QString database() const;
   /// The event to start at (index in time order); 0 when not given.
   int event() const;
+  /// `--media DIR` when it is not a folder: one line ("--media DIR: not a folder"), to print
+  /// and exit 2 with before any window opens; "" when it is fine or not given.
+  QString mediaProblem() const;
 
  private:
   QCommandLineParser& cli_;
-  QCommandLineOption annotator_, scheme_, preset_, event_;
+  QCommandLineOption annotator_, scheme_, preset_, event_, media_;
 };
 
 /// Opens the command line's database in `window` (when one was given) and goes to its start

@@ -53,10 +53,14 @@ Workspace::Workspace(std::unique_ptr<Session> session, const std::string& preset
   connect(session_.get(), &Session::gameChanged, this, [this] {
     undo_.clear();
     if (!session_->videoPath().empty()) video_.open(videoChapters());
+    if (!session_->videoProblem().empty())
+      emit problem(QString::fromStdString(session_->videoProblem()));
     events_.next();
   });
 
-  if (session_->videoPath().empty())
+  if (!session_->videoProblem().empty())
+    problems_ << QString::fromStdString(session_->videoProblem());
+  else if (session_->videoPath().empty())
     problems_ << tr("this game has no video");
   else
     video_.open(videoChapters());
