@@ -12,6 +12,7 @@ add_executable(app_tests
   chapters_test.cpp
   log_track_test.cpp
   command_line_test.cpp
+  media_test.cpp
 )
 target_link_libraries(app_tests PRIVATE kicklab_app kicklab_demo kicklab_render Qt5::Test GTest::gtest)
 # The hand-written NaoTH conformance logs of tests/logparsing.

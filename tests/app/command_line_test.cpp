@@ -21,7 +21,7 @@ QString helpOf(const QString& exe) {
 
 TEST(CommandLine, TheAppHasNoTestOrBenchmarkHooks) {
   const QString help = helpOf(KICKLAB_APP_EXE);
-  for (const char* option : {"--annotator", "--scheme", "--preset", "--event"})
+  for (const char* option : {"--annotator", "--scheme", "--preset", "--event", "--media"})
     EXPECT_TRUE(help.contains(option)) << option << "\n" << help.toStdString();
   for (const char* hook : {"--test-hotkey", "--bench-jumps", "--bench-playback", "--screenshot"})
     EXPECT_FALSE(help.contains(hook)) << hook << "\n" << help.toStdString();
