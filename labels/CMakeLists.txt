@@ -13,5 +13,5 @@ add_library(kicklab_labels
 target_include_directories(kicklab_labels PUBLIC include)
 target_link_libraries(kicklab_labels
   PUBLIC kicklab_core kicklab_db kicklab_config
-  PRIVATE kicklab_logparsing nlohmann_json::nlohmann_json)
+  PRIVATE kicklab_logparsing kicklab_pipeline nlohmann_json::nlohmann_json)
 kicklab_configure_target(kicklab_labels)

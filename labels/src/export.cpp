@@ -5,6 +5,7 @@
 
 #include "internal.h"
 #include "kicklab/labels/io.h"
+#include "kicklab/pipeline/media.h"
 
 namespace kicklab::labels {
 
@@ -34,13 +35,13 @@ class SchemeGroups {
 // The intervals of one robot log before labels: its runs from the game.log when that still has
 // the stored events, else the stored events; `index` maps an event's first frame to its interval.
 core::Result<std::vector<LabeledInterval>> baseIntervals(
-    db::Database& db, const db::RobotLog& log, std::map<std::int64_t, std::size_t>& index) {
+    db::Database& db, const db::RobotLog& log, pipeline::MediaLocator& media,
+    std::map<std::int64_t, std::size_t>& index) {
   auto events = db.kickEvents(log.id);
   if (!events) return Error{events.error()};
   index.clear();
-  std::error_code ec;
-  if (std::filesystem::is_regular_file(log.path, ec)) {
-    if (auto runs = logRuns(log.path)) {
+  if (auto local = media.locate(pipeline::mediaRef(log))) {
+    if (auto runs = logRuns(*local)) {
       std::vector<LabeledInterval> out;
       for (const LogRun& r : *runs) {
         if (r.interval.type != "none") index[r.firstFrame] = out.size();
@@ -94,7 +95,10 @@ struct ExportedLog {
 
 // Every annotated robot log, games and their logs in stored order; `logCount` per game id.
 core::Result<std::vector<ExportedLog>> collect(db::Database& db,
-                                               std::map<std::int64_t, std::size_t>& logCount) {
+                                               std::map<std::int64_t, std::size_t>& logCount,
+                                               pipeline::MediaLocator* media) {
+  pipeline::MediaLocator storedPaths;
+  pipeline::MediaLocator& locator = media != nullptr ? *media : storedPaths;
   auto rows = db.eventAnnotations();
   if (!rows) return Error{rows.error()};
   SchemeGroups schemes(db);
@@ -119,7 +123,7 @@ core::Result<std::vector<ExportedLog>> collect(db::Database& db,
       if (annotated == rowsOf.end()) continue;
       ExportedLog e{games.at(gameId), logs[k], k, {}, {}};
       std::map<std::int64_t, std::size_t> index;
-      auto base = baseIntervals(db, logs[k], index);
+      auto base = baseIntervals(db, logs[k], locator, index);
       if (!base) return Error{base.error()};
       e.runs = std::move(*base);
       for (auto& i : e.runs) i.hasLabels = true;
@@ -154,10 +158,11 @@ core::Result<std::vector<ExportedLog>> collect(db::Database& db,
 
 }  // namespace
 
-core::Result<std::string> exportLabels(db::Database& db, LabelExportFormat format) {
+core::Result<std::string> exportLabels(db::Database& db, LabelExportFormat format,
+                                       pipeline::MediaLocator* media) {
   if (format == LabelExportFormat::kCsv) return labels_detail::exportCsv(db);
   std::map<std::int64_t, std::size_t> logCount;
-  auto logs = collect(db, logCount);
+  auto logs = collect(db, logCount, media);
   if (!logs) return Error{logs.error()};
   LabelArchive archive;
   for (ExportedLog& e : *logs) {
@@ -168,9 +173,10 @@ core::Result<std::string> exportLabels(db::Database& db, LabelExportFormat forma
   return labelArchiveToJson(archive);
 }
 
-core::Result<std::map<std::filesystem::path, std::string>> exportLabelFiles(db::Database& db) {
+core::Result<std::map<std::filesystem::path, std::string>> exportLabelFiles(
+    db::Database& db, pipeline::MediaLocator* media) {
   std::map<std::int64_t, std::size_t> logCount;
-  auto logs = collect(db, logCount);
+  auto logs = collect(db, logCount, media);
   if (!logs) return Error{logs.error()};
   std::map<std::filesystem::path, std::string> files;
   for (const ExportedLog& e : *logs) {

@@ -67,7 +67,7 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
   });
 
   struct ExportOptions {
-    std::string db, format = "videologlabeling", out, outDir;
+    std::string db, format = "videologlabeling", out, outDir, media;
   };
   auto ex = std::make_shared<ExportOptions>();
   auto* exp = labels->add_subcommand("export", "Export every annotation");
@@ -78,11 +78,18 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
                   "videologlabeling: write the tool's per-log files "
                   "DIR/<game>/half<N>/<robot>/labels-<annotator>.json (and labels.json) instead")
       ->excludes(outOpt);
+  addMediaOption(exp, ex->media);
   exp->callback([ex, &exitCode] {
     auto format = labels::parseLabelExportFormat(ex->format);
     if (!format) {
       std::cerr << "replay labels export: " << format.error() << "\n";
       exitCode = 2;
+      return;
+    }
+    auto media = mediaLocator(ex->media);
+    if (!media) {
+      std::cerr << "replay labels export: " << media.error() << "\n";
+      exitCode = kUsageExit;
       return;
     }
     auto db = db::Database::open(ex->db, openMode(db::OpenMode::kReadOnly));
@@ -97,7 +104,7 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
         exitCode = 2;
         return;
       }
-      auto files = labels::exportLabelFiles(*db);
+      auto files = labels::exportLabelFiles(*db, &*media);
       if (!files) {
         std::cerr << "replay labels export: " << files.error() << "\n";
         exitCode = 1;
@@ -119,7 +126,7 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
                 << "\n";
       return;
     }
-    auto text = labels::exportLabels(*db, *format);
+    auto text = labels::exportLabels(*db, *format, &*media);
     if (!text) {
       std::cerr << "replay labels export: " << text.error() << "\n";
       exitCode = 1;

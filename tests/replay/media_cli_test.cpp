@@ -1,7 +1,8 @@
 // Issue 17: `--media DIR` through the real binary. A demo game is imported, synced, suggested
 // and replayed; then its folder is moved elsewhere. Without --media each command names the
 // missing file in one line (sync and suggest exit 3, run 1); with --media the new place gives
-// the same results as before the move; a file of the same size but other content is not taken;
+// the same results as before the move (labels export too); a file of the same size but other
+// content is not taken;
 // rows stored before schema v7 (no sizes) still resolve by their paths; a --media that is not a
 // folder is a usage error (exit 2) that changes nothing.
 
@@ -223,6 +224,32 @@ TEST_F(MediaCli, RowsStoredBeforeVersion7ResolveByTheirPath) {
     auto migrated = open(file);
     EXPECT_EQ(*migrated.schemaVersion(), db::kSchemaVersion);
   }
+}
+
+TEST_F(MediaCli, LabelExportReadsTheRunsOfTheLogsFoundThroughMedia) {
+  // Labeled and exported with the logs at their stored paths (a per-log labels file names its
+  // robot log by the game.log beside it)...
+  fs::rename(media_ / "copy" / "games", dir_ / "games");
+  for (const auto& robot :
+       fs::directory_iterator(dir_ / "games" / "rc15-demo-half1" / "game_logs")) {
+    const auto labels = cli_test::replay(
+        "labels import " + q(robot.path() / "labels-truth.json") + " --db " + q(db_), dir_);
+    ASSERT_EQ(labels.exitCode, 0) << labels.err;
+  }
+  const auto inPlace = cli_test::replay("labels export --db " + q(db_), dir_);
+  fs::rename(dir_ / "games", media_ / "copy" / "games");
+  ASSERT_EQ(inPlace.exitCode, 0) << inPlace.err;
+  // ...is the one exported from the copy; without it only the stored events are known.
+  const auto viaMedia =
+      cli_test::replay("labels export --db " + q(db_) + " --media " + q(media_), dir_);
+  ASSERT_EQ(viaMedia.exitCode, 0) << viaMedia.err;
+  EXPECT_EQ(viaMedia.out, inPlace.out);
+  const auto eventsOnly = cli_test::replay("labels export --db " + q(db_), dir_);
+  ASSERT_EQ(eventsOnly.exitCode, 0) << eventsOnly.err;
+  EXPECT_NE(eventsOnly.out, inPlace.out);
+  const auto bad =
+      cli_test::replay("labels export --db " + q(db_) + " --media " + q(dir_ / "nothing"), dir_);
+  EXPECT_EQ(bad.exitCode, 2) << bad.err;
 }
 
 TEST_F(MediaCli, AMediaFolderThatIsNoFolderIsAUsageErrorThatChangesNothing) {

@@ -57,6 +57,10 @@
 #include "kicklab/core/result.h"
 #include "kicklab/db/database.h"
 
+namespace kicklab::pipeline {
+class MediaLocator;
+}
+
 namespace kicklab::labels {
 
 /// One interval of the labeling tool (units as in the tool: mm, rad; begin/end in the unit of
@@ -157,15 +161,18 @@ core::Result<LabelExportFormat> parseLabelExportFormat(const std::string& text);
 
 /// Every annotation: the merged archive (videologlabeling) or CSV. The archive holds, per
 /// annotator and robot log, every run of the log as the tool writes it (read from the stored
-/// game.log path with logRuns()); where that file is gone or no longer has the stored events,
+/// game.log with logRuns(), found through `media` (`--media`, pipeline/media.h; nullptr = at
+/// its stored path)); where that file is not found or no longer has the stored events,
 /// the stored events alone (begin/end = their first and last frame's time). A robot log without
 /// log times (created from a frame-number archive) cannot be written in seconds: an error.
-core::Result<std::string> exportLabels(db::Database& db, LabelExportFormat format);
+core::Result<std::string> exportLabels(db::Database& db, LabelExportFormat format,
+                                       pipeline::MediaLocator* media = nullptr);
 /// The same labels as the tool's per-log files, for its web front end: relative path
 /// "<game>/half<N>/<robot log folder>/labels-<annotator>.json" → text, and for each annotated
 /// robot log its unlabeled "labels.json" (the tool's own file, which its front end requires).
 /// Errors as exportLabels, and when two robot logs of a half share a folder name or an annotator
 /// name cannot be a file name.
-core::Result<std::map<std::filesystem::path, std::string>> exportLabelFiles(db::Database& db);
+core::Result<std::map<std::filesystem::path, std::string>> exportLabelFiles(
+    db::Database& db, pipeline::MediaLocator* media = nullptr);
 
 }  // namespace kicklab::labels
