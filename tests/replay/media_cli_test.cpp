@@ -2,9 +2,8 @@
 // and replayed; then its folder is moved elsewhere. Without --media each command names the
 // missing file in one line (sync and suggest exit 3, run 1); with --media the new place gives
 // the same results as before the move (labels export too); a file of the same size but other
-// content is not taken;
-// rows stored before schema v7 (no sizes) still resolve by their paths; a --media that is not a
-// folder is a usage error (exit 2) that changes nothing.
+// content is not taken; rows stored before schema v7 (no sizes) still resolve by their paths; a
+// --media that is not a folder is a usage error (exit 2) that changes nothing.
 
 #include <gtest/gtest.h>
 
