@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 #include "kicklab/db/transaction.h"
 #include "kicklab/labels/io.h"
 #include "kicklab/labels/scheme.h"
+#include "kicklab/pipeline/import.h"
 
 namespace kicklab::labels {
 
@@ -372,20 +374,35 @@ core::Status importPerLog(db::Database& db, const db::LabelScheme& scheme,
                  "pass --annotator NAME"};
   }
   const fs::path logDir = source.parent_path();
-  // A label file next to an imported game.log belongs to that log, whatever the layout.
+  // A label file next to an imported game.log belongs to that log, whatever the layout: the log
+  // stored at that path, else (a game folder copied elsewhere, issue 17) the one stored with
+  // that game.log's size and content hash (schema v7).
   {
     std::error_code ec;
     const fs::path sibling = fs::weakly_canonical(fs::absolute(logDir / "game.log"), ec);
     auto games = db.games();
     if (!games) return Error{games.error()};
+    std::vector<std::pair<db::Game, db::RobotLog>> all;
     for (const db::Game& g : *games) {
       auto logs = db.robotLogs(g.id);
       if (!logs) return Error{logs.error()};
-      for (const db::RobotLog& l : *logs) {
-        if (fs::weakly_canonical(l.path, ec) != sibling) continue;
-        if (auto s = applyGroup(db, g, options.groups); !s) return s;
-        return importIntervals(db, scheme, l.id, annotator, intervals, file, options, summary);
+      for (db::RobotLog& l : *logs) all.emplace_back(g, std::move(l));
+    }
+    const auto take = [&](const db::Game& g, const db::RobotLog& l) -> core::Status {
+      if (auto s = applyGroup(db, g, options.groups); !s) return s;
+      return importIntervals(db, scheme, l.id, annotator, intervals, file, options, summary);
+    };
+    for (const auto& [g, l] : all)
+      if (fs::weakly_canonical(l.path, ec) == sibling) return take(g, l);
+    const auto size = fs::is_regular_file(sibling, ec) ? fs::file_size(sibling, ec) : 0;
+    std::optional<std::string> hash;
+    for (const auto& [g, l] : all) {
+      if (ec || size == 0 || l.sizeBytes != static_cast<std::int64_t>(size)) continue;
+      if (!hash) {
+        auto h = pipeline::fileFingerprint(sibling);
+        hash = h ? *h : std::string();
       }
+      if (!hash->empty() && *hash == l.contentHash) return take(g, l);
     }
   }
   const std::string logName = logDir.filename().string();

@@ -1,8 +1,9 @@
 // Issue 17: `--media DIR` through the real binary. A demo game is imported, synced, suggested
 // and replayed; then its folder is moved elsewhere. Without --media each command names the
 // missing file in one line (sync and suggest exit 3, run 1); with --media the new place gives
-// the same results as before the move (labels export too); a file of the same size but other
-// content is not taken; rows stored before schema v7 (no sizes) still resolve by their paths; a
+// the same results as before the move (labels import and export too); a file of the same size but
+// other content is not taken; rows stored before schema v7 (no sizes) still resolve by their paths;
+// a
 // --media that is not a folder is a usage error (exit 2) that changes nothing.
 
 #include <gtest/gtest.h>
@@ -225,16 +226,20 @@ TEST_F(MediaCli, RowsStoredBeforeVersion7ResolveByTheirPath) {
   }
 }
 
-TEST_F(MediaCli, LabelExportReadsTheRunsOfTheLogsFoundThroughMedia) {
-  // Labeled and exported with the logs at their stored paths (a per-log labels file names its
-  // robot log by the game.log beside it)...
-  fs::rename(media_ / "copy" / "games", dir_ / "games");
-  for (const auto& robot :
-       fs::directory_iterator(dir_ / "games" / "rc15-demo-half1" / "game_logs")) {
+TEST_F(MediaCli, LabelsImportAndExportFindTheLogsInTheCopy) {
+  // A per-log labels file names its robot log by the game.log beside it: in the copy, by that
+  // file's size and content hash.
+  const fs::path game = media_ / "copy" / "games" / "rc15-demo-half1";
+  int imported = 0;
+  for (const auto& robot : fs::directory_iterator(game / "game_logs")) {
     const auto labels = cli_test::replay(
         "labels import " + q(robot.path() / "labels-truth.json") + " --db " + q(db_), dir_);
     ASSERT_EQ(labels.exitCode, 0) << labels.err;
+    ++imported;
   }
+  EXPECT_EQ(imported, 5);
+  // The archive as exported with the logs at their stored paths...
+  fs::rename(media_ / "copy" / "games", dir_ / "games");
   const auto inPlace = cli_test::replay("labels export --db " + q(db_), dir_);
   fs::rename(dir_ / "games", media_ / "copy" / "games");
   ASSERT_EQ(inPlace.exitCode, 0) << inPlace.err;
