@@ -33,6 +33,9 @@ struct WindowOptions {
   /// refreshed event 3/11 (id 17): alice [badView]; bob []"), every lost connection and every
   /// reconnect (`kicklab --verbose`).
   bool verbose = false;
+  /// Where this machine keeps its copy of the game folders (videos and logs not at their
+  /// stored paths are found below it, pipeline/media.h); empty: from QSettings "media/dir".
+  QString mediaDir;
 };
 
 class MainWindow : public QMainWindow {
@@ -54,6 +57,12 @@ class MainWindow : public QMainWindow {
   /// The window's action bound to `key` (e.g. "Q", "Space", "Ctrl+Z"), or null.
   QAction* actionFor(const QKeySequence& key) const;
   QString annotator() const { return options_.annotator; }
+  /// The media folder in use ("" = stored paths only).
+  QString mediaFolder() const { return options_.mediaDir; }
+  /// Uses `dir` as the media folder from now on (stored in QSettings "media/dir") and re-opens
+  /// the current game's video and logs through it. False (status line) when `dir` is not a
+  /// folder; nothing changes then.
+  bool setMediaFolder(const QString& dir);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -69,6 +78,7 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   void rebuildGameMenu();
   void chooseAnnotator();
+  void chooseMediaFolder();
   void importFolder();
   void runReplay();
   void runAutoSync();

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "kicklab/config/defaults.h"
+#include "kicklab/pipeline/media.h"
 #include "workspace.h"
 
 namespace kicklab::app {
@@ -20,10 +21,15 @@ StartCommandLine::StartCommandLine(QCommandLineParser& cli)
       event_("event", "Start at this event (index in time order)", "n", "0"),
       verbose_("verbose",
                "One line on stderr per refresh that brought in other annotators' changes, per "
-               "lost connection and per reconnect") {
+               "lost connection and per reconnect"),
+      media_("media",
+             "Folder holding this machine's copy of the game folders: videos and logs not at "
+             "their stored paths are found below it by size and content hash (default: the "
+             "media folder setting)",
+             "dir") {
   cli.addPositionalArgument(
       "db", "KickLab database to open: a file, or a PostgreSQL URI (postgresql://host/NAME)");
-  for (const auto& o : {annotator_, scheme_, preset_, event_, verbose_}) cli.addOption(o);
+  for (const auto& o : {annotator_, scheme_, preset_, event_, verbose_, media_}) cli.addOption(o);
 }
 
 WindowOptions StartCommandLine::windowOptions() const {
@@ -32,6 +38,7 @@ WindowOptions StartCommandLine::windowOptions() const {
   options.scheme = cli_.value(scheme_);
   options.preset = cli_.value(preset_);
   options.verbose = cli_.isSet(verbose_);
+  options.mediaDir = cli_.value(media_);
   return options;
 }
 
@@ -42,6 +49,12 @@ QString StartCommandLine::database() const {
 
 int StartCommandLine::event() const {
   return cli_.value(event_).toInt();
+}
+
+QString StartCommandLine::mediaProblem() const {
+  if (!cli_.isSet(media_)) return {};
+  auto folder = pipeline::MediaLocator::open(cli_.value(media_).toStdString());
+  return folder ? QString() : QString::fromStdString(folder.error());
 }
 
 bool openStartDatabase(MainWindow& window, const StartCommandLine& start) {
