@@ -1,6 +1,7 @@
 -- KickLab team server: what an annotator's role may do (docs/team-server.md).
 -- Run once per KickLab database by its owner (the role that ran the first `replay import`, which
--- created the tables), e.g.  psql "postgresql://owner@HOST/kicklab" -f annotator_roles.sql
+-- created the tables; it needs CREATEROLE, e.g. `createuser --createrole lead`, or a superuser
+-- runs this file), e.g.  psql "postgresql://owner@HOST/kicklab" -f annotator_roles.sql
 -- then add one login role per annotator:  CREATE ROLE anna LOGIN IN ROLE kicklab_annotators;
 --
 -- Annotators read everything and change labels and comments (annotations, annotation_labels,

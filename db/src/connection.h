@@ -37,7 +37,6 @@ class Statement {
   virtual int step() = 0;
   /// Forgets bindings and results so the statement can run again.
   virtual void reset() = 0;
-  virtual int columnCount() const = 0;
   virtual bool isNull(int col) const = 0;
   virtual std::int64_t i64(int col) const = 0;
   virtual double f64(int col) const = 0;
@@ -60,8 +59,6 @@ class Connection {
   virtual std::int64_t changes() const = 0;
   /// The backend's message for the last failure.
   virtual std::string errorMessage() const = 0;
-  /// Drops every cached statement (before closing, or after a reconnect).
-  virtual void clearCache() = 0;
   /// The SQL that starts a top-level write transaction; writers are serialised by it (SQLite's
   /// write lock; on PostgreSQL one advisory lock of the KickLab database).
   virtual std::string beginSql() const = 0;
@@ -98,7 +95,6 @@ class Query {
   /// kRow, kDone or kError.
   int step() { return s_->step(); }
 
-  int columns() const { return s_->columnCount(); }
   std::int64_t i64(int col) const { return s_->i64(col); }
   int i32(int col) const { return static_cast<int>(s_->i64(col)); }
   double f64(int col) const { return s_->f64(col); }

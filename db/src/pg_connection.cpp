@@ -123,7 +123,6 @@ class PgStatement final : public Statement {
     for (auto& v : values_) v.reset();
     types_.assign(types_.size(), 0);
   }
-  int columnCount() const override { return result_ == nullptr ? 0 : PQnfields(result_); }
   bool isNull(int col) const override { return PQgetisnull(result_, row_, col) != 0; }
   std::int64_t i64(int col) const override {
     const char* p = PQgetvalue(result_, row_, col);
@@ -348,10 +347,6 @@ bool PgConnection::run(const std::string& sql) {
 bool PgConnection::inTransaction() const {
   const PGTransactionStatusType t = PQtransactionStatus(s_->conn);
   return t == PQTRANS_INTRANS || t == PQTRANS_INERROR || t == PQTRANS_ACTIVE;
-}
-
-void PgConnection::clearCache() {
-  s_->cache.clear();
 }
 
 std::string PgConnection::beginSql() const {

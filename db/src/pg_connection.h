@@ -32,7 +32,6 @@ class PgConnection final : public Connection {
   bool inTransaction() const override;
   std::int64_t changes() const override { return changes_; }
   std::string errorMessage() const override { return error_; }
-  void clearCache() override;
   std::string beginSql() const override;
 
   /// LISTENs on `channel` (again after every reconnect).

@@ -29,7 +29,6 @@ class SqliteStatement final : public Statement {
     sqlite3_reset(s_);
     sqlite3_clear_bindings(s_);
   }
-  int columnCount() const override { return sqlite3_column_count(s_); }
   bool isNull(int col) const override { return sqlite3_column_type(s_, col) == SQLITE_NULL; }
   std::int64_t i64(int col) const override { return sqlite3_column_int64(s_, col); }
   double f64(int col) const override { return sqlite3_column_double(s_, col); }

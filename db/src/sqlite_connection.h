@@ -24,7 +24,6 @@ class SqliteConnection final : public Connection {
   bool inTransaction() const override { return sqlite3_get_autocommit(conn_) == 0; }
   std::int64_t changes() const override { return sqlite3_changes64(conn_); }
   std::string errorMessage() const override;
-  void clearCache() override { cache_.clear(); }
   std::string beginSql() const override { return "BEGIN IMMEDIATE"; }
 
   sqlite3* raw() const { return conn_; }
