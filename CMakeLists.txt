@@ -6,6 +6,7 @@ option(KICKLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(KICKLAB_BUILD_APP "Build the Qt labeling app" ON)
 option(KICKLAB_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(KICKLAB_BUILD_TESTS "Build the test suite (ctest)" ON)
+option(KICKLAB_UNITY_BUILD "Compile each target as unity sources of up to 8 files (faster cold builds)" ON)
 option(KICKLAB_FUZZ "Build the libFuzzer targets (clang only; instruments every KickLab library)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

@@ -1,5 +1,8 @@
 # kicklab_configure_target(<target>): house warnings, optional -Werror and sanitizers.
+# Unity sources (KICKLAB_UNITY_BUILD): a cold build parses the heavy headers (CLI11, Qt, Eigen,
+# nlohmann-json, GoogleTest) once per batch of sources instead of once per source (issue 23).
 function(kicklab_configure_target target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ${KICKLAB_UNITY_BUILD})
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
   if(KICKLAB_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
@@ -19,12 +22,13 @@ function(kicklab_configure_target target)
 endfunction()
 
 # kicklab_add_test(<name> SOURCES ... LIBS ...): one GoogleTest binary, registered with ctest.
+# Its main (tests/support) runs it in a private HOME/XDG/TMPDIR/working folder with a watchdog.
 # POSTGRES: the tests need the suite's PostgreSQL server (tests/pg): ctest starts it first
 # (fixture pg_server) and the binary gets its URI as KICKLAB_TEST_PG.
 function(kicklab_add_test name)
   cmake_parse_arguments(ARG "POSTGRES" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} kicklab_test_main)
   target_compile_definitions(${name} PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
                                              KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
   kicklab_configure_target(${name})

@@ -17,3 +17,5 @@ add_library(kicklab_core
 target_include_directories(kicklab_core PUBLIC include)
 target_link_libraries(kicklab_core PUBLIC kicklab_base Eigen3::Eigen)
 kicklab_configure_target(kicklab_core)
+# Its Impl holds types of the file's anonymous namespace (-Wsubobject-linkage inside a unity source).
+set_source_files_properties(src/sim/game.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

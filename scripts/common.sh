@@ -6,6 +6,10 @@ export CCACHE_BASEDIR="$root"
 # Debug info then names paths relative to the build folder; needed for hits across folders.
 export CCACHE_NOHASHDIR=1
 
+# The flags of build/: scripts/demo and scripts/test build it alike, so neither rebuilds what the
+# other compiled.
+kicklab_flags=(-DKICKLAB_WERROR=ON)
+
 # kicklab_configure <build-dir> [cmake -D options...]: configures (options persist in the cache).
 kicklab_configure() {
   local dir="$1"; shift

@@ -12,6 +12,8 @@ add_test(NAME pg_server_stop COMMAND ${KICKLAB_PG_TEST_SERVER} stop ${KICKLAB_TE
 set_tests_properties(pg_server_stop PROPERTIES FIXTURES_CLEANUP pg_server)
 add_subdirectory(pg)
 
+add_subdirectory(support)
+
 # One test binary per module; each links only its module, so the build proves the dependency graph.
 foreach(module core logparsing video db config render pipeline labels report suggest experiments demo
                replay

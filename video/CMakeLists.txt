@@ -24,3 +24,5 @@ add_library(kicklab_video
 target_include_directories(kicklab_video PUBLIC include)
 target_link_libraries(kicklab_video PUBLIC kicklab_base PRIVATE PkgConfig::FFMPEG Threads::Threads)
 kicklab_configure_target(kicklab_video)
+# Its Impl holds types of the file's anonymous namespace (-Wsubobject-linkage inside a unity source).
+set_source_files_properties(src/frame_reader.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

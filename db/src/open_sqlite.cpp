@@ -23,6 +23,10 @@ Status checkFile(const std::string& path, OpenMode mode) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   const bool creates = mode == OpenMode::kCreate || mode == OpenMode::kNew;
+  // A path that cannot be looked at (a folder on the way without search permission) is not
+  // "no such database": say why.
+  if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+    return Error{"db: " + path + ": cannot reach the file: " + ec.message()};
   if (!std::filesystem::exists(status)) {
     if (creates) return Ok{};
     return Error{"db: " + path + ": no such database (create it with replay import)"};

@@ -10,13 +10,10 @@
 #include <cmath>
 #include <cstdlib>
 #include "kicklab/render/offscreen_gui.h"
+#include "qt_colour.h"
 
 namespace kicklab::render {
 namespace {
-
-QColor toQColor(const Rgb& c) {
-  return QColor(c.r, c.g, c.b);
-}
 
 // A perceptually ordered blue → white → red ramp for t in [0, 1].
 QColor ramp(double t) {

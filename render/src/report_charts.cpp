@@ -1,5 +1,7 @@
 #include "kicklab/render/report_charts.h"
 
+#include "qt_colour.h"
+
 #include <QBuffer>
 #include <QByteArray>
 #include <QColor>
@@ -22,10 +24,6 @@ const QColor kSeriesColors[] = {QColor(31, 119, 180),  QColor(255, 127, 14), QCo
 
 QColor seriesColor(std::size_t g) {
   return kSeriesColors[g % std::size(kSeriesColors)];
-}
-
-QColor toQColor(const Rgb& c) {
-  return QColor(c.r, c.g, c.b);
 }
 
 std::optional<std::string> toPng(const QImage& image) {

@@ -9,16 +9,10 @@ namespace kicklab::report {
 
 namespace {
 
-std::string fixed2(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
-
 std::string cellText(const ReportRow& row, const ShareCell& c) {
   if (row.base.empty()) return std::to_string(c.count);
   return std::to_string(c.count) + " (" + formatPercent(c.percent()) + " %) [" +
-         fixed2(100 * c.ci.low) + ", " + fixed2(100 * c.ci.high) + "]";
+         formatFixed2(100 * c.ci.low) + ", " + formatFixed2(100 * c.ci.high) + "]";
 }
 
 std::string baseNote(const ReportRow& row) {
@@ -72,8 +66,8 @@ std::string suggestionsMarkdown(const SuggestionComparison& c) {
            " | Evidence |\n|---|---|---:|---|---|---|---|\n";
     for (const SuggestionDisagreement& d : c.disagreements) {
       out += "| " + d.game + " | " + d.robot + " | " + std::to_string(d.beginFrame) + " | " +
-             d.key + " | " + (d.suggested ? "yes" : "no") + " (" + fixed2(d.confidence) + ") | " +
-             (d.suggested ? "no" : "yes") + " | " + d.evidence + " |\n";
+             d.key + " | " + (d.suggested ? "yes" : "no") + " (" + formatFixed2(d.confidence) +
+             ") | " + (d.suggested ? "no" : "yes") + " | " + d.evidence + " |\n";
     }
   }
   return out;
@@ -81,8 +75,14 @@ std::string suggestionsMarkdown(const SuggestionComparison& c) {
 
 }  // namespace
 
+std::string formatFixed2(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
 std::string formatPercent(double percent) {
-  return fixed2(percent);
+  return formatFixed2(percent);
 }
 
 std::string formatP(double p) {
@@ -134,7 +134,8 @@ std::string formatReportMarkdown(const Report& r) {
     for (const auto& a : r.actions) {
       out += "| " + a.group + " | " + a.parameterSet + " | " + std::to_string(a.agree.count) +
              " | " + std::to_string(a.agree.base) + " | " + formatPercent(a.agree.percent()) +
-             " [" + fixed2(100 * a.agree.ci.low) + ", " + fixed2(100 * a.agree.ci.high) + "] |\n";
+             " [" + formatFixed2(100 * a.agree.ci.low) + ", " +
+             formatFixed2(100 * a.agree.ci.high) + "] |\n";
     }
   }
   return out;
@@ -147,8 +148,9 @@ std::string formatReportCsv(const Report& r) {
       const ShareCell& c = row.cells[g];
       out += "table41," + csvQuote(row.name) + "," + (row.base.empty() ? "" : row.base) + "," +
              csvQuote(r.groups[g]) + "," + std::to_string(c.count) + "," + std::to_string(c.base) +
-             "," + formatPercent(c.percent()) + "," + fixed2(100 * c.ci.low) + "," +
-             fixed2(100 * c.ci.high) + "," + (row.fisherP ? formatP(*row.fisherP) : "") + "\n";
+             "," + formatPercent(c.percent()) + "," + formatFixed2(100 * c.ci.low) + "," +
+             formatFixed2(100 * c.ci.high) + "," + (row.fisherP ? formatP(*row.fisherP) : "") +
+             "\n";
     }
   }
   for (const auto& a : r.agreement) {
@@ -165,8 +167,8 @@ std::string formatReportCsv(const Report& r) {
   for (const auto& a : r.actions) {
     out += "actions," + csvQuote(a.parameterSet) + ",," + csvQuote(a.group) + "," +
            std::to_string(a.agree.count) + "," + std::to_string(a.agree.base) + "," +
-           formatPercent(a.agree.percent()) + "," + fixed2(100 * a.agree.ci.low) + "," +
-           fixed2(100 * a.agree.ci.high) + ",\n";
+           formatPercent(a.agree.percent()) + "," + formatFixed2(100 * a.agree.ci.low) + "," +
+           formatFixed2(100 * a.agree.ci.high) + ",\n";
   }
   return out;
 }

@@ -34,12 +34,6 @@ std::string escape(const std::string& s) {
   return out;
 }
 
-std::string fixed2(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
-
 std::optional<std::string> dataUri(const std::optional<std::string>& png) {
   if (!png) return std::nullopt;
   return "data:image/png;base64," + render::base64(*png);
@@ -122,7 +116,7 @@ std::string suggestionsHtml(const SuggestionComparison& c) {
   for (const SuggestionDisagreement& d : c.disagreements) {
     html += "<tr><td>" + escape(d.game) + "</td><td>" + escape(d.robot) + "</td><td class=\"n\">" +
             std::to_string(d.beginFrame) + "</td><td>" + escape(d.key) + "</td><td>" +
-            (d.suggested ? "yes" : "no") + " (" + fixed2(d.confidence) + ")</td><td>" +
+            (d.suggested ? "yes" : "no") + " (" + formatFixed2(d.confidence) + ")</td><td>" +
             (d.suggested ? "no" : "yes") + "</td><td>" + escape(d.evidence) + "</td></tr>\n";
   }
   return html + "</table>\n";
@@ -147,8 +141,8 @@ core::Result<std::string> formatReportHtml(const Report& r) {
     for (const ShareCell& c : row.cells) {
       html += "<td class=\"n\">" + std::to_string(c.count);
       if (!row.base.empty()) {
-        html += " (" + formatPercent(c.percent()) + " %) [" + fixed2(100 * c.ci.low) + ", " +
-                fixed2(100 * c.ci.high) + "]";
+        html += " (" + formatPercent(c.percent()) + " %) [" + formatFixed2(100 * c.ci.low) + ", " +
+                formatFixed2(100 * c.ci.high) + "]";
       }
       html += "</td>";
     }
@@ -203,8 +197,8 @@ core::Result<std::string> formatReportHtml(const Report& r) {
       html += "<tr><td>" + escape(a.group) + "</td><td>" + escape(a.parameterSet) +
               "</td><td class=\"n\">" + std::to_string(a.agree.count) + "</td><td class=\"n\">" +
               std::to_string(a.agree.base) + "</td><td class=\"n\">" +
-              formatPercent(a.agree.percent()) + " [" + fixed2(100 * a.agree.ci.low) + ", " +
-              fixed2(100 * a.agree.ci.high) + "]</td></tr>\n";
+              formatPercent(a.agree.percent()) + " [" + formatFixed2(100 * a.agree.ci.low) + ", " +
+              formatFixed2(100 * a.agree.ci.high) + "]</td></tr>\n";
     }
     html += "</table>\n";
   }

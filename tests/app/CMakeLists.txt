@@ -3,6 +3,7 @@
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
 add_executable(app_tests
   test_main.cpp
+  dialog_watch.cpp
   demo_fixture.cpp
   window_test.cpp
   models_test.cpp
@@ -14,7 +15,7 @@ add_executable(app_tests
   command_line_test.cpp
   media_test.cpp
 )
-target_link_libraries(app_tests PRIVATE kicklab_app kicklab_demo kicklab_render Qt5::Test GTest::gtest)
+target_link_libraries(app_tests PRIVATE kicklab_app kicklab_demo kicklab_render Qt5::Test kicklab_test_support)
 # The hand-written NaoTH conformance logs of tests/logparsing.
 target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/logparsing)
 target_compile_definitions(app_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
@@ -32,12 +33,13 @@ set_tests_properties(app_tests PROPERTIES
 # message when no X server can be started.
 add_executable(app_real_input_tests
   real_input_main.cpp
+  dialog_watch.cpp
   real_input_fixture.cpp
   real_input_test.cpp
   x_input.cpp
   demo_fixture.cpp
 )
-target_link_libraries(app_real_input_tests PRIVATE kicklab_app kicklab_demo kicklab_render Qt5::Test GTest::gtest)
+target_link_libraries(app_real_input_tests PRIVATE kicklab_app kicklab_demo kicklab_render Qt5::Test kicklab_test_support)
 target_compile_definitions(app_real_input_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
                                                         KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                                         KICKLAB_APP_EXE="$<TARGET_FILE:kicklab>"
@@ -54,11 +56,12 @@ set_tests_properties(app_real_input_tests PROPERTIES
 # (fixture pg_server) or one SQLite file, and a private server halted and resumed. Offscreen.
 add_executable(app_live_tests
   test_main.cpp
+  dialog_watch.cpp
   demo_fixture.cpp
   live_test.cpp
 )
 target_link_libraries(app_live_tests PRIVATE kicklab_app kicklab_demo kicklab_render kicklab_test_pg
-                                             Qt5::Test GTest::gtest)
+                                             Qt5::Test kicklab_test_support)
 target_compile_definitions(app_live_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
                                                   KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                                   KICKLAB_DEMO_FOLDER="demo-s7-0.5min-2019-v3-live"
@@ -75,12 +78,13 @@ set_tests_properties(app_live_tests PROPERTIES
 # app_real_input_tests is.
 add_executable(app_live_input_tests
   real_input_main.cpp
+  dialog_watch.cpp
   real_input_live_test.cpp
   x_input.cpp
   demo_fixture.cpp
 )
 target_link_libraries(app_live_input_tests PRIVATE kicklab_app kicklab_demo kicklab_render
-                                                   kicklab_test_pg Qt5::Test GTest::gtest)
+                                                   kicklab_test_pg Qt5::Test kicklab_test_support)
 target_compile_definitions(app_live_input_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
                                                         KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                                         KICKLAB_APP_EXE="$<TARGET_FILE:kicklab>"

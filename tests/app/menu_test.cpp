@@ -6,8 +6,10 @@
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QInputDialog>
 #include <QMenuBar>
+#include <QPointer>
 #include <QProgressDialog>
 #include <QTimer>
 #include <filesystem>
@@ -22,32 +24,69 @@ namespace {
 namespace fs = std::filesystem;
 
 // Answers the next modal dialog of type D (the one the action opens) with `answer`, from the
-// dialog's own event loop. Gives up after 60 s (a dialog can take seconds to appear on a loaded
-// machine); then any modal widget still open is closed, so the test fails instead of hanging.
+// dialog's own event loop. Bounded both ways (issue 23): no such dialog within 30 s (it can take
+// seconds to appear on a loaded machine), or the dialog still open 5 s after its answer (the
+// answer did not take, as a file dialog that navigates instead of accepting), is a failure
+// naming the dialog, and whatever modal widget is open is then closed, so the test goes on.
 template <typename D, typename F>
 void answerDialog(F answer) {
+  struct State {
+    QElapsedTimer clock;
+    bool hasAnswered = false;
+    QPointer<QWidget> answered;  ///< null again once the answered dialog is deleted
+  };
   auto* timer = new QTimer;
-  auto clock = std::make_shared<QElapsedTimer>();
-  clock->start();
+  auto state = std::make_shared<State>();
+  state->clock.start();
   timer->setInterval(10);
-  QObject::connect(timer, &QTimer::timeout, [timer, clock, answer] {
-    auto* d = qobject_cast<D*>(QApplication::activeModalWidget());
-    if (d == nullptr && clock->elapsed() < 60000) return;
-    timer->stop();
-    timer->deleteLater();
-    if (d != nullptr) {
-      answer(d);
-    } else if (QWidget* other = QApplication::activeModalWidget()) {
-      ADD_FAILURE() << "no dialog of the expected type within 60 s";
-      other->close();
+  QObject::connect(timer, &QTimer::timeout, [timer, state, answer] {
+    const auto finish = [timer] {
+      timer->stop();
+      timer->deleteLater();
+    };
+    QWidget* modal = QApplication::activeModalWidget();
+    if (state->hasAnswered) {
+      if (state->answered == nullptr || modal != state->answered || !state->answered->isVisible())
+        return finish();
+      if (state->clock.elapsed() < 5000) return;
+      ADD_FAILURE() << D::staticMetaObject.className() << " '" << modal->windowTitle().toStdString()
+                    << "' still open 5 s after it was answered; rejected";
+      if (auto* dialog = qobject_cast<QDialog*>(modal)) dialog->reject();
+      return finish();
     }
+    auto* d = qobject_cast<D*>(modal);
+    if (d == nullptr && state->clock.elapsed() < 30000) return;
+    if (d == nullptr) {
+      ADD_FAILURE() << "no " << D::staticMetaObject.className() << " within 30 s"
+                    << (modal != nullptr
+                            ? "; closing " + std::string(modal->metaObject()->className())
+                            : std::string());
+      if (modal != nullptr) modal->close();
+      return finish();
+    }
+    state->hasAnswered = true;
+    state->answered = d;
+    state->clock.start();
+    answer(d);
   });
   timer->start();
 }
 
+// A save dialog answered with the absolute `path`: the dialog is first put in the path's
+// folder (or, where that folder does not exist, in the nearest one that does), so what it
+// returns does not depend on the folder it happened to open in (the working directory, or the
+// last one Qt remembered in another run: issue 23).
 void answerFile(const QString& path) {
   answerDialog<QFileDialog>([path](QFileDialog* d) {
-    d->selectFile(path);
+    QFileInfo info(path);
+    QDir dir = info.absoluteDir();
+    QString name = info.fileName();
+    while (!dir.exists() && !dir.isRoot()) {
+      name = dir.dirName() + "/" + name;
+      dir.setPath(QFileInfo(dir.absolutePath()).absolutePath());
+    }
+    d->setDirectory(dir);
+    d->selectFile(name);
     static_cast<QDialog*>(d)->accept();  // QFileDialog::accept, as the dialog's Save button
   });
 }

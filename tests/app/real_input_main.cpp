@@ -6,14 +6,18 @@
 
 #include <QApplication>
 #include <QStandardPaths>
-#include <QTemporaryDir>
 #include <cstdio>
 #include <cstdlib>
 
+#include "dialog_watch.h"
+#include "isolation.h"
+#include "watchdog.h"
 #include "x_input.h"
 
 int main(int argc, char** argv) {
+  kicklab::test::isolateTestProcess();  // its own HOME, XDG folders, TMPDIR and working folder
   ::testing::InitGoogleTest(&argc, argv);
+  kicklab::test::installWatchdog(std::chrono::seconds(180));
   constexpr int kSkip = 77;
   if (QStandardPaths::findExecutable("xdotool").isEmpty()) {
     std::printf("SKIPPED: xdotool is not installed (scripts/setup installs it)\n");
@@ -28,15 +32,15 @@ int main(int argc, char** argv) {
   }
   ::setenv("DISPLAY", server->display().c_str(), 1);
   ::setenv("QT_QPA_PLATFORM", "xcb", 1);
-  // The reference window's settings: none, as for a first start of kicklab.
-  QTemporaryDir config;
-  ::setenv("XDG_CONFIG_HOME", config.path().toUtf8().constData(), 1);
+  // The reference window's settings: none, as for a first start of kicklab (the isolated
+  // XDG_CONFIG_HOME is empty).
   std::printf("real input on Xvfb %s\n", server->display().c_str());
   int rc = 0;
   {
     QApplication app(argc, argv);
     QApplication::setOrganizationName("KickLab");
     QApplication::setApplicationName("kicklab");
+    kicklab::app::test::watchDialogs(std::chrono::seconds(20));
     rc = RUN_ALL_TESTS();
   }
   return rc;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,6 +26,7 @@ std::optional<XServer> XServer::start(std::string& why) {
     return std::nullopt;
   }
   if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // no Xvfb left over when a test binary is killed
     ::close(fds[0]);
     const int null = ::open("/dev/null", O_RDWR);
     ::dup2(null, 0);

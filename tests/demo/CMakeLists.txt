@@ -6,3 +6,5 @@ kicklab_add_test(kicklab_demo_tests
        kicklab_video)
 add_dependencies(kicklab_demo_tests replay)
 target_compile_definitions(kicklab_demo_tests PRIVATE KICKLAB_REPLAY_EXE="$<TARGET_FILE:replay>")
+# One source whose fixture lives in its anonymous namespace: no unity source.
+set_target_properties(kicklab_demo_tests PROPERTIES UNITY_BUILD OFF)

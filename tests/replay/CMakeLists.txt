@@ -9,6 +9,9 @@ kicklab_add_test(kicklab_replay_tests
 target_include_directories(kicklab_replay_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/logparsing)
 target_compile_definitions(kicklab_replay_tests PRIVATE KICKLAB_REPLAY="$<TARGET_FILE:replay>")
 add_dependencies(kicklab_replay_tests replay)
+# Each has a scratch() of its own folder: one unity source each.
+set_source_files_properties(interrupted_work_test.cpp video_input_test.cpp reader_messages_test.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Issue 14's database rules (create / existing / read-only, sync and run never replace stored
 # results unasked): the binary runs, the db library reads back what it stored.

@@ -31,9 +31,7 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
+using cli_test::q;
 
 // Exactly one line on stderr containing `text`, the exit code, no crash text.
 void expectNoDatabaseFiles(const fs::path& db) {
@@ -157,7 +155,21 @@ TEST(DbRules, ImportInitialisesAnEmptyFileItIsNamed) {
 // -wal/-shm, and the file's bytes and mtime stay as they were. Where setpriv can drop to
 // `nobody`, the same commands also run with the permissions really enforced.
 TEST(DbRules, ReadersWriteNothingAndWorkInAReadOnlyFolder) {
-  const fs::path dir = scratch("read-only");
+  // A folder `nobody` can reach whatever the build folder's (a clone in a mode-700 mktemp -d
+  // folder is not: issue 23): under /tmp, itself 755, removed at the end.
+  std::string made = "/tmp/kicklab-db-rules-XXXXXX";
+  ASSERT_NE(::mkdtemp(made.data()), nullptr);
+  const fs::path dir = made;
+  fs::permissions(dir, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                           fs::perms::others_read | fs::perms::others_exec);
+  struct Remove {
+    fs::path dir;
+    ~Remove() {
+      std::error_code ec;
+      fs::permissions(dir / "ro", fs::perms::owner_all, fs::perm_options::add, ec);
+      fs::remove_all(dir, ec);
+    }
+  } remove{dir};
   const fs::path work = dir / "work", ro = dir / "ro", db = ro / "k.db";
   fs::create_directories(ro);
   importDemo(work, db);
@@ -197,6 +209,25 @@ TEST(DbRules, ReadersWriteNothingAndWorkInAReadOnlyFolder) {
       EXPECT_EQ(cli_test::slurp(out).rfind(expected, 0), 0u) << cli_test::slurp(out);
       EXPECT_FALSE(fs::exists(db.string() + "-wal"));
     }
+    // A database behind a folder nobody may search is "permission denied", not "no such
+    // database" (issue 23).
+    const fs::path hidden = dir / "private", inside = hidden / "k.db";
+    fs::create_directories(hidden);
+    fs::copy_file(db, inside);
+    fs::permissions(hidden, fs::perms::owner_all);
+    const fs::path err = dir / "nobody-err.txt";
+    const std::string cmd =
+        "timeout -s KILL 60 setpriv --reuid=65534 --regid=65534 --clear-groups '" +
+        std::string(KICKLAB_REPLAY) + "' report --db " + q(inside) + " > /dev/null 2> " + q(err) +
+        " < /dev/null";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    const std::string said = cli_test::slurp(err);
+    EXPECT_NE(said.find(inside.string() + ": cannot reach the file: Permission denied"),
+              std::string::npos)
+        << said;
+    EXPECT_EQ(said.find('\n'), said.size() - 1) << said;
   }
   fs::permissions(ro, fs::perms::owner_all, fs::perm_options::add);
 }

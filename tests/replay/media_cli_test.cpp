@@ -19,9 +19,7 @@ namespace kicklab {
 namespace {
 namespace fs = std::filesystem;
 
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
+using cli_test::q;
 
 // Per robot: what a sync found (offset, drift, anchors, method), as `replay sync --json` says.
 std::map<int, std::string> syncByRobot(const std::string& json) {

@@ -30,9 +30,7 @@ void write(const fs::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
+using cli_test::q;
 
 // Exit code `exitCode`, exactly one line on stderr, holding every one of `parts`, no crash.
 void expectOneLine(const cli_test::Run& r, int exitCode, std::initializer_list<std::string> parts) {

@@ -18,6 +18,11 @@ struct Run {
   std::string out, err;
 };
 
+/// `p` as one shell word for replay()'s arguments (single quotes; paths here have none).
+inline std::string q(const std::filesystem::path& p) {
+  return "'" + p.string() + "'";
+}
+
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;

@@ -18,9 +18,7 @@ namespace {
 using cli_test::expectOneLine;
 namespace fs = std::filesystem;
 
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
+using cli_test::q;
 
 // One 2-minute demo game with its truth labels imported, shared by the tests (made once).
 class SuggestCli : public ::testing::Test {

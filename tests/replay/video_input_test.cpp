@@ -36,9 +36,7 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
+using cli_test::q;
 
 // 4 s of 320x240 at 25 fps (100 frames), a keyframe every second. By default the header
 // ("moov") comes first, so that a file cut short still opens and plays up to the cut; with

@@ -144,6 +144,8 @@ std::string formatReportJson(const Report& report);
 core::Result<std::string> formatReportHtml(const Report& report);
 core::Result<std::string> formatReport(const Report& report, ReportFormat format);
 
+/// "0.43": two decimals.
+std::string formatFixed2(double v);
 /// "92.02": a percentage with two decimals.
 std::string formatPercent(double percent);
 /// p-values: 4 significant digits ("0.02956", "1.234e-05").
