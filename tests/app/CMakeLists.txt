@@ -1,6 +1,6 @@
 # The app's tests: one GoogleTest binary with its own main (it needs a QApplication), run as one
 # ctest entry so the demo game is generated once. Offscreen Qt platform.
-find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Test Widgets)
 add_executable(app_tests
   test_main.cpp
   dialog_watch.cpp
@@ -14,6 +14,7 @@ add_executable(app_tests
   log_track_test.cpp
   command_line_test.cpp
   media_test.cpp
+  watchdog_test.cpp
 )
 target_link_libraries(app_tests PRIVATE kicklab_app kicklab_demo kicklab_render Qt5::Test kicklab_test_support)
 # The hand-written NaoTH conformance logs of tests/logparsing.
@@ -21,13 +22,20 @@ target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/logpars
 target_compile_definitions(app_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
                                              KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                              KICKLAB_APP_EXE="$<TARGET_FILE:kicklab>"
-                                             KICKLAB_SCRIPTED_EXE="$<TARGET_FILE:kicklab-scripted>")
-add_dependencies(app_tests kicklab kicklab-scripted)
+                                             KICKLAB_SCRIPTED_EXE="$<TARGET_FILE:kicklab-scripted>"
+                                             KICKLAB_WATCHDOG_PROBE_EXE="$<TARGET_FILE:app_watchdog_probe>")
+add_dependencies(app_tests kicklab kicklab-scripted app_watchdog_probe)
 kicklab_configure_target(app_tests)
 add_test(NAME app_tests COMMAND app_tests)
 set_tests_properties(app_tests PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
   TIMEOUT 300)
+
+# The tests that hang or leave a dialog open on purpose, for app_tests' Watchdog tests to run as
+# a child process (issue 23); not registered with ctest.
+add_executable(app_watchdog_probe test_main.cpp dialog_watch.cpp watchdog_probe_test.cpp)
+target_link_libraries(app_watchdog_probe PRIVATE Qt5::Widgets kicklab_test_support)
+kicklab_configure_target(app_watchdog_probe)
 
 # The real binary under real X input (issue 13): its own Xvfb, xdotool; skipped (77) with a
 # message when no X server can be started.

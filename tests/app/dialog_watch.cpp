@@ -9,6 +9,7 @@
 #include <QPointer>
 #include <QProgressDialog>
 #include <QTimer>
+#include <cstdlib>
 
 #include "watchdog.h"
 
@@ -24,7 +25,13 @@ QString describe(const QWidget& w) {
 
 }  // namespace
 
-void watchDialogs(std::chrono::seconds bound) {
+void watchDialogs(std::chrono::seconds defaultBound) {
+  std::chrono::seconds bound = defaultBound;
+  if (const char* s = std::getenv("KICKLAB_TEST_DIALOG_BOUND_S")) {
+    char* end = nullptr;
+    const long v = std::strtol(s, &end, 10);
+    if (end != s && *end == '\0' && v > 0) bound = std::chrono::seconds(v);
+  }
   struct Seen {
     QPointer<QWidget> widget;
     QElapsedTimer open;

@@ -9,3 +9,6 @@ kicklab_configure_target(kicklab_test_support)
 add_library(kicklab_test_main STATIC gtest_main.cpp)
 target_link_libraries(kicklab_test_main PUBLIC kicklab_test_support)
 kicklab_configure_target(kicklab_test_main)
+
+# The isolation itself, under the same main as every plain test binary.
+kicklab_add_test(kicklab_test_support_tests SOURCES isolation_test.cpp LIBS)

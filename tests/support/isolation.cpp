@@ -17,7 +17,10 @@ fs::path& isolatedRoot() {
   return root;
 }
 
-void removeIsolatedRoot() {
+}  // namespace
+
+void removeIsolatedFolder() {
+  if (isolatedRoot().empty() || std::getenv("KICKLAB_KEEP_TEST_DIRS") != nullptr) return;
   std::error_code ec;
   // Tests chmod folders read-only (root ignores it, others do not): give write back first.
   for (auto it = fs::recursive_directory_iterator(isolatedRoot(), ec);
@@ -28,8 +31,6 @@ void removeIsolatedRoot() {
   }
   fs::remove_all(isolatedRoot(), ec);
 }
-
-}  // namespace
 
 fs::path isolateTestProcess() {
   const char* parent = std::getenv("TMPDIR");
@@ -61,7 +62,7 @@ fs::path isolateTestProcess() {
     std::exit(1);
   }
   isolatedRoot() = root;
-  if (std::getenv("KICKLAB_KEEP_TEST_DIRS") == nullptr) std::atexit(removeIsolatedRoot);
+  std::atexit(removeIsolatedFolder);
   return root;
 }
 

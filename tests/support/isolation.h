@@ -16,4 +16,8 @@ namespace kicklab::test {
 /// Returns the folder; exits 1 with a message when it cannot be made.
 std::filesystem::path isolateTestProcess();
 
+/// Removes the folder of isolateTestProcess now (for an exit that skips atexit: the watchdog's);
+/// nothing when there is none or KICKLAB_KEEP_TEST_DIRS is set.
+void removeIsolatedFolder();
+
 }  // namespace kicklab::test

@@ -1,5 +1,7 @@
 #include "watchdog.h"
 
+#include "isolation.h"
+
 #include <dirent.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -84,6 +86,7 @@ void killChildren() {
     std::fputs(line.c_str(), stderr);
     std::fflush(stderr);
     killChildren();
+    removeIsolatedFolder();
     std::_Exit(1);
   }
 }

@@ -12,7 +12,8 @@ namespace kicklab::test {
 /// the bound (KICKLAB_TEST_BOUND_S seconds if set, a positive integer; else `defaultBound`)
 /// gets one line on stderr:
 ///   watchdog: Suite.Test still running after N s (bound N s; KICKLAB_TEST_BOUND_S); <state>
-/// then every child process of this binary gets SIGKILL and the binary exits with status 1.
+/// then every child process of this binary gets SIGKILL, its isolated folder (isolation.h) is
+/// removed and the binary exits with status 1.
 /// Call once from main after InitGoogleTest, before RUN_ALL_TESTS.
 void installWatchdog(std::chrono::seconds defaultBound);
 
