@@ -106,3 +106,9 @@ set_tests_properties(app_live_input_tests PROPERTIES
   FIXTURES_REQUIRED pg_server
   SKIP_RETURN_CODE 77
   TIMEOUT 600)
+
+# The app's ctest entries are the longest (each runs many tests in one process): started first,
+# so a parallel ctest does not end with one of them running alone (issue 23).
+set_tests_properties(app_real_input_tests PROPERTIES COST 1000)
+set_tests_properties(app_tests PROPERTIES COST 500)
+set_tests_properties(app_live_tests app_live_input_tests PROPERTIES COST 300)

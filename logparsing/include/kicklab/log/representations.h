@@ -63,5 +63,13 @@ core::Result<WhistlePercept> decodeWhistlePercept(std::string_view payload);
 /// Dispatch by type for LogReader::decode<T>.
 template <typename T>
 core::Result<T> decodeRepresentation(std::string_view payload);
+template <>
+core::Result<FrameInfo> decodeRepresentation<FrameInfo>(std::string_view payload);
+template <>
+core::Result<RobotPose> decodeRepresentation<RobotPose>(std::string_view payload);
+template <>
+core::Result<BallModel> decodeRepresentation<BallModel>(std::string_view payload);
+template <>
+core::Result<WhistlePercept> decodeRepresentation<WhistlePercept>(std::string_view payload);
 
 }  // namespace kicklab::log
