@@ -11,7 +11,9 @@ add_library(kicklab_logparsing
   src/behavior.cpp
   src/behavior_writer.cpp
   src/enum_names.cpp
+  src/gc_java_log.cpp
   src/gc_log.cpp
+  src/gc_log_summary.cpp
   src/kick_events.cpp
   src/kick_rules.cpp
   src/log_analysis.cpp

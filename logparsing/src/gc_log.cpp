@@ -1,5 +1,7 @@
 #include "kicklab/log/gc_log.h"
 
+#include "gc_text.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -10,61 +12,9 @@
 
 namespace kicklab::log {
 using core::Error;
+using namespace gc_text;
 
 namespace {
-
-// Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's days_from_civil).
-std::int64_t daysFromCivil(std::int64_t y, unsigned m, unsigned d) {
-  y -= m <= 2;
-  const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
-  const auto yoe = static_cast<unsigned>(y - era * 400);
-  const unsigned doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
-  const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-  return era * 146097 + static_cast<std::int64_t>(doe) - 719468;
-}
-
-bool validDate(int y, int mo, int d, int h, int mi, int s) {
-  return y >= 1970 && y < 3000 && mo >= 1 && mo <= 12 && d >= 1 && d <= 31 && h >= 0 && h <= 24 &&
-         mi >= 0 && mi < 60 && s >= 0 && s <= 60;
-}
-
-double epochSeconds(int y, int mo, int d, int h, int mi, int s) {
-  return static_cast<double>(daysFromCivil(y, static_cast<unsigned>(mo), static_cast<unsigned>(d)) *
-                                 86400 +
-                             h * 3600 + mi * 60 + s);
-}
-
-std::string upper(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return {};
-  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
-
-// An editor on Windows may begin a file with a UTF-8 byte order mark; it is not content.
-std::string withoutBom(const std::string& text) {
-  return text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
-}
-
-const std::vector<std::string>& stateNames() {
-  static const std::vector<std::string> names = {"INITIAL",  "READY",   "SET",    "PLAYING",
-                                                 "FINISHED", "STANDBY", "TIMEOUT"};
-  return names;
-}
-
-bool isState(const std::string& upperName) {
-  const auto& n = stateNames();
-  return std::find(n.begin(), n.end(), upperName) != n.end();
-}
 
 // One GC3 entry: a chunk of lines that starts with "- " (sequence item) or "---" (document).
 struct Chunk {
@@ -296,56 +246,6 @@ core::Result<GcLog> parseGc3Log(const std::string& content, const std::string& s
     if (log.problems.empty()) return Error{source + ": no GameController 3 entry found"};
     return Error{log.problems.front() + " (no GameController 3 entry read)"};
   }
-  return log;
-}
-
-core::Result<GcLog> parseJavaGcLog(const std::string& content, const std::string& source) {
-  const std::string text = withoutBom(content);
-  GcLog log;
-  log.format = GcLogFormat::JavaText;
-  std::istringstream in(text);
-  std::string line;
-  std::size_t number = 0;
-  std::optional<double> first;
-  while (std::getline(in, line)) {
-    ++number;
-    if (trim(line).empty()) continue;
-    int y, mo, d, h, mi, s, n = 0;
-    if (std::sscanf(line.c_str(), "%4d.%2d.%2d-%2d.%2d.%2d: %n", &y, &mo, &d, &h, &mi, &s, &n) !=
-            6 ||
-        n == 0) {
-      log.problems.push_back(source + ": line " + std::to_string(number) +
-                             ": not 'yyyy.M.dd-kk.mm.ss: message'");
-      continue;
-    }
-    if (!validDate(y, mo, d, h, mi, s)) {
-      log.problems.push_back(source + ": line " + std::to_string(number) + ": invalid date");
-      continue;
-    }
-    if (h == 24) h = 0;  // Java's "kk" counts hours 1..24; 24 is midnight
-    const double wall = epochSeconds(y, mo, d, h, mi, s);
-    if (!first) {
-      first = wall;
-      log.startWallClock = wall;
-    }
-    GcEvent ev;
-    ev.time = wall - *first;
-    ev.wallClock = wall;
-    const std::string message = trim(line.substr(static_cast<std::size_t>(n)));
-    const std::string upperMessage = upper(message);
-    ev.detail = message;
-    if (isState(upperMessage)) {
-      ev.kind = GcEventKind::StateChange;
-      ev.state = upperMessage;
-    } else if (upperMessage.rfind("GOAL FOR ", 0) == 0) {
-      ev.kind = GcEventKind::Goal;
-      ev.detail = lower(trim(message.substr(9)));
-    } else {
-      ev.kind = GcEventKind::Action;
-    }
-    log.events.push_back(std::move(ev));
-  }
-  if (!first) return Error{source + ": no line of the form 'yyyy.M.dd-kk.mm.ss: message'"};
   return log;
 }
 

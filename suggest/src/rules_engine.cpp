@@ -413,14 +413,29 @@ std::string outLine(const Context& c, std::string& evidence) {
   if (!c.ev.hasGameController) return "";
   if (!c.result || c.result->kind != GcMoment::Kind::kSetPlay) return "";
   const GcMoment& m = *c.result;
-  evidence = "GameController: " + m.setPlay + (m.side.empty() ? "" : " for " + m.side) +
-             afterKick(c, m) + noOtherKick(c);
+  evidence = "GameController: " + m.setPlay +
+             (m.side.empty() ? "" : (m.setPlay == "out" ? " (ball to " : " for ") + m.side) +
+             (m.setPlay == "out" && !m.side.empty() ? ")" : "") + afterKick(c, m) + noOtherKick(c);
   if (const double rested = restedThenMoved(c, m.time); rested >= 0.0) {
     evidence +=
         fmt(": the ball lay still %.1f s after the kick and was moved again", rested - c.kick.end);
     return "later";
   }
   if (m.setPlay == "kickIn") return "side";
+  if (m.setPlay == "out") {
+    // The 2015 GameController's "Out by <colour>" does not say over which line: the line
+    // nearest to where the robots last saw the ball.
+    std::vector<Vec2> seen;
+    for (const RobotTrack& r : c.ev.robots)
+      if (auto b = ballSeen(r, m.time - 3.0, m.time, c.rules)) seen.push_back(*b);
+    const auto last = median(seen);
+    if (!last) return "?";
+    evidence += fmt(", ball last seen at x = %.1f", last->x()) + fmt(", y = %.1f m", last->y());
+    const double toGroundLine = c.field.xOpponentGoal - std::abs(last->x());
+    const double toSideLine = c.field.ySideline - std::abs(last->y());
+    if (toSideLine <= toGroundLine) return "side";
+    return last->x() > 0 ? "opp" : "own";
+  }
   if (m.setPlay != "goalKick" && m.setPlay != "cornerKick") return "";
   // Over a ground line: which one from where the ball was last seen, else from who gets it.
   std::vector<Vec2> seen;

@@ -358,8 +358,11 @@ TEST(JavaGcLog, LinesGiveTimedEvents) {
   EXPECT_EQ(log->events[4].kind, GcEventKind::Goal);
   EXPECT_EQ(log->events[4].detail, "blue");
   EXPECT_DOUBLE_EQ(*log->events[4].wallClock, start + 131.0);
-  EXPECT_EQ(log->events[6].kind, GcEventKind::Action);
+  EXPECT_EQ(log->events[6].kind, GcEventKind::Penalty);
   EXPECT_EQ(log->events[6].detail, "Player Pushing Red 3");
+  EXPECT_EQ(log->events[6].call, "pushing");
+  EXPECT_EQ(log->events[6].player, 3);
+  EXPECT_EQ(log->events[6].side, "");  // no header line names the colours
   // kk = 24 is midnight at the start of that day.
   EXPECT_DOUBLE_EQ(log->events[7].time, 1437523210.0 - start);
   ASSERT_EQ(log->problems.size(), 2u);

@@ -1,0 +1,177 @@
+// Issue 25 through the real binary: the demo half of seed 3 (1 minute) replayed on the real Java
+// GameController (tests/logparsing/data/java-gc, versions RoboCup2015 and RoboCup2022: every
+// button pressed at the second the demo's GameController 3 log has it) gives `replay suggest`
+// the same pushed / sideOut / oppOut / ownOut / oppgoal answers as the GameController 3 log.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "kicklab/db/database.h"
+#include "run_replay.h"
+
+namespace kicklab {
+namespace {
+
+namespace fs = std::filesystem;
+using cli_test::q;
+
+const fs::path kJavaGc = fs::path(KICKLAB_SOURCE_DIR) / "tests" / "logparsing" / "data" / "java-gc";
+
+const char* valueName(db::SuggestedValue v) {
+  return v == db::SuggestedValue::kYes ? "yes" : v == db::SuggestedValue::kNo ? "no" : "unknown";
+}
+
+// Per event and label: the suggested value and its evidence.
+using Answers = std::map<std::pair<std::int64_t, std::string>, std::string>;
+
+class JavaGcCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::path(KICKLAB_BINARY_DIR) / "cli-tests" / ("java-gc-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    // The demo the fixtures were driven from (their README: `replay demo --minutes 1 --seed 3`).
+    const auto demo =
+        cli_test::replay("demo --out " + q(dir_ / "games") + " --minutes 1 --seed 3", dir_);
+    ASSERT_EQ(demo.exitCode, 0) << demo.err;
+  }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  // The game `game` with its GameController log replaced by `javaLog` (none: as the demo wrote
+  // it), imported into a database of its own and suggested; the answers for `keys`.
+  static Answers suggest(const std::string& game, const std::string& javaLog) {
+    const std::string variant = javaLog.empty() ? "gc3" : javaLog;
+    const fs::path copy = dir_ / variant / game;
+    fs::remove_all(copy);
+    fs::create_directories(copy.parent_path());
+    fs::copy(dir_ / "games" / game, copy, fs::copy_options::recursive);
+    if (!javaLog.empty()) {
+      fs::remove_all(copy / "gc_logs");
+      fs::create_directories(copy / "gc_logs");
+      fs::copy_file(kJavaGc / javaLog, copy / "gc_logs" / javaLog);
+    }
+    const fs::path db = dir_ / variant / (game + ".db");
+    fs::remove(db);
+    const auto imported = cli_test::replay("import " + q(copy) + " --db " + q(db) + " -q", dir_);
+    EXPECT_EQ(imported.exitCode, 0) << imported.err;
+    const auto suggested = cli_test::replay("suggest --db " + q(db), dir_);
+    EXPECT_EQ(suggested.exitCode, 0) << suggested.err;
+    db::OpenOptions options;
+    options.mode = db::OpenMode::kReadOnly;
+    auto opened = db::Database::open(db.string(), options);
+    EXPECT_TRUE(opened) << opened.error();
+    Answers out;
+    if (!opened) return out;
+    auto all = opened->allSuggestions();
+    EXPECT_TRUE(all) << all.error();
+    if (!all) return out;
+    for (const db::Suggestion& s : *all)
+      for (const char* key : {"pushed", "sideOut", "oppOut", "ownOut", "oppgoal"})
+        if (s.key == key)
+          out[{s.eventId, s.key}] = std::string(valueName(s.value)) + " (" + s.evidence + ")";
+    return out;
+  }
+
+  static void expectSameAnswers(const std::string& game, const std::string& javaLog) {
+    SCOPED_TRACE(game + " with " + javaLog);
+    const Answers gc3 = suggest(game, ""), java = suggest(game, javaLog);
+    ASSERT_FALSE(gc3.empty());
+    ASSERT_EQ(gc3.size(), java.size());
+    int pushedYes = 0, atAnEdge = 0;
+    for (const auto& [k, v] : gc3) {
+      const std::string value = v.substr(0, v.find(' '));
+      const std::string other = java.at(k).substr(0, java.at(k).find(' '));
+      pushedYes += k.second == "pushed" && value == "yes";
+      if (value == other) continue;
+      // The Java log has whole seconds (truncated) and its operator pressed each penalty 0.2-0.3 s
+      // after the GameController 3 time (README.md of the fixtures): a penalty within 1.3 s of
+      // an edge of the pushed window (1 s before the kick's start .. 3 s after its end) may fall
+      // on the other side of it. At most one such event per half; every other answer agrees.
+      const std::string& yes = value == "yes" ? v : java.at(k);
+      const auto at = yes.rfind(" s from the kick's start");
+      const auto from = yes.rfind(' ', at - 1);
+      const double offset = at == std::string::npos || from == std::string::npos
+                                ? 99.0
+                                : std::stod(yes.substr(from + 1, at - from - 1));
+      const bool edge = k.second == "pushed" && (offset < -1.0 + 1.3 || offset > 3.0 - 1.3 + 0.3);
+      if (edge && ++atAnEdge <= 1) {
+        std::cout << "at the pushed window's edge (1 s resolution): event " << k.first
+                  << "\n  GC3:  " << v << "\n  Java: " << java.at(k) << "\n";
+        continue;
+      }
+      ADD_FAILURE() << "event " << k.first << " " << k.second << ":\n  GC3:  " << v
+                    << "\n  Java: " << java.at(k);
+    }
+    if (game == "RC15-demo-half1") {
+      EXPECT_GT(pushedYes, 0) << "the half's fouls name no kick";
+    }
+  }
+
+  static inline fs::path dir_;
+};
+
+TEST_F(JavaGcCli, RoboCup2022LogGivesTheSameAnswersAsGameController3) {
+  expectSameAnswers("RC15-demo-half1", "demo-seed3-1min-RC15-half1-RoboCup2022.txt");
+  expectSameAnswers("GO15-demo-half1", "demo-seed3-1min-GO15-half1-RoboCup2022.txt");
+}
+
+TEST_F(JavaGcCli, RoboCup2015LogGivesTheSameAnswersAsGameController3) {
+  expectSameAnswers("RC15-demo-half1", "demo-seed3-1min-RC15-half1-RoboCup2015.txt");
+  expectSameAnswers("GO15-demo-half1", "demo-seed3-1min-GO15-half1-RoboCup2015.txt");
+}
+
+// `replay inspect` lists what a GameController log holds, undos applied and marked, instead of
+// reading it as a game.log ("frame 909258802: representation name has no '\0'").
+TEST_F(JavaGcCli, InspectListsWhatEachLogHolds) {
+  const fs::path java = kJavaGc / "RoboCup2015-full.txt";
+  const auto text = cli_test::replay("inspect " + q(java), dir_);
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_EQ(text.err, "");
+  EXPECT_NE(text.out.find("Java GameController text log, "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("team home: Berlin United (Red)\nteam away: Nao-Team HTWK (Blue)\n"),
+            std::string::npos)
+      << text.out;
+  EXPECT_NE(
+      text.out.find("penalty  home (Red)          3  pushing            Player Pushing Red 3"),
+      std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("Out by Red  [undone]"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("problems: 0"), std::string::npos) << text.out;
+
+  const auto json = cli_test::replay("inspect --json " + q(java), dir_);
+  ASSERT_EQ(json.exitCode, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["format"], "java");
+  ASSERT_EQ(j["teams"].size(), 2u);
+  EXPECT_EQ(j["teams"][1]["side"], "away");
+  int undone = 0, penalties = 0;
+  for (const auto& e : j["events"]) {
+    undone += e["undone"].get<bool>();
+    penalties += e["kind"] == "penalty";
+    for (const char* field :
+         {"time", "line", "kind", "side", "colour", "player", "call", "set_play"})
+      EXPECT_TRUE(e.contains(field)) << field;
+  }
+  EXPECT_EQ(undone, 4);
+  EXPECT_GE(penalties, 10);
+
+  // The demo's GameController 3 log too.
+  const auto gc3 = cli_test::replay(
+      "inspect --json " + q(dir_ / "games" / "RC15-demo-half1" / "gc_logs" / "gc_150720-1400.yaml"),
+      dir_);
+  ASSERT_EQ(gc3.exitCode, 0) << gc3.err;
+  const auto g = nlohmann::json::parse(gc3.out);
+  EXPECT_EQ(g["format"], "gc3");
+  EXPECT_FALSE(g["events"].empty());
+}
+
+}  // namespace
+}  // namespace kicklab
