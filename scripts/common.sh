@@ -10,6 +10,16 @@ export CCACHE_NOHASHDIR=1
 # other compiled.
 kicklab_flags=(-DKICKLAB_WERROR=ON)
 
+# The processes a test run or a demo may start and must stop again (sorted pids).
+kicklab_survivors() { pgrep -x 'Xvfb|kicklab|openbox|postgres' 2>/dev/null | sort; }
+
+# kicklab_leftovers "<pids before>": the pids of those processes started since then and still
+# running, space-separated; empty when none.
+kicklab_leftovers() {
+  sleep 1
+  comm -13 <(echo "$1") <(kicklab_survivors) | tr '\n' ' ' | sed 's/ *$//'
+}
+
 # kicklab_configure <build-dir> [cmake -D options...]: configures (options persist in the cache).
 kicklab_configure() {
   local dir="$1"; shift

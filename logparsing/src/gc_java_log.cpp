@@ -3,9 +3,13 @@
 // quirks are in tests/logparsing/data/java-gc/FORMAT.md, which the fixtures beside it (logs
 // the real program wrote) exercise.
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstdio>
+#include <optional>
 #include <sstream>
+#include <string_view>
 
 #include "gc_text.h"
 #include "kicklab/log/gc_log.h"
@@ -257,11 +261,6 @@ class JavaReader {
 
     // The program's timeline (common/Log.java: one state per Log.state call), so that an undo
     // takes back exactly what the program took back.
-    struct State {
-      std::string message;  ///< the timeline's message: the state's first line
-      std::vector<GcEvent> events;
-      bool undoable = true;
-    };
     std::vector<State> timeline;
     for (std::size_t i = 0; i < lines.size(); ++i) {
       const Line& l = lines[i];
@@ -292,10 +291,16 @@ class JavaReader {
   }
 
  private:
+  // One state of the program's timeline: what one Log.state call wrote.
+  struct State {
+    std::string message;  ///< the timeline's message: the state's first line
+    std::vector<GcEvent> events;
+    bool undoable = true;
+  };
+
   // "Undo <N> States to <message>" (ui/Undo.java): the last N states go; the one left on top
   // should carry <message>.
-  template <typename Timeline>
-  void undo(const Line& l, Timeline& timeline) {
+  void undo(const Line& l, std::vector<State>& timeline) {
     int n = 0, used = 0;
     const std::string& m = l.message;
     if (std::sscanf(m.c_str(), "Undo %d States to %n", &n, &used) != 1 || used == 0 || n < 1) {

@@ -408,14 +408,23 @@ double restedThenMoved(const Context& c, double until) {
   return -1.0;
 }
 
+/// Where the robots saw the ball in the 3 s before `time` (median over the robots), if any did.
+Point ballLastSeen(const Context& c, double time) {
+  std::vector<Vec2> seen;
+  for (const RobotTrack& r : c.ev.robots)
+    if (auto b = ballSeen(r, time - 3.0, time, c.rules)) seen.push_back(*b);
+  return median(seen);
+}
+
 /// Which line the ball left the field over: "side", "own", "opp", or "" when not an out.
 std::string outLine(const Context& c, std::string& evidence) {
   if (!c.ev.hasGameController) return "";
   if (!c.result || c.result->kind != GcMoment::Kind::kSetPlay) return "";
   const GcMoment& m = *c.result;
-  evidence = "GameController: " + m.setPlay +
-             (m.side.empty() ? "" : (m.setPlay == "out" ? " (ball to " : " for ") + m.side) +
-             (m.setPlay == "out" && !m.side.empty() ? ")" : "") + afterKick(c, m) + noOtherKick(c);
+  const std::string team = m.side.empty()       ? ""
+                           : m.setPlay == "out" ? " (ball to " + m.side + ")"
+                                                : " for " + m.side;
+  evidence = "GameController: " + m.setPlay + team + afterKick(c, m) + noOtherKick(c);
   if (const double rested = restedThenMoved(c, m.time); rested >= 0.0) {
     evidence +=
         fmt(": the ball lay still %.1f s after the kick and was moved again", rested - c.kick.end);
@@ -425,10 +434,7 @@ std::string outLine(const Context& c, std::string& evidence) {
   if (m.setPlay == "out") {
     // The 2015 GameController's "Out by <colour>" does not say over which line: the line
     // nearest to where the robots last saw the ball.
-    std::vector<Vec2> seen;
-    for (const RobotTrack& r : c.ev.robots)
-      if (auto b = ballSeen(r, m.time - 3.0, m.time, c.rules)) seen.push_back(*b);
-    const auto last = median(seen);
+    const Point last = ballLastSeen(c, m.time);
     if (!last) return "?";
     evidence += fmt(", ball last seen at x = %.1f", last->x()) + fmt(", y = %.1f m", last->y());
     const double toGroundLine = c.field.xOpponentGoal - std::abs(last->x());
@@ -438,10 +444,7 @@ std::string outLine(const Context& c, std::string& evidence) {
   }
   if (m.setPlay != "goalKick" && m.setPlay != "cornerKick") return "";
   // Over a ground line: which one from where the ball was last seen, else from who gets it.
-  std::vector<Vec2> seen;
-  for (const RobotTrack& r : c.ev.robots)
-    if (auto b = ballSeen(r, m.time - 3.0, m.time, c.rules)) seen.push_back(*b);
-  if (auto last = median(seen)) {
+  if (const Point last = ballLastSeen(c, m.time)) {
     evidence += fmt(", ball last seen at x = %.1f m", last->x());
     return last->x() > 0 ? "opp" : "own";
   }

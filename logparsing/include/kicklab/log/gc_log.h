@@ -63,7 +63,8 @@ struct GcEvent {
   GcEventKind kind = GcEventKind::Action;
   std::string state;     ///< for StateChange
   std::string detail;    ///< action name, goal side/colour, or the Java message
-  std::string side;      ///< Goal, SetPlay, Penalty (GC3): "home" / "away" as GC3 writes them
+  std::string side;      ///< Goal, SetPlay, Penalty: "home" / "away" (GC3 as it writes them;
+                         ///< Java from the colour, when the header names it)
   std::string setPlay;   ///< SetPlay: kickOff, kickIn, goalKick, cornerKick, pushingFreeKick,
                          ///< penaltyKick (GC3 SetPlay names)
   int player = 0;        ///< Penalty: the penalized player's number, 0 for the whole team
