@@ -10,6 +10,8 @@ add_library(kicklab_app STATIC
   src/hotkey_focus.cpp
   src/label_commands.cpp
   src/label_panel.cpp
+  src/label_sheet.cpp
+  src/window_fit.cpp
   src/label_suggestions.cpp
   src/log_track.cpp
   src/main_window.cpp

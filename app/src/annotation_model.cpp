@@ -1,6 +1,7 @@
 #include "annotation_model.h"
 
 #include "database_watch.h"
+#include "event_list_model.h"
 #include "session.h"
 
 namespace kicklab::app {
@@ -98,6 +99,66 @@ bool AnnotationModel::writeLabels(std::int64_t eventId, const std::set<std::stri
     writeFailed(eventId, tr("the labels (%1)").arg(what), s.error());
     return false;
   }
+  session_.refreshEvent(eventId);
+  if (eventId == eventId_) {
+    reload();
+    emit changed();
+  }
+  emit saved(what);
+  return true;
+}
+
+QString AnnotationModel::eventName(std::int64_t eventId) const {
+  const int i = session_.eventIndex(eventId);
+  if (i < 0) return tr("event id %1").arg(eventId);
+  const auto& e = session_.events()[static_cast<std::size_t>(i)];
+  return tr("event %1 (#%2, %3)")
+      .arg(i + 1)
+      .arg(session_.logs()[static_cast<std::size_t>(e.log)].log.playerNumber)
+      .arg(formatVideoTime(session_.eventVideoBegin(i)));
+}
+
+LabelSnapshot AnnotationModel::snapshot() const {
+  LabelSnapshot s;
+  if (eventId_ == 0) return s;
+  if (confirmed_) s.labels = labels_;
+  if (auto it = drafts_.find(eventId_); it != drafts_.end() && confirmed_) s.draft = it->second;
+  return s;
+}
+
+LabelSheet AnnotationModel::sheet() const {
+  const int i = session_.eventIndex(eventId_);
+  static const std::vector<db::Suggestion> kNone;
+  return LabelSheet(session_.scheme(), snapshot(),
+                    i < 0 ? kNone : session_.events()[static_cast<std::size_t>(i)].suggestions);
+}
+
+bool AnnotationModel::writeSnapshot(std::int64_t eventId, const LabelSnapshot& snapshot,
+                                    const QString& what) {
+  if (beforeWrite_) beforeWrite_();
+  const db::AnnotationRef ref{eventId, session_.annotator(), session_.scheme().name};
+  auto stored = session_.db().annotation(eventId, session_.annotator());
+  if (!stored) {
+    writeFailed(eventId, tr("the labels (%1)").arg(what), stored.error());
+    return false;
+  }
+  const std::string comment = stored->has_value() ? (*stored)->comment : std::string();
+  core::Status s = core::Ok{};
+  if (snapshot.labels)
+    s = session_.db().putAnnotation(ref, {snapshot.labels->begin(), snapshot.labels->end()},
+                                    comment);
+  else if (!comment.empty())
+    s = session_.db().putAnnotation(ref, {}, comment);
+  else
+    s = session_.db().removeAnnotation(ref);
+  if (!s) {
+    writeFailed(eventId, tr("the labels (%1)").arg(what), s.error());
+    return false;
+  }
+  if (snapshot.draft)
+    drafts_[eventId] = *snapshot.draft;
+  else
+    drafts_.erase(eventId);
   session_.refreshEvent(eventId);
   if (eventId == eventId_) {
     reload();

@@ -13,8 +13,11 @@
 #include <QString>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <set>
 #include <string>
+
+#include "label_sheet.h"
 
 namespace kicklab::app {
 
@@ -29,6 +32,15 @@ class AnnotationModel : public QObject {
   /// (DatabaseWatch::poll), so the first change after the server is back is saved even before the
   /// watch's timer noticed (the db layer does not retry on a connection whose reconnect failed).
   void setBeforeWrite(std::function<void()> beforeWrite) { beforeWrite_ = std::move(beforeWrite); }
+  /// How the window shows an event (the undo commands go to the event they change).
+  void setGoTo(std::function<void(std::int64_t)> goTo) { goTo_ = std::move(goTo); }
+  void goTo(std::int64_t eventId) {
+    if (goTo_ && eventId != eventId_) goTo_(eventId);
+  }
+  /// "event 3 (#4, 0:15.1)": how messages and undo texts name an event of the session.
+  QString eventName(std::int64_t eventId) const;
+  /// One line for the status bar about an undo or redo (announced()).
+  void announce(const QString& text) { emit announced(text); }
 
   /// Loads the annotator's annotation of `eventId` (0 = none).
   void showEvent(std::int64_t eventId);
@@ -42,6 +54,12 @@ class AnnotationModel : public QObject {
   bool isSet(const std::string& key) const { return labels_.count(key) != 0; }
   const std::set<std::string>& labels() const { return labels_; }
   const std::string& comment() const { return comment_; }
+  /// The current event's stored labels and this session's draft of it (label_sheet.h).
+  LabelSnapshot snapshot() const;
+  /// Forgets every draft (another annotator's name: the drafts were the old name's).
+  void clearDrafts() { drafts_.clear(); }
+  /// What the label panel shows for the current event.
+  LabelSheet sheet() const;
 
   /// Sets or clears a label of any event of the session; true when stored.
   bool writeLabel(std::int64_t eventId, const std::string& key, bool on);
@@ -50,12 +68,18 @@ class AnnotationModel : public QObject {
   /// stored comment, with one db::Database::putAnnotation (one transaction, an audit row per
   /// changed label); `what` names the change for saved(). True when stored.
   bool writeLabels(std::int64_t eventId, const std::set<std::string>& labels, const QString& what);
+  /// Makes event `eventId` what `snapshot` says: its labels (keeping the stored comment) with one
+  /// putAnnotation, or no annotation (removeAnnotation; a stored comment stays, with no label),
+  /// and its draft. True when stored; on failure nothing changes (the draft neither).
+  bool writeSnapshot(std::int64_t eventId, const LabelSnapshot& snapshot, const QString& what);
 
  signals:
   /// The current event's labels or comment changed.
   void changed();
   /// A change was stored; `what` says which ("balldirection on", "comment").
   void saved(const QString& what);
+  /// An undo or redo happened: "undone: fall on · event 3 (#4, 0:15.1)".
+  void announced(const QString& text);
   void failed(const QString& message);
   /// A write failed because the server connection is gone (failed() has said which change was
   /// not saved); `error` is the database's line.
@@ -74,6 +98,9 @@ class AnnotationModel : public QObject {
   std::set<std::string> labels_;
   std::string comment_;
   std::function<void()> beforeWrite_;
+  std::function<void(std::int64_t)> goTo_;
+  /// Drafts of this session by event id (label_sheet.h); an event confirmed has none.
+  std::map<std::int64_t, LabelDraft> drafts_;
 };
 
 }  // namespace kicklab::app

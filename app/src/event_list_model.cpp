@@ -113,6 +113,7 @@ bool EventListModel::passes(int event) const {
   if (filter_.player != 0 && session_.logs()[e.log].log.playerNumber != filter_.player)
     return false;
   if (!filter_.action.empty() && e.event.action != filter_.action) return false;
+  if (!filter_.turns && filter_.action != "turn" && e.event.action == "turn") return false;
   if (filter_.labeled == EventFilter::Labeled::kLabeled && !e.labeled) return false;
   if (filter_.labeled == EventFilter::Labeled::kUnlabeled && e.labeled) return false;
   switch (filter_.suggested) {
@@ -189,13 +190,28 @@ bool EventListModel::previous() {
 }
 
 bool EventListModel::nextUnlabeled() {
+  return moveUnlabeled(1);
+}
+
+bool EventListModel::previousUnlabeled() {
+  return moveUnlabeled(-1);
+}
+
+bool EventListModel::moveUnlabeled(int step) {
   const int n = rowCount();
   if (n == 0) return false;
   int start = rowOf(current_);
-  if (start < 0) start = -1;
+  if (start < 0) {
+    // Filtered out (or none): from where the current event would be in time.
+    start = step > 0 ? -1 : n;
+    for (int r = 0; current_ >= 0 && r < n; ++r)
+      if (rows_[r] > current_) {
+        start = step > 0 ? r - 1 : r;
+        break;
+      }
+  }
   for (int k = 1; k <= n; ++k) {
-    const int r = (start + k) % n;
-    if (r < 0) continue;
+    const int r = ((start + step * k) % n + n) % n;
     if (!session_.events()[rows_[r]].labeled && rows_[r] != current_) {
       setCurrent(rows_[r]);
       return true;

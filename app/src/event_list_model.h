@@ -22,7 +22,10 @@ struct EventFilter {
   /// are uncertain, those whose suggestions are all certain, those without suggestions.
   enum class Suggested { kAll, kUncertain, kCertain, kNone };
   int player = 0;      ///< 0 = every robot
-  std::string action;  ///< "" = every action
+  std::string action;  ///< "" = every action (of those `turns` lets through)
+  /// Turns ("turn" events) in the list: off by default, so navigation, "next unlabeled" and
+  /// Return's advance visit kicks only (issue 24). An action filter of "turn" shows them.
+  bool turns = false;
   Labeled labeled = Labeled::kAll;
   Suggested suggested = Suggested::kAll;
 };
@@ -58,6 +61,8 @@ class EventListModel : public QAbstractTableModel {
   /// Moves to the next row after the current one that this annotator has not labeled,
   /// wrapping around once; false when there is none.
   bool nextUnlabeled();
+  /// The same backwards.
+  bool previousUnlabeled();
 
  signals:
   void currentChanged(int event);
@@ -65,6 +70,7 @@ class EventListModel : public QAbstractTableModel {
  private:
   void rebuild();
   bool passes(int event) const;
+  bool moveUnlabeled(int step);
 
   Session& session_;
   EventFilter filter_;

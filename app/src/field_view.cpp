@@ -7,6 +7,8 @@
 #include <QGraphicsView>
 #include <QLabel>
 #include <QVBoxLayout>
+#include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 
 namespace kicklab::app {
@@ -79,6 +81,10 @@ FieldView::FieldView(const core::FieldGeometry& field, QWidget* parent)
   view_->setRenderHint(QPainter::Antialiasing);
   view_->setBackgroundBrush(QColor(40, 110, 50));
   view_->setFocusPolicy(Qt::NoFocus);
+  view_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  view_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  view_->setDragMode(QGraphicsView::ScrollHandDrag);
+  view_->viewport()->installEventFilter(this);
   legend_ = new QLabel(this);
   legend_->setTextFormat(Qt::RichText);
   legend_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
@@ -259,14 +265,48 @@ int FieldView::itemCount(int tag) const {
   return n;
 }
 
+void FieldView::zoomAround(QPoint viewportPos, double factor) {
+  const double z = std::clamp(zoom_ * factor, 1.0, 8.0);
+  if (z == zoom_) return;
+  const QPointF before = view_->mapToScene(viewportPos);
+  view_->fitInView(scene_->sceneRect(), Qt::KeepAspectRatio);
+  view_->scale(z, z);
+  zoom_ = z;
+  // Keep the scene point under the pointer where it was.
+  view_->centerOn(before);
+  const QPointF moved = view_->mapToScene(viewportPos) - before;
+  view_->centerOn(before - moved);
+}
+
+void FieldView::zoomFit() {
+  zoom_ = 1.0;
+  view_->fitInView(scene_->sceneRect(), Qt::KeepAspectRatio);
+}
+
+bool FieldView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == view_->viewport()) {
+    if (event->type() == QEvent::Wheel) {
+      auto* wheel = static_cast<QWheelEvent*>(event);
+      const double steps = wheel->angleDelta().y() / 120.0;
+      if (steps != 0) zoomAround(wheel->position().toPoint(), std::pow(1.25, steps));
+      return true;
+    }
+    if (event->type() == QEvent::MouseButtonDblClick) {
+      zoomFit();
+      return true;
+    }
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
 void FieldView::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
-  view_->fitInView(scene_->sceneRect(), Qt::KeepAspectRatio);
+  if (zoom_ == 1.0) view_->fitInView(scene_->sceneRect(), Qt::KeepAspectRatio);
 }
 
 void FieldView::showEvent(QShowEvent* event) {
   QWidget::showEvent(event);
-  view_->fitInView(scene_->sceneRect(), Qt::KeepAspectRatio);
+  if (zoom_ == 1.0) view_->fitInView(scene_->sceneRect(), Qt::KeepAspectRatio);
 }
 
 }  // namespace kicklab::app

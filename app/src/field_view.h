@@ -62,10 +62,17 @@ class FieldView : public QWidget {
   int itemCount(int tag) const;
   QGraphicsScene* scene() const { return scene_; }
 
+  /// Zoom (issue 24): 1 = the whole field fitted; the wheel over the field zooms around the
+  /// pointer (up to 8×), dragging pans, a double click fits again.
+  double zoom() const { return zoom_; }
+  void zoomAround(QPoint viewportPos, double factor);
+  void zoomFit();
+
   /// Colour of an action's samples.
   static QColor actionColor(const std::string& action);
 
  protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
   void showEvent(QShowEvent* event) override;
 
@@ -81,6 +88,7 @@ class FieldView : public QWidget {
   QGraphicsItem* beliefRobot_ = nullptr;
   QGraphicsItem* beliefBall_ = nullptr;
   bool showOthers_ = false;
+  double zoom_ = 1.0;
   std::vector<QGraphicsItem*> otherItems_;  ///< owned by the scene
 };
 

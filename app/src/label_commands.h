@@ -4,11 +4,16 @@
 // Repeated toggles of one label of one event merge into one command (back to the start state
 // makes it obsolete); consecutive comment edits of one event merge too. A failed write makes
 // the command obsolete, so the stack never holds a change that is not in the database.
+// Undo and redo first go to the command's event (AnnotationModel::goTo), so what changes is on
+// screen, and announce what they did naming the event (issue 24); the text of each command
+// (the Edit menu's "Undo …") names it too: "fall on · event 3 (#4, 0:15.1)".
 
 #include <QUndoCommand>
 #include <cstdint>
 #include <set>
 #include <string>
+
+#include "label_sheet.h"
 
 namespace kicklab::app {
 
@@ -27,6 +32,7 @@ class SetLabelCommand : public QUndoCommand {
   std::int64_t eventId_;
   std::string key_;
   bool before_, after_;
+  bool first_ = true;
 };
 
 class SetCommentCommand : public QUndoCommand {
@@ -42,23 +48,29 @@ class SetCommentCommand : public QUndoCommand {
   AnnotationModel& model_;
   std::int64_t eventId_;
   std::string before_, after_;
+  bool first_ = true;
 };
 
-/// Accepting an event's suggestions (issue 16): the annotator's label set before and after, each
-/// written with one AnnotationModel::writeLabels (one putAnnotation, one transaction). One undo
-/// step; never merges. Undo restores the label set before; the annotation row stays, so an event
-/// confirmed by accepting stays confirmed (with the labels it had before, none if it had none).
-class AcceptSuggestionsCommand : public QUndoCommand {
+/// A change of an event that is not confirmed (issue 24, label_sheet.h): a toggle that stores the
+/// whole sheet as a draft, or Return storing what is shown and confirming. Each direction is one
+/// AnnotationModel::writeSnapshot (one transaction). Undo of the first change of an event goes
+/// back to no annotation at all. Toggles of one label of one event merge (`mergeKey` not empty).
+class StoreSheetCommand : public QUndoCommand {
  public:
-  AcceptSuggestionsCommand(AnnotationModel& model, std::int64_t eventId,
-                           std::set<std::string> before, std::set<std::string> after);
+  StoreSheetCommand(AnnotationModel& model, std::int64_t eventId, LabelSnapshot before,
+                    LabelSnapshot after, const QString& what, std::string mergeKey = {});
   void redo() override;
   void undo() override;
+  int id() const override { return 3; }
+  bool mergeWith(const QUndoCommand* other) override;
 
  private:
   AnnotationModel& model_;
   std::int64_t eventId_;
-  std::set<std::string> before_, after_;
+  LabelSnapshot before_, after_;
+  QString what_;
+  std::string mergeKey_;
+  bool first_ = true;
 };
 
 }  // namespace kicklab::app

@@ -1,20 +1,24 @@
 #pragma once
-// The label panel: the current event's header (robot, time, action, labeled by whom, its
-// suggestions), the scheme's labels in their three groups as check boxes with their hotkeys, the
-// comment, a visible saved state, filters (robot, action, labeled, suggestions) and the event
-// list with navigation buttons and "Accept suggestions". Every edit is pushed as an undo command
-// on the QUndoStack passed in; the commands write through to the database (label_commands.h).
+// The label panel: the current event's header (robot, time, action, labeled by whom, the
+// annotator's progress over the kicks of the game, what Return will do), the scheme's labels in
+// their three groups as check boxes with their hotkeys, the comment and a saved-state line, and
+// the navigation buttons. The event list with its filters is a second widget (eventList()), which
+// the window docks apart. Every edit is pushed as an undo command on the QUndoStack passed in;
+// the commands write through to the database (label_commands.h).
 //
-// Suggestions (issue 16): once the annotator has confirmed the event (AnnotationModel::
-// confirmed()), the boxes show the person's labels as plain check boxes. Before that, a label
-// with a suggestion shows the suggested value instead, distinctly: italic and tinted (blue when
-// certain, orange when unknown or below kCertainConfidence), checked for yes, unchecked for no,
-// partially checked for unknown, with "yes 0.93" / "no 0.88" / "unknown" on a second line;
-// the box's dynamic property "suggestion" is "yes", "no" or "unknown" then, "" otherwise. The
-// tooltip has the label's text and, with a suggestion, "suggested: yes (0.93)", the evidence and
-// the rule set, whether confirmed or not.
+// What the boxes show is the current event's LabelSheet (label_sheet.h; issue 24): a suggested
+// value is italic and tinted (blue when certain, orange when unknown or below
+// kCertainConfidence), checked for yes, unchecked for no, partially checked for unknown, with
+// "yes 0.93" / "no 0.88" / "unknown" on its second line; a label the annotator toggled in a draft
+// is bold with "yours" there; a confirmed label is plain. The box's dynamic property "suggestion"
+// is "yes", "no" or "unknown" while it shows a suggestion, "" otherwise; "source" is "suggested",
+// "touched", "stored" or "none". Every box has two lines whatever it shows, so the panel keeps
+// its height and width from event to event. The tooltip has the label's text and, with a
+// suggestion, "suggested: yes (0.93)", the evidence and the rule set.
 // GUI thread only; all references must outlive the panel.
 
+#include <QPointer>
+#include <QString>
 #include <QWidget>
 #include <map>
 #include <string>
@@ -41,6 +45,7 @@ class LabelPanel : public QWidget {
  public:
   LabelPanel(Session& session, AnnotationModel& annotations, EventListModel& events,
              QUndoStack& undo, QWidget* parent = nullptr);
+  ~LabelPanel() override;
 
   /// The check box of a label key (null if the scheme has none).
   QCheckBox* box(const std::string& key) const;
@@ -48,24 +53,32 @@ class LabelPanel : public QWidget {
   QTableView* eventTable() const { return table_; }
   /// The saved-state line ("saved: balldirection on · 12:04:33" or the error).
   QString savedText() const;
-  /// The "Accept suggestions" button.
-  QPushButton* acceptButton() const { return accept_; }
+  /// Who labels, as the header shows it ("annotator: ann"); `warning` (e.g. a default name) in
+  /// orange after it.
+  void setAnnotatorNote(const QString& name, const QString& warning);
+  /// The "Store as shown (Return)" button.
+  QPushButton* confirmButton() const { return confirm_; }
+  /// The filters, the annotator's progress and the event table, for a dock of their own.
+  QWidget* eventList() const { return eventList_; }
+  /// The header's progress line: "37 of 90 kicks labeled by you · 12 uncertain suggestions left".
+  QString progressText() const;
+  /// What Return will do on the current event, in words (LabelSheet::returnText).
+  QString returnText() const;
 
  signals:
-  /// One line for the window's status bar about what acceptSuggestions() did; `problem` when
-  /// it failed.
+  /// One line for the window's status bar about what confirmShown() did; `problem` when it
+  /// failed.
   void status(const QString& text, bool problem);
 
  public slots:
-  /// Toggles a label of the current event (what its hotkey does): sets it when the annotator's
-  /// stored labels do not have it, else clears it; suggestions do not count.
+  /// Toggles a label of the current event (what its hotkey and a click do), flipping what the
+  /// box shows (LabelSheet::afterToggle): on a confirmed event one SetLabelCommand, otherwise a
+  /// StoreSheetCommand that stores the whole sheet as a draft.
   void toggleLabel(const std::string& key);
-  /// Accepts the current event's suggestions as the annotator's labels (label_suggestions.h
-  /// acceptedLabels): one AcceptSuggestionsCommand (one putAnnotation, one undo step), then the
-  /// next event of the list (as ↓ does). Nothing to accept (no event, no suggestions): nothing
-  /// changes and status() says so; labels that already are the accepted set: no write, but it
-  /// moves on. False when nothing was accepted.
-  bool acceptSuggestions();
+  /// Return (LabelSheet::afterReturn): stores exactly what the panel shows and confirms the
+  /// event (one StoreSheetCommand, one undo step) unless it is confirmed already, then moves to
+  /// the next event of the list (as ↓ does). False when there is no event or the write failed.
+  bool confirmShown();
   /// Stores the comment field when it differs from the stored comment.
   void commitComment();
 
@@ -75,14 +88,15 @@ class LabelPanel : public QWidget {
   void applyFilter();
   void updateHeader();
   void updateBoxes();
-  /// The current event's suggestion of `key` (null when none or no current event).
-  const db::Suggestion* suggestion(const std::string& key) const;
 
   Session& session_;
   AnnotationModel& annotations_;
   EventListModel& events_;
   QUndoStack& undo_;
   QLabel* header_;
+  QLabel* progress_;
+  QLabel* next_;  ///< what Return will do
+  QString annotatorName_, annotatorWarning_;
   QWidget* boxesHost_;
   std::map<std::string, QCheckBox*> boxes_;
   std::map<std::string, QString> boxText_;  ///< "[Q] badView" per key
@@ -92,7 +106,8 @@ class LabelPanel : public QWidget {
   QComboBox* action_;
   QComboBox* labeled_;
   QComboBox* suggested_;
-  QPushButton* accept_;
+  QPushButton* confirm_;
+  QPointer<QWidget> eventList_;
   QTableView* table_;
 };
 

@@ -40,16 +40,6 @@ SuggestionState suggestionState(const std::vector<db::Suggestion>& suggestions,
                                                  : SuggestionState::kCertain;
 }
 
-std::set<std::string> acceptedLabels(const std::set<std::string>& current,
-                                     const std::vector<db::Suggestion>& suggestions) {
-  std::set<std::string> out = current;
-  for (const auto& s : suggestions) {
-    if (s.value == db::SuggestedValue::kYes) out.insert(s.key);
-    if (s.value == db::SuggestedValue::kNo) out.erase(s.key);
-  }
-  return out;
-}
-
 QString describeSuggestion(const db::Suggestion& s) {
   if (s.value == db::SuggestedValue::kUnknown) return QObject::tr("suggested: unknown");
   return QObject::tr("suggested: %1 (%2)")

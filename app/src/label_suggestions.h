@@ -41,11 +41,6 @@ SuggestionState suggestionState(const std::vector<db::Suggestion>& suggestions,
 /// when there is no suggestion at all.
 int uncertainCount(const std::vector<db::Suggestion>& suggestions, const db::LabelScheme& scheme);
 
-/// The annotator's labels after accepting `suggestions`: `current` with every label suggested
-/// yes set and every label suggested no cleared; unknown ones keep what `current` has.
-std::set<std::string> acceptedLabels(const std::set<std::string>& current,
-                                     const std::vector<db::Suggestion>& suggestions);
-
 /// "suggested: yes (0.93)", "suggested: no (0.88)", "suggested: unknown".
 QString describeSuggestion(const db::Suggestion& s);
 

@@ -16,10 +16,11 @@ int main(int argc, char** argv) {
   cli.addHelpOption();
   const kicklab::app::StartCommandLine start(cli);
   cli.process(app);
-  if (const QString problem = start.mediaProblem(); !problem.isEmpty()) {
-    std::fprintf(stderr, "kicklab: %s\n", problem.toUtf8().constData());
-    return 2;
-  }
+  for (const QString& problem : {start.mediaProblem(), start.eventProblem()})
+    if (!problem.isEmpty()) {
+      std::fprintf(stderr, "kicklab: %s\n", problem.toUtf8().constData());
+      return 2;
+    }
 
   kicklab::app::MainWindow window(start.windowOptions());
   window.show();

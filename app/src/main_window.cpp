@@ -16,9 +16,11 @@
 #include <QPointer>
 #include <QSettings>
 #include <QStatusBar>
+#include <algorithm>
 #include <cstdio>
 #include <set>
 
+#include "annotation_model.h"
 #include "background_job.h"
 #include "field_view.h"
 #include "hotkey_focus.h"
@@ -34,6 +36,7 @@
 #include "sync_panel.h"
 #include "timeline_view.h"
 #include "video_view.h"
+#include "window_fit.h"
 #include "workspace.h"
 
 namespace kicklab::app {
@@ -64,9 +67,16 @@ QString databaseName(const QString& spec) {
 MainWindow::MainWindow(WindowOptions options, QWidget* parent)
     : QMainWindow(parent), options_(std::move(options)) {
   QSettings settings;
-  if (options_.annotator.isEmpty())
-    options_.annotator =
-        settings.value("annotator", qEnvironmentVariable("USER", "annotator")).toString();
+  if (options_.annotator.isEmpty() && settings.contains("annotator")) {
+    options_.annotator = settings.value("annotator").toString();
+  } else if (options_.annotator.isEmpty()) {
+    // No name given or chosen: the login name, said on screen as a default (issue 24).
+    const QString user = qEnvironmentVariable("USER");
+    options_.annotator = user.isEmpty() ? QStringLiteral("annotator") : user;
+    annotatorWarning_ = user.isEmpty()
+                            ? tr("a default name: $USER is not set (Settings ▸ Annotator name)")
+                            : tr("the login name (Settings ▸ Annotator name)");
+  }
   if (options_.mediaDir.isEmpty()) options_.mediaDir = settings.value("media/dir").toString();
   setWindowTitle(tr("KickLab"));
   hotkeyFocus_ = new HotkeyFocus(*this);
@@ -78,6 +88,7 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
   buildMenus();
   restoreGeometry(settings.value("window/geometry").toByteArray());
   if (!settings.contains("window/geometry")) resize(1500, 940);
+  fitIntoScreen(*this);
 }
 
 MainWindow::~MainWindow() {
@@ -112,6 +123,41 @@ void MainWindow::buildMenus() {
   auto* settingsMenu = menuBar()->addMenu(tr("&Settings"));
   settingsMenu->addAction(tr("&Annotator name…"), this, &MainWindow::chooseAnnotator);
   settingsMenu->addAction(tr("&Media folder…"), this, &MainWindow::chooseMediaFolder);
+  auto* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&Keys…"), this, &MainWindow::showKeys, QKeySequence(Qt::Key_F1));
+}
+
+QString MainWindow::keysText() const {
+  QStringList rows;
+  const auto row = [&rows](const QString& keys, const QString& what) {
+    rows << QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>")
+                .arg(keys.toHtmlEscaped(), what.toHtmlEscaped());
+  };
+  for (QAction* a : keyActions_) {
+    QStringList keys;
+    for (const auto& k : a->shortcuts()) keys << k.toString(QKeySequence::NativeText);
+    if (!keys.isEmpty()) row(keys.join(QStringLiteral(", ")), a->text().remove(QLatin1Char('&')));
+  }
+  for (auto* menu : menuBar()->findChildren<QMenu*>())
+    for (QAction* a : menu->actions())
+      if (!a->shortcuts().isEmpty() &&
+          std::find(keyActions_.begin(), keyActions_.end(), a) == keyActions_.end())
+        row(a->shortcut().toString(QKeySequence::NativeText),
+            menu->title().remove(QLatin1Char('&')) + QStringLiteral(" ▸ ") +
+                a->text().remove(QLatin1Char('&')));
+  row(tr("Mouse wheel on the video / field"),
+      tr("zoom around the pointer (0 or double click: fit)"));
+  row(tr("Mouse wheel on the timeline"), tr("zoom; Shift+wheel or right drag scrolls"));
+  return QStringLiteral("<table cellspacing=4>") + rows.join(QString()) +
+         QStringLiteral("</table>");
+}
+
+void MainWindow::showKeys() {
+  auto* box =
+      new QMessageBox(QMessageBox::NoIcon, tr("Keys"), keysText(), QMessageBox::Close, this);
+  box->setTextFormat(Qt::RichText);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
 }
 
 QAction* MainWindow::addKey(const QString& text, const QList<QKeySequence>& keys,
@@ -180,6 +226,14 @@ void MainWindow::installShortcuts() {
          [events] { events->previous(); });
   addKey(tr("Next unlabeled event"), keys({QKeySequence(Qt::Key_PageDown)}, "U"),
          [events] { events->nextUnlabeled(); });
+  addKey(tr("Previous unlabeled event"),
+         {QKeySequence(Qt::Key_PageUp), QKeySequence(QStringLiteral("Shift+U"))},
+         [events] { events->previousUnlabeled(); });
+  addKey(tr("Zoom in (video)"), {QKeySequence(Qt::Key_Plus), QKeySequence(Qt::Key_Equal)},
+         [w] { w->videoView()->zoomBy(1.25); });
+  addKey(tr("Zoom out (video)"), {QKeySequence(Qt::Key_Minus)},
+         [w] { w->videoView()->zoomBy(0.8); });
+  addKey(tr("Fit the video"), {QKeySequence(Qt::Key_0)}, [w] { w->videoView()->zoomFit(); });
   addKey(tr("Event start"), {QKeySequence(Qt::Key_Home)}, [w] { w->seekToCurrentEvent(); });
   addKey(tr("Loop event on/off"), keys({}, "L"), [video] { video->setLooping(!video->looping()); });
   addKey(tr("Slower"), {QKeySequence(Qt::Key_BracketLeft)},
@@ -189,12 +243,12 @@ void MainWindow::installShortcuts() {
   // Not plain Return: the comment field needs Return to store itself.
   addKey(tr("Comment"), {QKeySequence(QStringLiteral("Ctrl+Return"))},
          [w] { w->labelPanel()->commentEdit()->setFocus(); });
-  // Return (and the keypad's Enter) accepts the suggestions, except while the comment is being
+  // Return (and the keypad's Enter) stores what is shown, except while the comment is being
   // edited: a window shortcut would take Return from the comment field (QLineEdit does not claim
   // it in its ShortcutOverride), so the action is off while the field has the focus.
-  QAction* accept =
-      addKey(tr("Accept suggestions"), {QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter)},
-             [w] { w->labelPanel()->acceptSuggestions(); });
+  QAction* accept = addKey(tr("Store what is shown and go on"),
+                           {QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter)},
+                           [w] { w->labelPanel()->confirmShown(); });
   QPointer<QLineEdit> comment = w->labelPanel()->commentEdit();
   connect(qApp, &QApplication::focusChanged, accept,
           [accept, comment](QWidget*, QWidget* now) { accept->setEnabled(now != comment); });
@@ -217,16 +271,23 @@ void MainWindow::placeViews() {
     docks_.push_back(d);
     return d;
   };
+  // The label dock runs the window's full height; the timeline spans the field and the video.
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
+  setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
   dock(w->labelPanel(), tr("Labels"), "labels", Qt::RightDockWidgetArea);
+  w->labelPanel()->setAnnotatorNote(options_.annotator, annotatorWarning_);
   connect(w->labelPanel(), &LabelPanel::status, this, [this](const QString& text, bool problem) {
     problem ? showProblem(text) : showStatus(text);
   });
   hotkeyFocus_->allowEditor(w->labelPanel()->commentEdit());
   auto* field = dock(w->fieldView(), tr("Field"), "field", Qt::LeftDockWidgetArea);
   auto* sync = dock(w->syncPanel(), tr("Sync"), "sync", Qt::LeftDockWidgetArea);
+  auto* list = dock(w->labelPanel()->eventList(), tr("Events"), "events", Qt::LeftDockWidgetArea);
   tabifyDockWidget(field, sync);
+  tabifyDockWidget(sync, list);
   field->raise();
-  dock(w->timeline(), tr("Timeline"), "timeline", Qt::BottomDockWidgetArea);
+  dock(w->timelineArea(), tr("Timeline"), "timeline", Qt::BottomDockWidgetArea);
   viewMenu_->addSeparator();
   auto* others = viewMenu_->addAction(tr("Other robots' beliefs"));
   others->setCheckable(true);
@@ -236,10 +297,13 @@ void MainWindow::placeViews() {
     QSettings().setValue("view/otherRobots", on);
     w->setShowOtherRobots(on);
   });
-  resizeDocks({docks_[1]}, {520}, Qt::Horizontal);
-  resizeDocks({docks_[0]}, {470}, Qt::Horizontal);
+  resizeDocks({docks_[1]}, {420}, Qt::Horizontal);
+  resizeDocks({docks_[0]}, {w->labelPanel()->minimumSizeHint().width()}, Qt::Horizontal);
+  // A layout saved on this screen size only (a squeezed one from a small screen does not come
+  // back on a large one), and repaired when it does not fit (window_fit.h).
   QSettings settings;
-  restoreState(settings.value("window/state").toByteArray());
+  restoreState(settings.value(layoutKey(*this)).toByteArray());
+  repairLayout(*this, docks_);
 }
 
 bool MainWindow::openDatabase(const QString& path) {
@@ -262,6 +326,7 @@ bool MainWindow::openDatabase(const QString& path) {
     if (options_.verbose) std::fprintf(stderr, "kicklab: %s\n", message.toUtf8().constData());
   });
   connect(workspace_.get(), &Workspace::labelsRefreshed, this, &MainWindow::reportRefresh);
+  connect(&workspace_->annotations(), &AnnotationModel::announced, this, &MainWindow::showStatus);
   placeViews();
   installShortcuts();
   rebuildGameMenu();
@@ -434,10 +499,13 @@ void MainWindow::chooseAnnotator() {
                            .trimmed();
   if (!ok || name.isEmpty()) return;
   options_.annotator = name;
+  annotatorWarning_.clear();
   QSettings().setValue("annotator", name);
+  if (workspace_) workspace_->labelPanel()->setAnnotatorNote(name, {});
   if (workspace_) {
     workspace_->session().setAnnotator(name.toStdString());
     workspace_->undoStack().clear();
+    workspace_->annotations().clearDrafts();
     workspace_->annotations().showEvent(workspace_->annotations().eventId());
   }
 }
@@ -575,7 +643,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   if (workspace_) workspace_->labelPanel()->commitComment();
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
-  settings.setValue("window/state", saveState());
+  settings.setValue(layoutKey(*this), saveState());
   QMainWindow::closeEvent(event);
 }
 

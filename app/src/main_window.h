@@ -48,10 +48,15 @@ class MainWindow : public QMainWindow {
   /// Opens a database file or a `postgresql://` URI (closing the current one); false with a message
   /// box-free status line on failure (the message is returned through lastError()).
   bool openDatabase(const QString& path);
+  /// Help ▸ Keys (F1): every shortcut of the window, with the mouse's, as a table.
+  void showKeys();
+  QString keysText() const;
   Workspace* workspace() const { return workspace_.get(); }
   /// The newest problem shown in the status line (a failed open, import, replay, sync or
   /// export), "" before the first.
   const QString& lastError() const { return lastError_; }
+  /// Shows a problem in the status bar (red) and keeps it as lastError().
+  void reportProblem(const QString& message) { showProblem(message); }
   /// The status line as shown (the outcome of the last menu action, or the last problem).
   QString statusText() const;
   /// The window's action bound to `key` (e.g. "Q", "Space", "Ctrl+Z"), or null.
@@ -69,6 +74,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
+
   void installShortcuts();
   void placeViews();
   void rememberRecent(const QString& path);
@@ -100,6 +106,8 @@ class MainWindow : public QMainWindow {
   HotkeyFocus* hotkeyFocus_ = nullptr;
   QString dbName_;
   QString lastError_;
+  /// Why the annotator name is a default (empty when it was given or chosen).
+  QString annotatorWarning_;
 };
 
 }  // namespace kicklab::app

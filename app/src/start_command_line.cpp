@@ -18,7 +18,9 @@ StartCommandLine::StartCommandLine(QCommandLineParser& cli)
               QStringLiteral("Decision preset the field view shows (default: %1)")
                   .arg(config::kDefaultPreset),
               "name", config::kDefaultPreset),
-      event_("event", "Start at this event (index in time order)", "n", "0"),
+      event_("event",
+             "Start at event N of the first game (1 = its first, as the label panel counts)", "n",
+             "0"),
       verbose_("verbose",
                "One line on stderr per refresh that brought in other annotators' changes, per "
                "lost connection and per reconnect"),
@@ -51,6 +53,14 @@ int StartCommandLine::event() const {
   return cli_.value(event_).toInt();
 }
 
+QString StartCommandLine::eventProblem() const {
+  if (!cli_.isSet(event_)) return {};
+  bool ok = false;
+  const int n = cli_.value(event_).toInt(&ok);
+  if (ok && n >= 1) return {};
+  return QStringLiteral("--event %1: expected an event number, 1 or more").arg(cli_.value(event_));
+}
+
 QString StartCommandLine::mediaProblem() const {
   if (!cli_.isSet(media_)) return {};
   auto folder = pipeline::MediaLocator::open(cli_.value(media_).toStdString());
@@ -65,8 +75,18 @@ bool openStartDatabase(MainWindow& window, const StartCommandLine& start) {
   }
   Workspace* w = window.workspace();
   const int event = start.event();
-  if (w != nullptr && event > 0 && event < static_cast<int>(w->session().events().size()))
-    w->events().setCurrent(event);
+  if (w == nullptr || event <= 0) return true;
+  const int n = static_cast<int>(w->session().events().size());
+  if (event > n) {
+    const QString line =
+        QStringLiteral("--event %1: the game has %2 events; starting where it would without")
+            .arg(event)
+            .arg(n);
+    std::fprintf(stderr, "kicklab: %s\n", line.toUtf8().constData());
+    window.reportProblem(line);
+    return true;
+  }
+  w->events().setCurrent(event - 1);
   return true;
 }
 

@@ -20,8 +20,12 @@ class StartCommandLine {
   WindowOptions windowOptions() const;
   /// The database to open; empty when none was given.
   QString database() const;
-  /// The event to start at (index in time order); 0 when not given.
+  /// The event to start at, 1-based as the label panel counts ("Event 17/40"); 0 when not
+  /// given (the event last shown in that game, or its first).
   int event() const;
+  /// `--event` that is not a whole number of at least 1: one line to print and exit 2 with
+  /// before any window opens; "" when fine or not given.
+  QString eventProblem() const;
   /// `--media DIR` when it is not a folder: one line ("--media DIR: not a folder"), to print
   /// and exit 2 with before any window opens; "" when it is fine or not given.
   QString mediaProblem() const;
@@ -33,6 +37,8 @@ class StartCommandLine {
 
 /// Opens the command line's database in `window` (when one was given) and goes to its start
 /// event. False when it could not be opened: the reason is on stderr, the window stays empty.
+/// An `--event` past the game's last event: one line on stderr and in the status bar, and the
+/// window starts where it would without the option.
 bool openStartDatabase(MainWindow& window, const StartCommandLine& start);
 
 }  // namespace kicklab::app

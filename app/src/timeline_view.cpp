@@ -30,13 +30,14 @@ QColor stateColor(const std::string& state) {
 TimelineView::TimelineView(Session& session, TimeCursor& cursor, QWidget* parent)
     : QWidget(parent), session_(session), cursor_(cursor) {
   setMouseTracking(false);
-  setMinimumHeight(kRuler + kLane * 2);
+  setMinimumHeight(sizeHint().height());
   connect(&cursor_, &TimeCursor::timeChanged, this, [this](double t) {
     follow(t);
     update();
   });
   connect(&session_, &Session::gameChanged, this, [this] {
     current_ = -1;
+    setMinimumHeight(sizeHint().height());
     updateGeometry();
     update();
   });
@@ -101,6 +102,10 @@ std::vector<WhistleTick> TimelineView::whistleTicks() const {
     if (ticks.empty() || ticks.back().lane != -1 || t - ticks.back().videoS >= 0.05)
       ticks.push_back({-1, t});
   return ticks;
+}
+
+QRect TimelineView::laneRect(int lane) const {
+  return {0, kRuler + kLane * lane, width(), kLane};
 }
 
 int TimelineView::eventAt(const QPoint& pos) const {

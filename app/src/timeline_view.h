@@ -42,6 +42,9 @@ class TimelineView : public QWidget {
   std::vector<WhistleTick> whistleTicks() const;
   /// Session event index at a widget position, -1 for none.
   int eventAt(const QPoint& pos) const;
+  /// The rectangle of robot log `lane`'s lane (widget coordinates). Lanes have a fixed height;
+  /// the view is as tall as all of them (a scroll area shows part of it, Workspace).
+  QRect laneRect(int lane) const;
   QSize sizeHint() const override;
 
  signals:

@@ -1,5 +1,8 @@
 #include "workspace.h"
 
+#include <QCryptographicHash>
+#include <QSettings>
+
 #include "field_view.h"
 #include "kicklab/config/defaults.h"
 #include "kicklab/config/presets.h"
@@ -30,6 +33,14 @@ Workspace::Workspace(std::unique_ptr<Session> session, const std::string& preset
   labelPanel_ = new LabelPanel(*session_, annotations_, events_, undo_);
   fieldView_ = new FieldView(field_);
   timeline_ = new TimelineView(*session_, cursor_);
+  timelineArea_ = new QScrollArea;
+  timelineArea_->setWidget(timeline_);
+  timelineArea_->setWidgetResizable(true);
+  timelineArea_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  timelineArea_->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+  timelineArea_->setFrameShape(QFrame::NoFrame);
+  // Two lanes at least; the dock may be taller, never taller than all lanes need.
+  timelineArea_->setMinimumHeight(timeline_->laneRect(2).top() + 2);
   syncPanel_ = new SyncPanel(*session_, cursor_);
 
   connect(&events_, &EventListModel::currentChanged, this, &Workspace::onCurrentEvent);
@@ -56,7 +67,7 @@ Workspace::Workspace(std::unique_ptr<Session> session, const std::string& preset
     if (!session_->videoPath().empty()) video_.open(videoChapters());
     if (!session_->videoProblem().empty())
       emit problem(QString::fromStdString(session_->videoProblem()));
-    events_.next();
+    startAtRememberedEvent();
   });
 
   connect(&annotations_, &AnnotationModel::failed, this, &Workspace::problem);
@@ -82,7 +93,42 @@ Workspace::Workspace(std::unique_ptr<Session> session, const std::string& preset
     problems_ << tr("this game has no video");
   else
     video_.open(videoChapters());
-  events_.next();
+  annotations_.setGoTo([this](std::int64_t id) {
+    if (const int i = session_->eventIndex(id); i >= 0) events_.setCurrent(i);
+  });
+  connect(&events_, &EventListModel::currentChanged, this, [this](int event) {
+    if (event >= 0 && event < static_cast<int>(session_->events().size()))
+      QSettings().setValue(positionKey(),
+                           QVariant::fromValue<qlonglong>(session_->events()[event].event.id));
+  });
+  startAtRememberedEvent();
+}
+
+QString Workspace::positionKey() const {
+  const int g = session_->gameIndex();
+  const QString game =
+      g < 0 ? QString()
+            : QStringLiteral("%1 half %2")
+                  .arg(QString::fromStdString(session_->games()[static_cast<std::size_t>(g)].name))
+                  .arg(session_->games()[static_cast<std::size_t>(g)].half);
+  // QSettings keys: '/' separates groups, so the database path is hashed into the key.
+  const QByteArray where =
+      QCryptographicHash::hash(QByteArray::fromStdString(session_->dbPath() + '\n') +
+                                   game.toUtf8() + '\n' +
+                                   QByteArray::fromStdString(session_->annotator()),
+                               QCryptographicHash::Sha1)
+          .toHex()
+          .left(16);
+  return QStringLiteral("position/") + QString::fromLatin1(where);
+}
+
+void Workspace::startAtRememberedEvent() {
+  const qlonglong id = QSettings().value(positionKey(), 0).toLongLong();
+  const int i = id > 0 ? session_->eventIndex(id) : -1;
+  if (i >= 0)
+    events_.setCurrent(i);
+  else
+    events_.next();
 }
 
 QStringList Workspace::videoChapters() const {
@@ -96,7 +142,7 @@ Workspace::~Workspace() {
   delete videoView_.data();
   delete labelPanel_.data();
   delete fieldView_.data();
-  delete timeline_.data();
+  delete timelineArea_.data();  // with the timeline in it
   delete syncPanel_.data();
 }
 
@@ -112,6 +158,9 @@ FieldView* Workspace::fieldView() const {
 TimelineView* Workspace::timeline() const {
   return timeline_;
 }
+QScrollArea* Workspace::timelineArea() const {
+  return timelineArea_;
+}
 SyncPanel* Workspace::syncPanel() const {
   return syncPanel_;
 }
@@ -121,6 +170,10 @@ void Workspace::onCurrentEvent(int event) {
   const bool valid = event >= 0 && event < static_cast<int>(session_->events().size());
   annotations_.showEvent(valid ? session_->events()[event].event.id : 0);
   timeline_->setCurrentEvent(event);
+  if (event >= 0 && event < static_cast<int>(session_->events().size())) {
+    const QRect lane = timeline_->laneRect(session_->events()[event].log);
+    timelineArea_->ensureVisible(0, lane.center().y(), 0, lane.height() / 2 + 2);
+  }
   decision_.reset();
   if (!valid) {
     fieldView_->setEvent(nullptr, nullptr);

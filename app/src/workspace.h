@@ -11,6 +11,7 @@
 
 #include <QObject>
 #include <QPointer>
+#include <QScrollArea>
 #include <QStringList>
 #include <QUndoStack>
 #include <memory>
@@ -58,6 +59,9 @@ class Workspace : public QObject {
   LabelPanel* labelPanel() const;
   FieldView* fieldView() const;
   TimelineView* timeline() const;
+  /// The timeline in a vertical scroll area (lanes of a fixed height; the current event's lane
+  /// is scrolled into view): what the window docks.
+  QScrollArea* timelineArea() const;
   SyncPanel* syncPanel() const;
 
   /// The decision the field view shows for the current event (empty when none).
@@ -83,6 +87,10 @@ class Workspace : public QObject {
   /// The session's video files (its chapters in order) for the player.
   QStringList videoChapters() const;
   void onCurrentEvent(int event);
+  /// Per database, game and annotator: the event last shown (QSettings "position/…"), so coming
+  /// back to a game starts where the annotator left it; the first event of the list without.
+  QString positionKey() const;
+  void startAtRememberedEvent();
   void onCursor(double t);
   void prefetchAround(int event);
   /// Reads other sessions' changes into the session and the models (DatabaseWatch::changed).
@@ -104,6 +112,7 @@ class Workspace : public QObject {
   QPointer<LabelPanel> labelPanel_;
   QPointer<FieldView> fieldView_;
   QPointer<TimelineView> timeline_;
+  QPointer<QScrollArea> timelineArea_;
   QPointer<SyncPanel> syncPanel_;
 };
 

@@ -212,6 +212,37 @@ Status Database::putAnnotation(const AnnotationRef& ref, const std::vector<std::
   return tx->commit();
 }
 
+Status Database::removeAnnotation(const AnnotationRef& ref) {
+  auto tx = begin();
+  if (!tx) return Error{tx.error()};
+  std::int64_t annotationId = 0;
+  {
+    auto s = impl_->prepare("SELECT id FROM annotations WHERE event_id = ?1 AND annotator = ?2",
+                            "find annotation");
+    if (!s) return Error{s.error()};
+    Query q(*s);
+    q.bind(1, ref.eventId).bind(2, ref.annotator);
+    const int rc = q.step();
+    if (rc == detail::kDone) return tx->commit();  // nothing to remove
+    if (rc != detail::kRow) return impl_->error("find annotation");
+    annotationId = q.i64(0);
+  }
+  for (const char* sql : {"DELETE FROM annotation_labels WHERE annotation_id = ?1",
+                          "DELETE FROM annotations WHERE id = ?1"}) {
+    auto s = impl_->prepare(sql, "remove annotation");
+    if (!s) return Error{s.error()};
+    Query q(*s);
+    q.bind(1, annotationId);
+    if (q.step() != detail::kDone) return impl_->error("remove annotation");
+  }
+  if (auto a = impl_->audit(ref.annotator, "remove_annotation", "annotations", annotationId,
+                            "event " + std::to_string(ref.eventId));
+      !a) {
+    return Error{a.error()};
+  }
+  return tx->commit();
+}
+
 namespace {
 
 // Label keys (scheme order) per annotation id, optionally only those of one event.

@@ -108,6 +108,9 @@ std::string formatReportMarkdown(const Report& r) {
     out += "\n";
   }
   out += "\nCells: count (percentage of the base) [Wilson 95 % interval, %].\n";
+  if (r.turnsLeftOut > 0)
+    out += "Turns are not kicks: " + std::to_string(r.turnsLeftOut) +
+           " labeled turn event(s) left out.\n";
   if (!r.agreement.empty()) {
     out +=
         "\n## Annotator agreement\n\n| Label | Events (≥2 annotators) | Agreeing | Kappa |\n"
@@ -217,6 +220,7 @@ std::string formatReportJson(const Report& r) {
          {"agreement", agreement},
          {"disagreements", disagreements},
          {"action_agreement", actions}};
+  j["turns_left_out"] = r.turnsLeftOut;
   if (!r.compareA.empty()) j["compared"] = {r.compareA, r.compareB};
   if (r.suggestions) {
     const auto opt = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };

@@ -123,8 +123,15 @@ core::Result<Report> buildReport(db::Database& db, const ReportOptions& options)
   // Rows that count: labeled; one per event unless grouping by annotator.
   std::vector<const db::EventAnnotation*> counted;
   std::map<std::int64_t, std::vector<const db::EventAnnotation*>> byEvent;
+  std::set<std::int64_t> turns;
   for (const auto& r : *all) {
     if (!labeled(r.annotation)) continue;
+    // Table 4.1 is about kicks: a labeled turn is left out (and counted apart), so one key on a
+    // turn never makes it a kick of the table (issue 24).
+    if (r.event.action == "turn") {
+      turns.insert(r.event.id);
+      continue;
+    }
     byEvent[r.event.id].push_back(&r);
   }
   for (const auto& [eventId, rows] : byEvent) {
@@ -141,6 +148,7 @@ core::Result<Report> buildReport(db::Database& db, const ReportOptions& options)
 
   Report report;
   report.groupBy = options.groupBy;
+  report.turnsLeftOut = static_cast<int>(turns.size());
   std::set<std::string> groupSet;
   for (const auto* r : counted) groupSet.insert(groupKey(*r, options.groupBy));
   report.groups.assign(groupSet.begin(), groupSet.end());

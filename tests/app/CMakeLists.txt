@@ -112,3 +112,6 @@ set_tests_properties(app_live_input_tests PROPERTIES
 set_tests_properties(app_real_input_tests PROPERTIES COST 1000)
 set_tests_properties(app_tests PROPERTIES COST 500)
 set_tests_properties(app_live_tests app_live_input_tests PROPERTIES COST 300)
+
+# The label panel's rule (issue 24) on the plain LabelSheet model: no widgets, no database.
+kicklab_add_test(kicklab_label_sheet_tests SOURCES label_sheet_test.cpp LIBS kicklab_app)

@@ -52,14 +52,8 @@ TEST(LabelSuggestions, CertainFromTheThresholdOnUnknownAndMissingLabelsAreUncert
   EXPECT_EQ(kept[1].key, "b");
 }
 
-TEST(LabelSuggestions, AcceptingSetsYesClearsNoAndKeepsWhatUnknownLabelsHave) {
+TEST(LabelSuggestions, DescriptionsSayTheValueAndConfidence) {
   using V = db::SuggestedValue;
-  const std::vector<db::Suggestion> g{
-      suggestion("yes", V::kYes, 0.9), suggestion("no", V::kNo, 0.9),
-      suggestion("unknownOn", V::kUnknown, 0.0), suggestion("unknownOff", V::kUnknown, 0.0)};
-  EXPECT_EQ(acceptedLabels({"no", "unknownOn", "other"}, g),
-            (std::set<std::string>{"yes", "unknownOn", "other"}));
-  EXPECT_EQ(acceptedLabels({}, g), (std::set<std::string>{"yes"}));
   EXPECT_EQ(describeSuggestion(suggestion("x", V::kYes, 0.934)), "suggested: yes (0.93)");
   EXPECT_EQ(describeSuggestion(suggestion("x", V::kNo, 0.88)), "suggested: no (0.88)");
   EXPECT_EQ(describeSuggestion(suggestion("x", V::kUnknown, 0.0)), "suggested: unknown");
@@ -141,118 +135,121 @@ TEST_F(SuggestionsTest, PanelShowsSuggestionsUntilThePersonConfirmsTheEvent) {
   EXPECT_FALSE(box("moved")->font().italic());
   EXPECT_FALSE(box("moved")->toolTip().contains("suggested"));
 
-  // One label hotkey confirms the event: from then on the boxes are the person's labels, as
-  // before, with the suggestion still in the tooltip.
+  // A label hotkey makes a draft (issue 24): the toggled label is the person's, every other box
+  // still shows its suggestion, and what the panel shows is what is stored.
   show(stored_.certain);
   key(Qt::Key_Q);  // badView, suggested no
-  EXPECT_EQ(storedLabels(stored_.certain), std::vector<std::string>{"badView"});
+  EXPECT_EQ(storedLabels(stored_.certain),
+            (std::vector<std::string>{"badView", "moved", "balldirection"}));
   EXPECT_EQ(w().undoStack().count(), 1);
-  for (const char* k : {"badView", "moved", "fall"}) {
-    EXPECT_EQ(suggestionShown(k), "") << k;
-    EXPECT_FALSE(box(k)->font().italic()) << k;
-  }
+  EXPECT_EQ(box("badView")->property("source").toString(), "touched");
   EXPECT_TRUE(box("badView")->isChecked());
-  EXPECT_EQ(box("moved")->checkState(), Qt::Unchecked);  // suggested yes, not the person's
-  EXPECT_TRUE(box("moved")->toolTip().contains("suggested: yes (0.93)"));
+  EXPECT_TRUE(box("badView")->font().bold());
+  for (const char* k : {"moved", "fall"}) {
+    EXPECT_NE(suggestionShown(k), "") << k << ": the first toggle hid the other suggestions";
+    EXPECT_TRUE(box(k)->font().italic()) << k;
+  }
+  EXPECT_EQ(box("moved")->checkState(), Qt::Checked);
+  EXPECT_TRUE(w().labelPanel()->returnText().contains("1 yours"))
+      << w().labelPanel()->returnText().toStdString();
   EXPECT_TRUE(w().session().events()[indexOf(stored_.certain)].labeled);
 
-  // A click on a box showing a suggestion toggles the stored label, as its hotkey does.
+  // A click on a box showing a suggestion flips what it shows, as its hotkey does.
   show(stored_.uncertain);
   ASSERT_EQ(box("fall")->checkState(), Qt::Checked);  // suggested yes
   box("fall")->click();
-  EXPECT_EQ(storedLabels(stored_.uncertain), std::vector<std::string>{"fall"});
-  EXPECT_TRUE(box("fall")->isChecked());
-  EXPECT_EQ(suggestionShown("fall"), "");
+  EXPECT_TRUE(storedLabels(stored_.uncertain).empty());
+  EXPECT_TRUE(confirmedInDatabase(stored_.uncertain));
+  EXPECT_FALSE(box("fall")->isChecked());
+  EXPECT_EQ(box("fall")->property("source").toString(), "touched");
+  EXPECT_EQ(suggestionShown("oppgoal"), "unknown");
 }
 
-TEST_F(SuggestionsTest, ReturnAcceptsInOnePutAnnotationAndOneUndoStepThenMovesOn) {
-  const int n = static_cast<int>(w().session().events().size());
-  // The person has set oppgoal (suggested unknown) and badView (suggested no) already.
+// Issue 24: Return stores exactly what the panel shows, once; on a confirmed event it only moves
+// on; undo goes to the event it changes and names it.
+TEST_F(SuggestionsTest, ReturnStoresWhatIsShownInOneUndoStepThenMovesOn) {
+  // The person toggles oppgoal (suggested unknown) and badView (suggested no) first.
   show(stored_.uncertain);
   key(Qt::Key_Z);  // oppgoal
   key(Qt::Key_Q);  // badView
-  ASSERT_EQ(storedLabels(stored_.uncertain), (std::vector<std::string>{"badView", "oppgoal"}));
+  const std::vector<std::string> shown{"badView", "fall", "oppgoal"};
+  ASSERT_EQ(storedLabels(stored_.uncertain), shown) << "every toggle stores the whole sheet";
   const int steps = w().undoStack().count();
   const std::int64_t auditBefore = lastAuditId();
   const int at = indexOf(stored_.uncertain);
 
   key(Qt::Key_Return);
-  // fall (yes) set, badView (no) cleared, oppgoal (unknown) left as it was.
-  EXPECT_EQ(storedLabels(stored_.uncertain), (std::vector<std::string>{"fall", "oppgoal"}));
+  EXPECT_EQ(storedLabels(stored_.uncertain), shown) << "Return threw the corrections away";
   EXPECT_EQ(w().undoStack().count(), steps + 1);
-  // The audit rows of one putAnnotation: one per changed label, of the one annotation.
-  const auto audit = auditAfter(auditBefore);
-  ASSERT_EQ(audit.size(), 2u);
-  std::set<std::pair<std::string, std::string>> changes;
-  for (const auto& a : audit) {
-    EXPECT_EQ(a.actor, "tester");
-    EXPECT_EQ(a.entity, "annotations");
-    EXPECT_EQ(a.entityId, audit.front().entityId);
-    changes.emplace(a.action, a.detail);
-  }
-  EXPECT_EQ(changes, (std::set<std::pair<std::string, std::string>>{{"set_label", "fall"},
-                                                                    {"clear_label", "badView"}}));
-  EXPECT_EQ(w().events().current(), at + 1 < n ? at + 1 : at) << "moves to the next event";
-  EXPECT_TRUE(window_->statusText().contains("suggestions accepted"))
+  EXPECT_EQ(auditAfter(auditBefore).size(), 0u) << "what was shown was stored already";
+  EXPECT_GT(w().events().current(), at) << "moves to the next event";
+  EXPECT_TRUE(window_->statusText().contains("stored as shown"))
       << window_->statusText().toStdString();
 
-  // One Ctrl+Z restores the labels before, in one putAnnotation again.
-  const std::int64_t auditAccepted = lastAuditId();
+  // Ctrl+Z goes back to the event it changes: the draft again, then the toggles one by one.
   key(Qt::Key_Z, Qt::ControlModifier);
-  EXPECT_EQ(storedLabels(stored_.uncertain), (std::vector<std::string>{"badView", "oppgoal"}));
-  EXPECT_EQ(auditAfter(auditAccepted).size(), 2u);
-  key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(w().events().current(), at) << "undo changed an event that is not on screen";
+  EXPECT_TRUE(window_->statusText().contains("undone")) << window_->statusText().toStdString();
+  EXPECT_TRUE(window_->statusText().contains(QStringLiteral("event %1 (").arg(at + 1)))
+      << window_->statusText().toStdString();
+  EXPECT_EQ(box("badView")->property("source").toString(), "touched");
+  key(Qt::Key_Z, Qt::ControlModifier);
   EXPECT_EQ(storedLabels(stored_.uncertain), (std::vector<std::string>{"fall", "oppgoal"}));
+  key(Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_FALSE(confirmedInDatabase(stored_.uncertain)) << "undo of the first change";
+  EXPECT_EQ(suggestionShown("oppgoal"), "unknown");
+  for (int i = 0; i < 3; ++i) key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(storedLabels(stored_.uncertain), shown);
 
-  // An event nobody confirmed: its suggested yes labels become the person's.
+  // An event nobody labeled: the button does what Return does.
   show(stored_.certain);
   const int certainAt = indexOf(stored_.certain);
   ASSERT_FALSE(confirmedInDatabase(stored_.certain));
-  w().labelPanel()->acceptButton()->click();  // the button does what Return does
+  w().labelPanel()->confirmButton()->click();
   EXPECT_EQ(storedLabels(stored_.certain), (std::vector<std::string>{"moved", "balldirection"}));
   EXPECT_TRUE(w().session().events()[certainAt].labeled);
-  EXPECT_EQ(w().events().current(), certainAt + 1 < n ? certainAt + 1 : certainAt);
-  // Undo clears them again; the annotation row stays, so the event stays confirmed (by a person
-  // who has set no label).
+  EXPECT_GT(w().events().current(), certainAt);
   key(Qt::Key_Z, Qt::ControlModifier);
-  EXPECT_TRUE(storedLabels(stored_.certain).empty());
-  EXPECT_TRUE(confirmedInDatabase(stored_.certain));
+  EXPECT_EQ(w().events().current(), certainAt);
+  EXPECT_FALSE(confirmedInDatabase(stored_.certain)) << "unlabeled again";
 
-  // Accepting again what is already stored writes nothing but still moves on.
+  // Return on a confirmed event writes nothing and moves on.
   show(stored_.uncertain);
   const std::int64_t auditSame = lastAuditId();
-  const int stepsSame = w().undoStack().count();
+  const int stepsSame = w().undoStack().index();
+  key(Qt::Key_Z);  // oppgoal off: the person's correction of a confirmed event
   key(Qt::Key_Return);
-  EXPECT_EQ(auditAfter(auditSame).size(), 0u);
-  EXPECT_EQ(w().undoStack().count(), stepsSame);
-  EXPECT_TRUE(window_->statusText().contains("already agree"))
+  EXPECT_EQ(storedLabels(stored_.uncertain), (std::vector<std::string>{"badView", "fall"}))
+      << "Return reverted a confirmed event";
+  EXPECT_EQ(auditAfter(auditSame).size(), 1u);
+  EXPECT_EQ(w().undoStack().index(), stepsSame + 1);
+  EXPECT_TRUE(window_->statusText().contains("confirmed already"))
       << window_->statusText().toStdString();
 }
 
-TEST_F(SuggestionsTest, ReturnOnAnEventWithoutSuggestionsOnlySaysSo) {
+TEST_F(SuggestionsTest, ReturnOnAnEventWithoutSuggestionsStoresNoLabelAndMovesOn) {
   int plain = -1;
-  for (int i = 0; i < static_cast<int>(w().session().events().size()) && plain < 0; ++i)
-    if (w().session().events()[i].suggestions.empty()) plain = i;
+  for (int i = 0; i < w().events().rowCount() && plain < 0; ++i)
+    if (w().session().events()[w().events().eventAt(i)].suggestions.empty())
+      plain = w().events().eventAt(i);
   ASSERT_GE(plain, 0);
   w().events().setCurrent(plain);
   const std::int64_t id = currentEventId();
-  const std::int64_t auditBefore = lastAuditId();
+  EXPECT_TRUE(w().labelPanel()->returnText().contains("0 on"))
+      << w().labelPanel()->returnText().toStdString();
   key(Qt::Key_Return);
-  EXPECT_EQ(w().events().current(), plain);
-  EXPECT_EQ(w().undoStack().count(), 0);
-  EXPECT_EQ(auditAfter(auditBefore).size(), 0u);
-  EXPECT_FALSE(confirmedInDatabase(id));
-  EXPECT_TRUE(window_->statusText().contains("has no suggestions"))
-      << window_->statusText().toStdString();
+  EXPECT_NE(w().events().current(), plain);
+  EXPECT_TRUE(confirmedInDatabase(id));
+  EXPECT_TRUE(storedLabels(id).empty());
   // The keypad's Enter is the same key.
   show(stored_.partial);
   key(Qt::Key_Enter);
   EXPECT_EQ(storedLabels(stored_.partial), std::vector<std::string>{"moved"});
 }
 
-// Return while the comment is being edited stores the comment (docs/labeling-app.md); it does
-// not accept the suggestions.
-TEST_F(SuggestionsTest, ReturnInTheCommentStoresItAndAcceptsNothing) {
+// Return while the comment is being edited stores the comment (docs/labeling-app.md) with what
+// the boxes show, as a draft; the next Return confirms it.
+TEST_F(SuggestionsTest, ReturnInTheCommentStoresItAndConfirmsNothing) {
   show(stored_.certain);
   key(Qt::Key_Return, Qt::ControlModifier);
   auto* edit = w().labelPanel()->commentEdit();
@@ -264,14 +261,17 @@ TEST_F(SuggestionsTest, ReturnInTheCommentStoresItAndAcceptsNothing) {
   auto a = db.annotation(stored_.certain, "tester");
   ASSERT_TRUE(a.ok() && a->has_value());
   EXPECT_EQ((*a)->comment, "check the video");
-  EXPECT_TRUE((*a)->labels.empty()) << "Return in the comment accepted the suggestions";
+  EXPECT_EQ((*a)->labels, (std::vector<std::string>{"moved", "balldirection"}))
+      << "what the boxes showed is stored with the comment";
   EXPECT_EQ(currentEventId(), stored_.certain);
-  // With the keys back, Return accepts.
+  EXPECT_EQ(suggestionShown("moved"), "yes") << "still a draft";
+  // With the keys back, Return confirms.
   key(Qt::Key_Return);
+  EXPECT_NE(currentEventId(), stored_.certain);
   EXPECT_EQ(storedLabels(stored_.certain), (std::vector<std::string>{"moved", "balldirection"}));
   a = readBack().annotation(stored_.certain, "tester");
   ASSERT_TRUE(a.ok() && a->has_value());
-  EXPECT_EQ((*a)->comment, "check the video") << "accepting kept the comment";
+  EXPECT_EQ((*a)->comment, "check the video") << "confirming kept the comment";
 }
 
 TEST_F(SuggestionsTest, FilterAndColumnShowWhichSuggestionsAreUncertain) {

@@ -128,8 +128,8 @@ TEST_F(WindowTest, CommentIsStoredAndUndone) {
   EXPECT_EQ(w().undoStack().count(), 1);
   key(Qt::Key_Z, Qt::ControlModifier);
   stored = db.annotation(id, "tester");
-  ASSERT_TRUE(stored.ok() && stored->has_value());
-  EXPECT_EQ((*stored)->comment, "");
+  ASSERT_TRUE(stored.ok());
+  EXPECT_FALSE(stored->has_value()) << "the comment was the event's first change: undo unlabels it";
 }
 
 TEST_F(WindowTest, NavigationSeeksTheVideoToTheEventsSyncedFrame) {

@@ -115,6 +115,32 @@ TEST_P(DatabaseTest, LabelChangesAreAudited) {
   EXPECT_EQ((*a)->labels, std::vector<std::string>{"oppgoal"});
 }
 
+TEST_P(DatabaseTest, RemovingAnAnnotationLeavesTheEventUnlabeledAndIsAudited) {
+  Database db = openStore();
+  const auto s = seed(db);
+  const AnnotationRef ref{s.events[0], "bob", "test"};
+  ASSERT_TRUE(db.putAnnotation(ref, {"moved", "oppgoal"}, "look"));
+  ASSERT_TRUE(db.putAnnotation({s.events[0], "eve", "test"}, {"moved"}, ""));
+  auto start = db.audit();
+  ASSERT_TRUE(start);
+  ASSERT_TRUE(db.removeAnnotation(ref));
+  auto a = db.annotation(s.events[0], "bob");
+  ASSERT_TRUE(a);
+  EXPECT_FALSE(a->has_value());
+  auto other = db.annotation(s.events[0], "eve");
+  ASSERT_TRUE(other && other->has_value()) << "another annotator's annotation went too";
+  auto rows = db.audit(start->back().id);
+  ASSERT_TRUE(rows);
+  ASSERT_EQ(rows->size(), 1u);
+  EXPECT_EQ((*rows)[0].action, "remove_annotation");
+  EXPECT_EQ((*rows)[0].actor, "bob");
+  // None there: nothing changes, no audit row.
+  ASSERT_TRUE(db.removeAnnotation(ref));
+  rows = db.audit(start->back().id);
+  ASSERT_TRUE(rows);
+  EXPECT_EQ(rows->size(), 1u);
+}
+
 TEST_P(DatabaseTest, BadLabelChangesAreRejectedWithoutChange) {
   Database db = openStore();
   const auto s = seed(db);

@@ -155,6 +155,11 @@ class Database {
   Status putAnnotation(const AnnotationRef& ref, const std::vector<std::string>& labels,
                        const std::string& comment);
 
+  /// Removes the annotator's annotation of the event (labels and comment), one audit row
+  /// "remove_annotation"; none there: nothing changes. The undo of a first change to an event
+  /// (issue 24): the event is unlabeled by this person again.
+  Status removeAnnotation(const AnnotationRef& ref);
+
   // --- Label suggestions (`replay suggest`), apart from people's annotations. ---
   /// Makes the event's suggestions exactly `suggestions` (all of `eventId`; keys unique), in one
   /// committed transaction with one audit row (actor kSuggestionAnnotator, action "suggest") per

@@ -129,6 +129,8 @@ struct Report {
   std::vector<ActionAgreement> actions;
   std::vector<KickPoint> kicks;
   std::optional<SuggestionComparison> suggestions;
+  /// Labeled turn events (action "turn"): not kicks, left out of every row.
+  int turnsLeftOut = 0;
 };
 
 core::Result<Report> buildReport(db::Database& db, const ReportOptions& options);
