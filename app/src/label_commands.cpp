@@ -36,13 +36,20 @@ bool SetLabelCommand::mergeWith(const QUndoCommand* other) {
 }
 
 SetCommentCommand::SetCommentCommand(AnnotationModel& model, std::int64_t eventId,
-                                     std::string before, std::string after)
-    : model_(model), eventId_(eventId), before_(std::move(before)), after_(std::move(after)) {
+                                     std::string before, std::string after,
+                                     std::optional<std::pair<LabelSnapshot, LabelSnapshot>> sheet)
+    : model_(model),
+      eventId_(eventId),
+      before_(std::move(before)),
+      after_(std::move(after)),
+      sheet_(std::move(sheet)) {
   setText(QObject::tr("comment · %1").arg(model_.eventName(eventId_)));
 }
 
 void SetCommentCommand::redo() {
   model_.goTo(eventId_);
+  if (sheet_ && !model_.writeSnapshot(eventId_, sheet_->second, QObject::tr("labels as shown")))
+    return setObsolete(true);
   if (!model_.writeComment(eventId_, after_)) return setObsolete(true);
   if (!first_) model_.announce(QObject::tr("redone: %1").arg(text()));
   first_ = false;
@@ -51,14 +58,16 @@ void SetCommentCommand::redo() {
 void SetCommentCommand::undo() {
   model_.goTo(eventId_);
   if (!model_.writeComment(eventId_, before_)) return setObsolete(true);
+  if (sheet_ && !model_.writeSnapshot(eventId_, sheet_->first, QObject::tr("undo of the comment")))
+    return setObsolete(true);
   model_.announce(QObject::tr("undone: %1").arg(text()));
 }
 
 bool SetCommentCommand::mergeWith(const QUndoCommand* other) {
   const auto* o = static_cast<const SetCommentCommand*>(other);
-  if (o->eventId_ != eventId_) return false;
+  if (o->eventId_ != eventId_ || o->sheet_) return false;
   after_ = o->after_;
-  if (after_ == before_) setObsolete(true);
+  if (after_ == before_ && !sheet_) setObsolete(true);
   return true;
 }
 

@@ -10,8 +10,10 @@
 
 #include <QUndoCommand>
 #include <cstdint>
+#include <optional>
 #include <set>
 #include <string>
+#include <utility>
 
 #include "label_sheet.h"
 
@@ -35,10 +37,14 @@ class SetLabelCommand : public QUndoCommand {
   bool first_ = true;
 };
 
+/// A comment edit. On an event without an annotation a comment makes one: `sheet` then holds
+/// the label snapshots before and after (what the boxes show, stored as a draft, label_sheet.h),
+/// written before the comment on redo and after it on undo, so undo leaves no annotation.
 class SetCommentCommand : public QUndoCommand {
  public:
   SetCommentCommand(AnnotationModel& model, std::int64_t eventId, std::string before,
-                    std::string after);
+                    std::string after,
+                    std::optional<std::pair<LabelSnapshot, LabelSnapshot>> sheet = std::nullopt);
   void redo() override;
   void undo() override;
   int id() const override { return 2; }
@@ -48,6 +54,7 @@ class SetCommentCommand : public QUndoCommand {
   AnnotationModel& model_;
   std::int64_t eventId_;
   std::string before_, after_;
+  std::optional<std::pair<LabelSnapshot, LabelSnapshot>> sheet_;
   bool first_ = true;
 };
 

@@ -477,12 +477,9 @@ void LabelPanel::commitComment() {
   if (sheet.state() == SheetState::kOpen || sheet.state() == SheetState::kSuggested) {
     // A comment makes an annotation: what the boxes show is stored with it, as a draft, so the
     // suggestions stay on screen and what is stored is what is shown.
-    undo_.beginMacro(tr("comment · %1").arg(annotations_.eventName(id)));
-    undo_.push(new StoreSheetCommand(annotations_, id, annotations_.snapshot(),
-                                     LabelSnapshot{sheet.shownSet(), LabelDraft{}},
-                                     tr("stored as shown (draft)")));
-    undo_.push(new SetCommentCommand(annotations_, id, annotations_.comment(), text));
-    undo_.endMacro();
+    undo_.push(new SetCommentCommand(
+        annotations_, id, annotations_.comment(), text,
+        std::make_pair(annotations_.snapshot(), LabelSnapshot{sheet.shownSet(), LabelDraft{}})));
     return;
   }
   undo_.push(new SetCommentCommand(annotations_, id, annotations_.comment(), text));

@@ -1,7 +1,8 @@
 #pragma once
 // What the labeling app makes of `replay suggest`'s suggestions (db::Suggestion, issue 16): how
-// certain an event's suggestions are, the label set that accepting them gives, and how one is
-// shown. Pure functions over db records; no database access, no Qt widgets.
+// certain an event's suggestions are and how one is described (what the label panel shows and
+// stores of them: label_sheet.h). Pure functions over db records; no database access, no Qt
+// widgets.
 
 #include <QString>
 #include <set>

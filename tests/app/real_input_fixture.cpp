@@ -322,23 +322,28 @@ void RealInput::expectHotkeysOwnTheKeyboard(const std::string& after, const std:
     if (label != avoidLabel && probes.size() < 2) probes.emplace_back(k, label);
   const std::int64_t id = currentEventId();
   ASSERT_GT(id, 0) << title().text.toStdString();
-  const StoredLabels start = labels(annotator);
-  StoredLabels want = start;
-  const auto toggle = [&want, id](const std::string& label) {
-    auto& set = want[id];
-    if (!set.erase(label)) set.insert(label);
-    if (set.empty()) want.erase(id);
-  };
+  // A toggle flips what the box shows (on an event not yet confirmed it stores the whole sheet,
+  // label_sheet.h): each key changes the stored labels of the event, each Ctrl+Z restores
+  // exactly the state before.
+  std::vector<StoredLabels> states{labels(annotator)};
   for (const auto& [k, label] : probes) {
     key(k);
-    toggle(label);
-    EXPECT_TRUE(waitLabels([&](const StoredLabels& l) { return l == want; }, annotator))
+    const StoredLabels was = states.back();
+    EXPECT_TRUE(waitLabels(
+        [&](const StoredLabels& l) {
+          const auto a = l.find(id), b = was.find(id);
+          const bool inA = a != l.end() && a->second.count(label);
+          const bool inB = b != was.end() && b->second.count(label);
+          return inA != inB;
+        },
+        annotator))
         << k.toStdString() << " did not toggle " << label << " of event " << id;
+    states.push_back(labels(annotator));
   }
   for (auto it = probes.rbegin(); it != probes.rend(); ++it) {
     key("ctrl+z");
-    toggle(it->second);
-    EXPECT_TRUE(waitLabels([&](const StoredLabels& l) { return l == want; }, annotator))
+    states.pop_back();
+    EXPECT_TRUE(waitLabels([&](const StoredLabels& l) { return l == states.back(); }, annotator))
         << "Ctrl+Z did not undo " << it->second << " of event " << id;
   }
   // Space, twice

@@ -295,34 +295,36 @@ class RealInputWithSuggestions : public RealInput {
   StoredSuggestions stored_;
 };
 
-TEST_F(RealInputWithSuggestions, ReturnAcceptsTheSuggestionsAndUndoRestores) {
+TEST_F(RealInputWithSuggestions, ReturnStoresWhatIsShownAndUndoGoesBackToTheEvent) {
   ASSERT_GT(stored_.certain, 0);
   goTo(stored_.certain);
   const int at = title().event;
   key("Return");
   const std::set<std::string> accepted{"moved", "balldirection"};
   EXPECT_TRUE(waitLabels([&](const StoredLabels& l) { return on(l, stored_.certain) == accepted; }))
-      << "Return did not accept the suggestions of event " << stored_.certain;
-  EXPECT_TRUE(waitTitle([at](const TitleState& t) { return t.event == at + 1; }))
-      << "Return did not move to the next event: " << last_.text.toStdString();
+      << "Return did not store the suggestions of event " << stored_.certain;
+  EXPECT_TRUE(waitTitle([at](const TitleState& t) { return t.event > at; }))
+      << "Return did not move on: " << last_.text.toStdString();
   key("ctrl+z");
   EXPECT_TRUE(waitLabels([&](const StoredLabels& l) { return on(l, stored_.certain).empty(); }))
-      << "one Ctrl+Z did not undo the accepted suggestions";
+      << "one Ctrl+Z did not undo the stored suggestions";
+  EXPECT_TRUE(waitTitle([at](const TitleState& t) { return t.event == at; }))
+      << "undo did not show the event it changed: " << last_.text.toStdString();
 
-  // Labels set before accepting: yes set, no cleared, unknown left as it was.
+  // Labels toggled before Return keep their state (issue 24); the rest is taken as suggested.
   goTo(stored_.uncertain);
-  key("z q");  // oppgoal (suggested unknown), badView (suggested no)
-  ASSERT_TRUE(waitLabels([&](const StoredLabels& l) {
-    return on(l, stored_.uncertain) == std::set<std::string>{"oppgoal", "badView"};
-  }));
+  const int uncertainAt = title().event;
+  key("z q");  // oppgoal (suggested unknown) on, badView (suggested no) on
+  const std::set<std::string> shown{"oppgoal", "badView", "fall"};
+  ASSERT_TRUE(waitLabels([&](const StoredLabels& l) { return on(l, stored_.uncertain) == shown; }));
   key("KP_Enter");
-  EXPECT_TRUE(waitLabels([&](const StoredLabels& l) {
-    return on(l, stored_.uncertain) == std::set<std::string>{"oppgoal", "fall"};
-  })) << "the keypad's Enter did not accept";
-  expectHotkeysOwnTheKeyboard("accepting suggestions");
+  EXPECT_TRUE(waitTitle([uncertainAt](const TitleState& t) { return t.event > uncertainAt; }))
+      << "the keypad's Enter did not move on: " << last_.text.toStdString();
+  EXPECT_EQ(on(labels(), stored_.uncertain), shown) << "the keypad's Enter changed the labels";
+  expectHotkeysOwnTheKeyboard("storing what is shown");
 }
 
-TEST_F(RealInputWithSuggestions, ReturnInTheCommentStoresItAndAcceptsNothing) {
+TEST_F(RealInputWithSuggestions, ReturnInTheCommentStoresItAndConfirmsNothing) {
   goTo(stored_.certain);
   const int at = title().event;
   key("ctrl+Return");
@@ -331,12 +333,13 @@ TEST_F(RealInputWithSuggestions, ReturnInTheCommentStoresItAndAcceptsNothing) {
   key("Return");
   EXPECT_TRUE(waitComment(stored_.certain, "look again")) << comment(stored_.certain);
   QTest::qWait(200);
-  EXPECT_TRUE(on(labels(), stored_.certain).empty()) << "Return in the comment accepted";
-  EXPECT_EQ(title().event, at);
+  const std::set<std::string> shown{"moved", "balldirection"};
+  EXPECT_EQ(on(labels(), stored_.certain), shown) << "the comment is stored with what is shown";
+  EXPECT_EQ(title().event, at) << "Return in the comment moved on";
   key("Return");
-  EXPECT_TRUE(waitLabels([&](const StoredLabels& l) {
-    return on(l, stored_.certain) == std::set<std::string>{"moved", "balldirection"};
-  })) << "Return after the comment edit did not accept";
+  EXPECT_TRUE(waitTitle([at](const TitleState& t) { return t.event > at; }))
+      << "Return after the comment edit did not move on";
+  EXPECT_EQ(on(labels(), stored_.certain), shown);
   EXPECT_EQ(comment(stored_.certain), "look again");
 }
 
