@@ -53,7 +53,8 @@ LabelPanel::LabelPanel(Session& session, AnnotationModel& annotations, EventList
   header_->setWordWrap(true);
   header_->setFixedHeight(2 * fontMetrics().lineSpacing() + 4);
   progress_->setTextFormat(Qt::RichText);
-  progress_->setFixedHeight(fontMetrics().lineSpacing() + 2);
+  progress_->setWordWrap(true);
+  progress_->setFixedHeight(2 * fontMetrics().lineSpacing() + 4);
   next_->setTextFormat(Qt::PlainText);
   next_->setWordWrap(true);
   next_->setFixedHeight(2 * fontMetrics().lineSpacing() + 4);
@@ -222,10 +223,10 @@ void LabelPanel::rebuildBoxes() {
       {db::LabelGroup::kBasis, tr("Basis")},
       {db::LabelGroup::kSituation, tr("Situation")},
       {db::LabelGroup::kResult, tr("Result")}};
-  // Every box as wide as the widest text any box can show (bold italic, "unknown" or a
-  // confidence below): the panel's size does not follow the event.
+  // Every box as wide as the widest text any box can show (italic, "unknown" or a confidence
+  // below; a touched label is underlined, which takes no width): the panel's size does not
+  // follow the event.
   QFont wide = font();
-  wide.setBold(true);
   wide.setItalic(true);
   const QFontMetrics fm(wide);
   int width = fm.horizontalAdvance(tr("unknown 0.00"));
@@ -233,7 +234,7 @@ void LabelPanel::rebuildBoxes() {
     width = std::max(
         width, fm.horizontalAdvance(QStringLiteral("[W] ") + QString::fromStdString(label.key)));
   width += style()->pixelMetric(QStyle::PM_IndicatorWidth) +
-           style()->pixelMetric(QStyle::PM_CheckBoxLabelSpacing) + 6;
+           style()->pixelMetric(QStyle::PM_CheckBoxLabelSpacing) + 4;
   constexpr int kColumns = 3;
   for (const auto& [group, title] : groups) {
     auto* box = new QGroupBox(title, boxesHost_);
@@ -309,11 +310,11 @@ void LabelPanel::updateHeader() {
   if (!annotatorWarning_.isEmpty())
     who += QStringLiteral(" <span style='color:#c07000'>⚠ %1</span>")
                .arg(annotatorWarning_.toHtmlEscaped());
-  progress_->setText(tr("%1 of %2 kicks labeled by you · %3 uncertain suggestions left · %4")
+  progress_->setText(tr("%1<br>%2 of %3 kicks labeled by you · %4 uncertain suggestions left")
+                         .arg(who)
                          .arg(labeled)
                          .arg(kicks)
-                         .arg(uncertain)
-                         .arg(who));
+                         .arg(uncertain));
 
   const int i = events_.current();
   if (i < 0 || i >= static_cast<int>(session_.events().size())) {
@@ -398,7 +399,7 @@ void LabelPanel::updateBoxes() {
       }
       case LabelSource::kTouched:
         second = tr("yours");
-        font.setBold(true);
+        font.setUnderline(true);
         source = QStringLiteral("touched");
         break;
       case LabelSource::kStored:

@@ -10,12 +10,12 @@
 // value is italic and tinted (blue when certain, orange when unknown or below
 // kCertainConfidence), checked for yes, unchecked for no, partially checked for unknown, with
 // "yes 0.93" / "no 0.88" / "unknown" on its second line; a label the annotator toggled in a draft
-// is bold with "yours" there; a confirmed label is plain. The box's dynamic property "suggestion"
-// is "yes", "no" or "unknown" while it shows a suggestion, "" otherwise; "source" is "suggested",
-// "touched", "stored" or "none". Every box has two lines whatever it shows, so the panel keeps
-// its height and width from event to event. The tooltip has the label's text and, with a
-// suggestion, "suggested: yes (0.93)", the evidence and the rule set.
-// GUI thread only; all references must outlive the panel.
+// is underlined with "yours" there; a confirmed label is plain. The box's dynamic property
+// "suggestion" is "yes", "no" or "unknown" while it shows a suggestion, "" otherwise; "source" is
+// "suggested", "touched", "stored" or "none". Every box has two lines whatever it shows, so the
+// panel keeps its height and width from event to event. The tooltip has the label's text and, with
+// a suggestion, "suggested: yes (0.93)", the evidence and the rule set. GUI thread only; all
+// references must outlive the panel.
 
 #include <QPointer>
 #include <QString>

@@ -502,6 +502,7 @@ void MainWindow::chooseAnnotator() {
   annotatorWarning_.clear();
   QSettings().setValue("annotator", name);
   if (workspace_) workspace_->labelPanel()->setAnnotatorNote(name, {});
+  showStatus(tr("annotator: %1").arg(name));
   if (workspace_) {
     workspace_->session().setAnnotator(name.toStdString());
     workspace_->undoStack().clear();

@@ -31,23 +31,31 @@ SyncPanel::SyncPanel(Session& session, TimeCursor& cursor, QWidget* parent)
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->setFocusPolicy(Qt::NoFocus);
   moment_->setFocusPolicy(Qt::NoFocus);
-  auto* mark = new QPushButton(tr("Mark video frame as this moment"), this);
+  auto* mark = new QPushButton(tr("Mark this frame"), this);
   auto* store = new QPushButton(tr("Store manual sync"), this);
   auto* clear = new QPushButton(tr("Clear points"), this);
   for (auto* b : {mark, store, clear}) b->setFocusPolicy(Qt::NoFocus);
+  // Narrow enough for a laptop's side dock (issue 24): the moment on a row of its own, the
+  // buttons below it, the status line cut rather than widening the dock.
+  moment_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  moment_->setMinimumContentsLength(12);
+  status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  status_->setMinimumWidth(1);
   auto* row = new QHBoxLayout;
   row->addWidget(new QLabel(tr("Log moment"), this));
   row->addWidget(moment_, 1);
-  row->addWidget(mark);
   auto* row2 = new QHBoxLayout;
-  row2->addWidget(status_, 1);
-  row2->addWidget(clear);
+  row2->addWidget(mark);
   row2->addWidget(store);
+  auto* row3 = new QHBoxLayout;
+  row3->addWidget(status_, 1);
+  row3->addWidget(clear);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(table_, 1);
   layout->addLayout(row);
   layout->addLayout(row2);
+  layout->addLayout(row3);
 
   connect(mark, &QPushButton::clicked, this, qOverload<>(&SyncPanel::markPoint));
   connect(store, &QPushButton::clicked, this, &SyncPanel::storeManualSync);

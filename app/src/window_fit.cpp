@@ -30,15 +30,21 @@ void fitIntoScreen(QWidget& window) {
   const QRect avail = screen->availableGeometry();
   const QSize extra = frameExtra(window);
   const QSize most = avail.size() - extra;
-  const QSize size(std::min(window.width(), most.width()),
-                   std::min(window.height(), most.height()));
-  if (size != window.size()) window.resize(size);
-  QPoint at = window.pos();
-  at.setX(std::clamp(at.x(), avail.left(),
-                     std::max(avail.left(), avail.right() - size.width() - extra.width())));
-  at.setY(std::clamp(at.y(), avail.top(),
-                     std::max(avail.top(), avail.bottom() - size.height() - extra.height())));
-  if (at != window.pos()) window.move(at);
+  if (window.width() <= most.width() && window.height() <= most.height()) {
+    QPoint at = window.pos();
+    at.setX(std::clamp(at.x(), avail.left(),
+                       std::max(avail.left(), avail.right() + 1 - window.width() - extra.width())));
+    at.setY(
+        std::clamp(at.y(), avail.top(),
+                   std::max(avail.top(), avail.bottom() + 1 - window.height() - extra.height())));
+    if (at != window.pos()) window.move(at);
+    return;
+  }
+  // Larger than the screen: maximized, which a window manager fits frame and all; without one
+  // the size that fits.
+  window.resize(most.boundedTo(window.size()));
+  window.move(avail.topLeft());
+  window.setWindowState(window.windowState() | Qt::WindowMaximized);
 }
 
 QString layoutKey(const QWidget& window) {

@@ -13,8 +13,9 @@ class QWidget;
 
 namespace kicklab::app {
 
-/// Shrinks and moves `window` (a top-level widget) into its screen's available geometry, leaving
-/// room for a window manager's frame; no change when it fits.
+/// Moves `window` (a top-level widget) into its screen's available geometry, leaving room for a
+/// window manager's frame; one larger than that is maximized (a window manager then fits it,
+/// frame and all). No change when it fits.
 void fitIntoScreen(QWidget& window);
 
 /// The QSettings key of the dock layout for `window`'s screen size: "window/state/1366x768".

@@ -15,6 +15,7 @@ add_executable(app_tests
   command_line_test.cpp
   media_test.cpp
   watchdog_test.cpp
+  annotator_loop_test.cpp
 )
 target_link_libraries(app_tests PRIVATE kicklab_app kicklab_demo kicklab_render Qt5::Test kicklab_test_support)
 # The hand-written NaoTH conformance logs of tests/logparsing.
@@ -115,3 +116,27 @@ set_tests_properties(app_live_tests app_live_input_tests PROPERTIES COST 300)
 
 # The label panel's rule (issue 24) on the plain LabelSheet model: no widgets, no database.
 kicklab_add_test(kicklab_label_sheet_tests SOURCES label_sheet_test.cpp LIBS kicklab_app)
+
+# The annotator's loop on a laptop (issue 24): Xvfb at 1366x768 and at 1280x720 with openbox,
+# in-process geometry checks and the real binary under xdotool; skipped (77) without them.
+add_executable(app_laptop_tests
+  laptop_main.cpp
+  laptop_test.cpp
+  dialog_watch.cpp
+  x_input.cpp
+  demo_fixture.cpp
+)
+target_link_libraries(app_laptop_tests PRIVATE kicklab_app kicklab_demo kicklab_render Qt5::Test kicklab_test_support)
+target_compile_definitions(app_laptop_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
+                                                    KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
+                                                    KICKLAB_APP_EXE="$<TARGET_FILE:kicklab>"
+                                                    KICKLAB_DEMO_FOLDER="demo-s7-2min-2019-v3-laptop"
+                                                    KICKLAB_DEMO_MINUTES=2.0)
+add_dependencies(app_laptop_tests kicklab)
+kicklab_configure_target(app_laptop_tests)
+foreach(screen 1366x768 1280x720)
+  add_test(NAME app_laptop_tests_${screen} COMMAND app_laptop_tests --screen ${screen})
+  set_tests_properties(app_laptop_tests_${screen} PROPERTIES
+    ENVIRONMENT "KICKLAB_DATA_DIR=${KICKLAB_DATA_DIR};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
+    SKIP_RETURN_CODE 77 TIMEOUT 300 COST 60 RESOURCE_LOCK app_laptop_demo)
+endforeach()

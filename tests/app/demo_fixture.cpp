@@ -18,6 +18,10 @@ namespace fs = std::filesystem;
 #ifndef KICKLAB_DEMO_FOLDER
 #define KICKLAB_DEMO_FOLDER "demo-s7-0.5min-2019-v3"
 #endif
+// Its length: half a minute unless a binary needs more (the laptop tests want turns).
+#ifndef KICKLAB_DEMO_MINUTES
+#define KICKLAB_DEMO_MINUTES 0.5
+#endif
 
 namespace kicklab::app::test {
 
@@ -39,7 +43,7 @@ fs::path demoGameFolder() {
   spec.home = *home;
   spec.away = *away;
   spec.seed = 7;
-  spec.minutes = 0.5;
+  spec.minutes = KICKLAB_DEMO_MINUTES;
   spec.logStyle = "2019";  // robots log whistles: the timeline tests count their ticks
   demo::DemoVideoSettings video;
   video.width = 640;

@@ -8,6 +8,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QPointer>
 #include <QProgressDialog>
@@ -86,7 +87,14 @@ void answerFile(const QString& path) {
       dir.setPath(QFileInfo(dir.absolutePath()).absolutePath());
     }
     d->setDirectory(dir);
-    d->selectFile(name);
+    // Typed into the file name field, as a user does: QFileDialog::selectFile leaves the field
+    // as it is while it has the keyboard focus (once the dialog is active), so the dialog then
+    // accepted whatever the field held, or navigated instead (issue 23's flaky hang).
+    auto* edit = d->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+    if (edit != nullptr)
+      edit->setText(name);
+    else
+      d->selectFile(name);
     static_cast<QDialog*>(d)->accept();  // QFileDialog::accept, as the dialog's Save button
   });
 }

@@ -144,7 +144,7 @@ TEST_F(SuggestionsTest, PanelShowsSuggestionsUntilThePersonConfirmsTheEvent) {
   EXPECT_EQ(w().undoStack().count(), 1);
   EXPECT_EQ(box("badView")->property("source").toString(), "touched");
   EXPECT_TRUE(box("badView")->isChecked());
-  EXPECT_TRUE(box("badView")->font().bold());
+  EXPECT_TRUE(box("badView")->font().underline());
   for (const char* k : {"moved", "fall"}) {
     EXPECT_NE(suggestionShown(k), "") << k << ": the first toggle hid the other suggestions";
     EXPECT_TRUE(box(k)->font().italic()) << k;

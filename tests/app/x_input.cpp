@@ -13,7 +13,8 @@
 
 namespace kicklab::app::test {
 
-std::optional<XServer> XServer::start(std::string& why) {
+std::optional<XServer> XServer::start(std::string& why, const std::string& size) {
+  const std::string screen = size + "x24";
   int fds[2];
   if (::pipe(fds) != 0) {
     why = "pipe() failed";
@@ -32,7 +33,7 @@ std::optional<XServer> XServer::start(std::string& why) {
     ::dup2(null, 0);
     ::dup2(null, 1);
     ::dup2(null, 2);
-    ::execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1920x1080x24", "-nolisten",
+    ::execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", screen.c_str(), "-nolisten",
              "tcp", "-noreset", static_cast<char*>(nullptr));
     ::_exit(127);
   }
@@ -69,6 +70,51 @@ XServer::~XServer() {
   ::kill(pid_, SIGTERM);
   int status = 0;
   ::waitpid(pid_, &status, 0);
+}
+
+std::optional<WindowManager> WindowManager::start(std::string& why) {
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    why = "fork() failed";
+    return std::nullopt;
+  }
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    const int null = ::open("/dev/null", O_RDWR);
+    ::dup2(null, 0);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execlp("openbox", "openbox", "--sm-disable", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Managing once it has set the EWMH check window on the root window.
+  for (int i = 0; i < 200; ++i) {
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      why = WIFEXITED(status) && WEXITSTATUS(status) == 127 ? "openbox is not installed"
+                                                            : "openbox exited at start";
+      return std::nullopt;
+    }
+    QProcess p;
+    p.start("xprop", {"-root", "_NET_SUPPORTING_WM_CHECK"});
+    if (p.waitForFinished(5000) && p.readAllStandardOutput().contains("window id"))
+      return WindowManager(pid);
+    ::usleep(50 * 1000);
+  }
+  ::kill(pid, SIGTERM);
+  ::waitpid(pid, nullptr, 0);
+  why = "openbox did not start managing the screen within 10 s (is xprop installed?)";
+  return std::nullopt;
+}
+
+WindowManager::WindowManager(WindowManager&& other) noexcept : pid_(other.pid_) {
+  other.pid_ = -1;
+}
+
+WindowManager::~WindowManager() {
+  if (pid_ <= 0) return;
+  ::kill(pid_, SIGTERM);
+  ::waitpid(pid_, nullptr, 0);
 }
 
 QString xdotool(const QStringList& args, bool* ok) {

@@ -18,8 +18,9 @@ namespace kicklab::app::test {
 /// destructor. Start it before the QApplication when the tests' own Qt should use it.
 class XServer {
  public:
-  /// The running server, or nothing with the reason in `why` (Xvfb missing or failing).
-  static std::optional<XServer> start(std::string& why);
+  /// The running server with one screen of `size` ("1920x1080"), or nothing with the reason in
+  /// `why` (Xvfb missing or failing).
+  static std::optional<XServer> start(std::string& why, const std::string& size = "1920x1080");
   XServer(XServer&& other) noexcept;
   XServer& operator=(XServer&&) = delete;
   ~XServer();
@@ -30,6 +31,22 @@ class XServer {
   XServer(pid_t pid, std::string display) : pid_(pid), display_(std::move(display)) {}
   pid_t pid_ = -1;
   std::string display_;
+};
+
+/// A window manager (Debian's openbox) on $DISPLAY, as an annotator's desktop has one: it frames,
+/// places and activates windows and keeps them inside the screen. Stopped by the destructor
+/// (and killed with the test binary).
+class WindowManager {
+ public:
+  /// Running and managing the screen (_NET_SUPPORTING_WM_CHECK set), or nothing with `why`.
+  static std::optional<WindowManager> start(std::string& why);
+  WindowManager(WindowManager&& other) noexcept;
+  WindowManager& operator=(WindowManager&&) = delete;
+  ~WindowManager();
+
+ private:
+  explicit WindowManager(pid_t pid) : pid_(pid) {}
+  pid_t pid_ = -1;
 };
 
 /// Runs `xdotool ARGS` on $DISPLAY; its standard output, trimmed. `ok` (when given) says whether

@@ -1,0 +1,342 @@
+// The annotator's loop on a laptop screen (issue 24), on Xvfb at 1366x768 or 1280x720 with a
+// window manager (laptop_main.cpp):
+// - geometry, without screenshots: every label box, the navigation buttons and the timeline lane
+//   of the current event lie inside the screen and are not cut by their parents, at start,
+//   after the window is made smaller and larger again, and after a restart; the panel keeps its
+//   place whatever the event's state;
+// - the real kicklab binary under real keys (xdotool): `f s Return` stores fall and touch as
+//   toggled and the rest as suggested, Return on a confirmed event changes nothing, undo shows
+//   the event it changes, navigation visits kicks only, F1 shows the keys.
+#include <QApplication>
+#include <QCheckBox>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QProcess>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QScreen>
+#include <QScrollArea>
+#include <QSettings>
+#include <QTest>
+#include <algorithm>
+
+#include "demo_fixture.h"
+#include "kicklab/db/database.h"
+#include "label_panel.h"
+#include "laptop_screen.h"
+#include "main_window.h"
+#include "session.h"
+#include "suggestion_fixture.h"
+#include "timeline_view.h"
+#include "workspace.h"
+#include "x_input.h"
+
+namespace kicklab::app::test {
+namespace {
+
+template <typename F>
+bool waitUntil(F done, int ms = 20000) {
+  QElapsedTimer t;
+  t.start();
+  while (!done()) {
+    if (t.elapsed() > ms) return done();
+    QTest::qWait(10);
+  }
+  return true;
+}
+
+QRect globalRect(const QWidget* w) {
+  return {w->mapToGlobal(QPoint(0, 0)), w->size()};
+}
+
+// Why `w` cannot be reached on the screen ("" when it can): hidden, outside the screen, or cut
+// by a parent (a dock too small, a scroll area).
+std::string unreachable(const QWidget* w, const QRect& part, const QString& name) {
+  const QRect screen = QGuiApplication::primaryScreen()->geometry();
+  const QRect global(w->mapToGlobal(part.topLeft()), part.size());
+  if (!w->isVisible()) return name.toStdString() + " is hidden";
+  if (!screen.contains(global))
+    return name.toStdString() + " at " + std::to_string(global.x()) + "," +
+           std::to_string(global.y()) + " " + std::to_string(global.width()) + "x" +
+           std::to_string(global.height()) + " is outside the screen";
+  if (!w->visibleRegion().contains(part))
+    return name.toStdString() + " is cut by its parent (visible " +
+           std::to_string(w->visibleRegion().boundingRect().width()) + "x" +
+           std::to_string(w->visibleRegion().boundingRect().height()) + " of " +
+           std::to_string(part.width()) + "x" + std::to_string(part.height()) + ")";
+  return {};
+}
+
+void expectEverythingReachable(MainWindow& win, const std::string& when) {
+  SCOPED_TRACE(when);
+  QTest::qWait(200);  // layouts settle after a resize
+  const QRect screen = QGuiApplication::primaryScreen()->geometry();
+  EXPECT_TRUE(screen.contains(win.frameGeometry()))
+      << "the window (" << win.frameGeometry().width() << "x" << win.frameGeometry().height()
+      << ") does not fit the screen";
+  Workspace& w = *win.workspace();
+  for (const auto& l : w.session().scheme().labels) {
+    QCheckBox* box = w.labelPanel()->box(l.key);
+    ASSERT_NE(box, nullptr) << l.key;
+    const std::string why = unreachable(box, box->rect(), QString::fromStdString(l.key));
+    EXPECT_TRUE(why.empty()) << why;
+  }
+  for (QPushButton* b : w.labelPanel()->findChildren<QPushButton*>()) {
+    const std::string why = unreachable(b, b->rect(), b->text());
+    EXPECT_TRUE(why.empty()) << why;
+  }
+  const int event = w.events().current();
+  ASSERT_GE(event, 0);
+  const int lane = w.session().events()[event].log;
+  const std::string why = unreachable(w.timeline(), w.timeline()->laneRect(lane),
+                                      QStringLiteral("timeline lane %1").arg(lane + 1));
+  EXPECT_TRUE(why.empty()) << why;
+}
+
+class Laptop : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    db_ = freshDemoCopy(std::string("laptop-") +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    stored_ = storeSuggestions(db_);
+    ASSERT_FALSE(HasFatalFailure());
+  }
+  std::unique_ptr<MainWindow> openWindow() {
+    WindowOptions o;
+    o.annotator = "tester";
+    auto win = std::make_unique<MainWindow>(o);
+    win->show();
+    EXPECT_TRUE(win->openDatabase(QString::fromStdString(db_))) << win->lastError().toStdString();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(win.get()));
+    EXPECT_TRUE(
+        waitUntil([&] { return win->workspace() && win->workspace()->session().hasTracks(); }));
+    QTest::qWait(300);
+    return win;
+  }
+  std::string db_;
+  StoredSuggestions stored_;
+};
+
+TEST_F(Laptop, EveryControlIsOnTheScreenAtStartAfterAResizeAndAfterARestart) {
+  const QRect avail = QGuiApplication::primaryScreen()->availableGeometry();
+  std::printf("screen %s, available %dx%d\n", laptopScreenSize().c_str(), avail.width(),
+              avail.height());
+  auto win = openWindow();
+  ASSERT_TRUE(win->workspace());
+  EXPECT_LE(win->minimumSizeHint().width(), avail.width());
+  EXPECT_LE(win->minimumSizeHint().height(), avail.height());
+  for (QDockWidget* d : win->findChildren<QDockWidget*>())
+    std::printf("dock %s: min %dx%d, now %dx%d\n", d->objectName().toUtf8().constData(),
+                d->minimumSizeHint().width(), d->minimumSizeHint().height(), d->width(),
+                d->height());
+  std::printf("central min %dx%d\n", win->centralWidget()->minimumSizeHint().width(),
+              win->centralWidget()->minimumSizeHint().height());
+  expectEverythingReachable(*win, "at start");
+
+  // Every robot's lane is reachable: the current event's lane is scrolled into view.
+  Workspace& w = *win->workspace();
+  for (int e = 0; e < static_cast<int>(w.session().events().size()); ++e) {
+    w.events().setCurrent(e);
+    QTest::qWait(20);
+    const int lane = w.session().events()[e].log;
+    const std::string why =
+        unreachable(w.timeline(), w.timeline()->laneRect(lane),
+                    QStringLiteral("lane %1 of event %2").arg(lane + 1).arg(e + 1));
+    EXPECT_TRUE(why.empty()) << why;
+  }
+
+  // The panel keeps its place whatever the event's state (suggested, confirmed).
+  w.events().setCurrent(w.session().eventIndex(stored_.certain));
+  QTest::qWait(100);
+  const QRect suggested = globalRect(w.labelPanel()->confirmButton());
+  w.labelPanel()->confirmShown();
+  w.events().setCurrent(w.session().eventIndex(stored_.certain));
+  QTest::qWait(100);
+  EXPECT_EQ(globalRect(w.labelPanel()->confirmButton()), suggested)
+      << "the label panel changed its height between a suggested and a confirmed event";
+
+  win->resize(900, 560);
+  QTest::qWait(300);
+  win->resize(avail.size());
+  expectEverythingReachable(*win, "after a resize down and up");
+  win->close();
+  win.reset();
+  win = openWindow();
+  expectEverythingReachable(*win, "after a restart");
+}
+
+TEST_F(Laptop, ALayoutSavedOnAnotherScreenSizeDoesNotComeBack) {
+  auto win = openWindow();
+  // A squeezed layout of some other screen.
+  QSettings().setValue("window/state/640x480", win->saveState());
+  win->close();
+  win.reset();
+  QSettings s;
+  EXPECT_TRUE(s.contains(QStringLiteral("window/state/%1x%2")
+                             .arg(QGuiApplication::primaryScreen()->availableGeometry().width())
+                             .arg(QGuiApplication::primaryScreen()->availableGeometry().height())))
+      << "the layout is not saved under this screen's size";
+}
+
+// The real binary under real keys.
+class LaptopRealInput : public Laptop {
+ protected:
+  void SetUp() override {
+    Laptop::SetUp();
+    ASSERT_FALSE(HasFatalFailure());
+    auto session = Session::open(db_, "tester", "default15");
+    ASSERT_TRUE(session) << session.error();
+    for (const auto& e : (*session)->events()) {
+      ids_.push_back(e.event.id);
+      turn_.push_back(e.event.action == "turn");
+    }
+    certainAt_ = (*session)->eventIndex(stored_.certain) + 1;
+    ASSERT_GE(certainAt_, 1);
+    ASSERT_FALSE(turn_[certainAt_ - 1]) << "the suggested event is a turn";
+    config_ = std::make_unique<QTemporaryDir>();
+    auto env = QProcessEnvironment::systemEnvironment();
+    env.insert("XDG_CONFIG_HOME", config_->path());
+    app_.setProcessEnvironment(env);
+    app_.setProcessChannelMode(QProcess::ForwardedChannels);
+    app_.start(KICKLAB_APP_EXE, {QString::fromStdString(db_), "--annotator", "tester", "--event",
+                                 QString::number(certainAt_)});
+    ASSERT_TRUE(app_.waitForStarted(10000));
+    ASSERT_TRUE(
+        waitUntil([this] { return !(window_ = findWindow("^KickLab — ")).isEmpty(); }, 60000))
+        << "no kicklab window";
+    ASSERT_TRUE(waitUntil([this] { return event() == certainAt_; }, 60000))
+        << "--event " << certainAt_ << " did not open event " << certainAt_ << ": "
+        << titleText().toStdString();
+    xdotool({"windowactivate", "--sync", window_});
+    QTest::qWait(300);
+  }
+  void TearDown() override {
+    if (app_.state() != QProcess::NotRunning) {
+      app_.kill();
+      app_.waitForFinished(10000);
+    }
+  }
+  QString findWindow(const QString& nameRegex) {
+    bool ok = false;
+    const QString out = xdotool({"search", "--all", "--onlyvisible", "--pid",
+                                 QString::number(app_.processId()), "--name", nameRegex},
+                                &ok);
+    return ok ? out.section('\n', 0, 0) : QString();
+  }
+  QString titleText() {
+    bool ok = false;
+    return xdotool({"getwindowname", window_}, &ok);
+  }
+  /// The 1-based event the title shows, -1 when none.
+  int event() {
+    static const QRegularExpression re(QStringLiteral(R"(event (\d+)/\d+)"));
+    const auto m = re.match(titleText());
+    return m.hasMatch() ? m.captured(1).toInt() : -1;
+  }
+  void key(const QString& keys) {
+    xdotool(QStringList{"key", "--delay", "30"} + keys.split(' ', Qt::SkipEmptyParts));
+  }
+  std::optional<std::set<std::string>> stored(std::int64_t id) {
+    auto db = db::Database::open(db_);
+    EXPECT_TRUE(db) << db.error();
+    if (!db) return std::nullopt;
+    auto a = db->annotation(id, "tester");
+    if (!a || !a->has_value()) return std::nullopt;
+    return std::set<std::string>((*a)->labels.begin(), (*a)->labels.end());
+  }
+  std::size_t auditRows() {
+    auto db = db::Database::open(db_);
+    auto a = db ? db->audit() : core::Result<std::vector<db::AuditEntry>>(core::Error{"no db"});
+    return a ? a->size() : 0;
+  }
+
+  std::vector<std::int64_t> ids_;
+  std::vector<bool> turn_;
+  int certainAt_ = -1;
+  std::unique_ptr<QTemporaryDir> config_;
+  QProcess app_;
+  QString window_;
+};
+
+TEST_F(LaptopRealInput, TheWindowFitsTheScreen) {
+  // xwininfo's absolute position (xdotool's counts a reparenting window manager's frame twice).
+  QProcess p;
+  p.start("xwininfo", {"-id", window_});
+  ASSERT_TRUE(p.waitForFinished(10000));
+  const QString info = QString::fromUtf8(p.readAllStandardOutput());
+  const auto number = [&info](const char* field) {
+    const QRegularExpression re(QStringLiteral("%1:\\s*(-?\\d+)").arg(QLatin1String(field)));
+    const auto m = re.match(info);
+    return m.hasMatch() ? m.captured(1).toInt() : -100000;
+  };
+  const QRect window(number("Absolute upper-left X"), number("Absolute upper-left Y"),
+                     number("Width"), number("Height"));
+  EXPECT_TRUE(QGuiApplication::primaryScreen()->geometry().contains(window))
+      << "the kicklab window is not inside the " << laptopScreenSize()
+      << " screen: " << info.toStdString();
+}
+
+TEST_F(LaptopRealInput, FSReturnStoresTheTogglesAndTheRestAsSuggestedAndReturnNeverOverwrites) {
+  key("f s Return");
+  const std::set<std::string> want{"moved", "touch", "fall", "balldirection"};
+  EXPECT_TRUE(waitUntil([&] { return event() > certainAt_; }, 10000))
+      << "Return did not move on: " << titleText().toStdString();
+  EXPECT_EQ(stored(stored_.certain), want)
+      << "stored is not what the screen showed: fall and touch toggled, the rest as suggested";
+
+  // Back to it: Return on a confirmed event changes nothing and moves on.
+  key("Up");
+  ASSERT_TRUE(waitUntil([&] { return event() == certainAt_; }, 10000)) << titleText().toStdString();
+  key("a");  // moved off: the person's correction
+  const std::set<std::string> corrected{"touch", "fall", "balldirection"};
+  ASSERT_TRUE(waitUntil([&] { return stored(stored_.certain) == corrected; }, 10000));
+  const std::size_t audit = auditRows();
+  key("Return");
+  EXPECT_TRUE(waitUntil([&] { return event() > certainAt_; }, 10000));
+  QTest::qWait(300);
+  EXPECT_EQ(stored(stored_.certain), corrected) << "Return reverted a corrected event";
+  EXPECT_EQ(auditRows(), audit) << "Return on a confirmed event wrote something";
+
+  // Undo goes to the event it changes.
+  key("ctrl+z");
+  EXPECT_TRUE(waitUntil([&] { return event() == certainAt_; }, 10000))
+      << "undo did not show the event it changed: " << titleText().toStdString();
+  EXPECT_TRUE(waitUntil([&] { return stored(stored_.certain) == want; }, 10000));
+}
+
+TEST_F(LaptopRealInput, NavigationAndReturnVisitKicksOnly) {
+  ASSERT_TRUE(std::count(turn_.begin(), turn_.end(), true) > 0) << "the demo game has no turn";
+  int last = event();
+  for (const char* k : {"Up", "Down"})
+    for (int i = 0; i < static_cast<int>(ids_.size()); ++i) {
+      key(k);
+      if (!waitUntil([&] { return event() != last; }, 1500)) break;  // an end of the list
+      last = event();
+      ASSERT_GE(last, 1);
+      EXPECT_FALSE(turn_[last - 1]) << k << " landed on event " << last << ", a turn";
+    }
+  for (int i = 0; i < 3; ++i) {
+    key("Up");
+    waitUntil([&] { return event() != last; }, 1500);
+    last = event();
+    EXPECT_FALSE(turn_[last - 1]) << "Up landed on event " << last << ", a turn";
+    key("Return");
+    waitUntil([&] { return event() != last; }, 1500);
+    last = event();
+    EXPECT_FALSE(turn_[last - 1]) << "Return's advance landed on event " << last << ", a turn";
+  }
+}
+
+TEST_F(LaptopRealInput, F1ShowsTheKeys) {
+  key("F1");
+  QString keys;
+  ASSERT_TRUE(waitUntil([&] { return !(keys = findWindow("^Keys$")).isEmpty(); }, 10000))
+      << "F1 opened no Keys window";
+  xdotool({"windowactivate", "--sync", keys});
+  key("Escape");
+  EXPECT_TRUE(waitUntil([&] { return findWindow("^Keys$").isEmpty(); }, 10000))
+      << "Escape did not close the Keys window";
+}
+
+}  // namespace
+}  // namespace kicklab::app::test
