@@ -81,6 +81,9 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
   setWindowTitle(tr("KickLab"));
   hotkeyFocus_ = new HotkeyFocus(*this);
   status_ = new QLabel(this);
+  // A long message is cut, never widens the window, and a new one relays out nothing else.
+  status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  status_->setMinimumWidth(1);
   statusBar()->addWidget(status_, 1);
   auto* placeholder = new QLabel(tr("Open a KickLab database (File ▸ Open, Ctrl+O)"), this);
   placeholder->setAlignment(Qt::AlignCenter);
