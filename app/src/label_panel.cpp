@@ -409,13 +409,15 @@ void LabelPanel::updateBoxes() {
         source = QStringLiteral("none");
         break;
     }
-    check->setText(boxText_[key] + QLatin1Char('\n') + second);
+    if (const QString text = boxText_[key] + QLatin1Char('\n') + second; check->text() != text)
+      check->setText(text);
     check->setProperty("suggestion", shown->source == LabelSource::kSuggested
                                          ? QString::fromStdString(db::toString(s->value))
                                          : QString());
     check->setProperty("source", source);
-    check->setFont(font);
-    check->setPalette(palette);
+    // Only what changed: every set font or palette relays the box out again.
+    if (check->font() != font) check->setFont(font);
+    if (check->palette() != palette) check->setPalette(palette);
   }
   const QString stored = QString::fromStdString(annotations_.comment());
   if (!comment_->hasFocus() || comment_->text() == stored) comment_->setText(stored);
