@@ -107,6 +107,32 @@ TEST(Report, UnlabeledEventsDoNotCount) {
   EXPECT_EQ(report->rows[0].cells[0].count, 2);
 }
 
+// Issue 24: a labeled turn is not a kick of Table 4.1, whatever was stored on it.
+TEST(Report, LabeledTurnsAreLeftOutAndCounted) {
+  auto db = db::Database::open(":memory:");
+  ASSERT_TRUE(db);
+  auto s = db::test::seed(*db, 3);
+  db::KickEvent e;
+  e.robotLogId = s.log;
+  e.beginFrame = 900;
+  e.endFrame = 920;
+  e.action = "turn";
+  auto id = db->upsertKickEvent(e);
+  ASSERT_TRUE(id);
+  ASSERT_TRUE(db->setLabel({s.events[0], "anna", "test"}, "moved", true));
+  ASSERT_TRUE(db->setLabel({*id, "anna", "test"}, "moved", true));
+  auto report = buildReport(*db, {});
+  ASSERT_TRUE(report);
+  EXPECT_EQ(report->rows[0].cells[0].count, 1) << "the turn was counted as a kick";
+  EXPECT_EQ(report->turnsLeftOut, 1);
+  auto md = formatReport(*report, ReportFormat::kMarkdown);
+  ASSERT_TRUE(md);
+  EXPECT_NE(md->find("1 labeled turn event(s) left out"), std::string::npos) << *md;
+  auto json = formatReport(*report, ReportFormat::kJson);
+  ASSERT_TRUE(json);
+  EXPECT_NE(json->find("\"turns_left_out\": 1"), std::string::npos);
+}
+
 TEST(Report, AnnotatorAgreementAndDisagreements) {
   auto db = db::Database::open(":memory:");
   ASSERT_TRUE(db);
