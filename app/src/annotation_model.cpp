@@ -122,7 +122,9 @@ LabelSnapshot AnnotationModel::snapshot() const {
   LabelSnapshot s;
   if (eventId_ == 0) return s;
   if (confirmed_) s.labels = labels_;
-  if (auto it = drafts_.find(eventId_); it != drafts_.end() && confirmed_) s.draft = it->second;
+  if (auto it = drafts_.find(eventId_);
+      it != drafts_.end() && confirmed_ && it->second.second == labels_)
+    s.draft = it->second.first;
   return s;
 }
 
@@ -139,7 +141,7 @@ bool AnnotationModel::writeSnapshot(std::int64_t eventId, const LabelSnapshot& s
   const db::AnnotationRef ref{eventId, session_.annotator(), session_.scheme().name};
   auto stored = session_.db().annotation(eventId, session_.annotator());
   if (!stored) {
-    writeFailed(eventId, tr("the labels (%1)").arg(what), stored.error());
+    writeFailed(eventId, what, stored.error());
     return false;
   }
   const std::string comment = stored->has_value() ? (*stored)->comment : std::string();
@@ -152,11 +154,11 @@ bool AnnotationModel::writeSnapshot(std::int64_t eventId, const LabelSnapshot& s
   else
     s = session_.db().removeAnnotation(ref);
   if (!s) {
-    writeFailed(eventId, tr("the labels (%1)").arg(what), s.error());
+    writeFailed(eventId, what, s.error());
     return false;
   }
-  if (snapshot.draft)
-    drafts_[eventId] = *snapshot.draft;
+  if (snapshot.draft && snapshot.labels)
+    drafts_[eventId] = {*snapshot.draft, *snapshot.labels};
   else
     drafts_.erase(eventId);
   session_.refreshEvent(eventId);

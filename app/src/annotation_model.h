@@ -99,8 +99,10 @@ class AnnotationModel : public QObject {
   std::string comment_;
   std::function<void()> beforeWrite_;
   std::function<void(std::int64_t)> goTo_;
-  /// Drafts of this session by event id (label_sheet.h); an event confirmed has none.
-  std::map<std::int64_t, LabelDraft> drafts_;
+  /// Drafts of this session by event id (label_sheet.h), each with the labels it stored; an
+  /// event confirmed has none. A draft whose stored labels another session changed since is
+  /// void (the panel then shows what is stored, confirmed).
+  std::map<std::int64_t, std::pair<LabelDraft, std::set<std::string>>> drafts_;
 };
 
 }  // namespace kicklab::app

@@ -434,9 +434,9 @@ void LabelPanel::toggleLabel(const std::string& key) {
     return;
   }
   const bool on = after->draft->at(key);
-  undo_.push(new StoreSheetCommand(
-      annotations_, id, annotations_.snapshot(), *after,
-      tr("%1 %2 (draft)").arg(QString::fromStdString(key), on ? "on" : "off"), key));
+  undo_.push(new StoreSheetCommand(annotations_, id, annotations_.snapshot(), *after,
+                                   tr("%1 %2").arg(QString::fromStdString(key), on ? "on" : "off"),
+                                   key));
 }
 
 bool LabelPanel::confirmShown() {
