@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(kicklab_pipeline
   src/decision_report.cpp
+  src/gc_choice.cpp
   src/gc_events.cpp
   src/import.cpp
   src/media.cpp

@@ -119,6 +119,7 @@ core::Result<GcPlacement> gameControllerMoments(const std::filesystem::path& gcL
                        " malformed entries skipped; " + mapped.error() + ")"};
   }
   mapped->problems = std::move(parsed->problems);
+  mapped->resolution = parsed->format == log::GcLogFormat::JavaText ? 1.0 : 0.0;
   return mapped;
 }
 

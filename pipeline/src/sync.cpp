@@ -11,6 +11,7 @@
 #include "kicklab/config/presets.h"
 #include "kicklab/db/database.h"
 #include "kicklab/log/log_analysis.h"
+#include "kicklab/pipeline/gc_choice.h"
 #include "kicklab/pipeline/gc_events.h"
 #include "kicklab/pipeline/media.h"
 #include "kicklab/video/audio.h"
@@ -237,46 +238,57 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
                                               : ""));
       }
     }
-    auto files = db.gameFiles(game.id);
-    if (!files) return core::Error{files.error()};
-    std::optional<GcPlacement> gcPlacement;
-    for (const auto& f : *files) {
-      if (f.kind != "gc_log") continue;
-      auto local = media.locate(mediaRef(f));
-      if (!local) {
-        if (options.report) options.report(local.error() + " (no GameController anchors)");
-        continue;
+    // Each robot log's moments, read once: for the choice of the GameController log (when the
+    // game has several) and for its own fit below.
+    std::map<std::int64_t, core::Result<std::vector<LogMoment>>> momentsOf;
+    const auto moments = [&](const db::RobotLog& l) -> const core::Result<std::vector<LogMoment>>& {
+      auto it = momentsOf.find(l.id);
+      if (it == momentsOf.end()) {
+        auto local = media.locate(mediaRef(l));
+        it = momentsOf
+                 .emplace(l.id,
+                          local ? logMoments(*local, *rules)
+                                : core::Result<std::vector<LogMoment>>(core::Error{local.error()}))
+                 .first;
       }
-      auto gc = gameControllerMoments(*local, videoMoments, options.operatorDelay);
+      return it->second;
+    };
+    std::optional<GcPlacement> gcPlacement;
+    auto choice =
+        chooseGcLog(db, game, media, moments, options.report, "(no GameController anchors)");
+    if (!choice) return core::Error{choice.error()};
+    if (options.report && !choice->line.empty()) options.report(choice->line);
+    if (!choice->storedPath.empty()) {
+      auto gc = gameControllerMoments(choice->path, videoMoments, options.operatorDelay);
       if (!gc) {
         if (options.report) options.report(gc.error());
-        continue;
+      } else {
+        if (options.report && !gc->problems.empty()) {
+          // One line, not one per malformed entry: the first with its place, and the count.
+          options.report(gc->problems.front() +
+                         (gc->problems.size() > 1
+                              ? " (and " + std::to_string(gc->problems.size() - 1) +
+                                    " more malformed entries, skipped)"
+                              : " (skipped)"));
+        }
+        if (options.report)
+          options.report("game " + game.name + ": " + std::to_string(gc->moments.size()) +
+                         " GameController events on the video clock from " + choice->storedPath +
+                         " (" + gc->basis + ")");
+        videoMoments.insert(videoMoments.end(), gc->moments.begin(), gc->moments.end());
+        gcPlacement = std::move(*gc);
       }
-      if (options.report && !gc->problems.empty()) {
-        // One line, not one per malformed entry: the first with its place, and the count.
-        options.report(gc->problems.front() +
-                       (gc->problems.size() > 1
-                            ? " (and " + std::to_string(gc->problems.size() - 1) +
-                                  " more malformed entries, skipped)"
-                            : " (skipped)"));
-      }
-      if (options.report)
-        options.report("game " + game.name + ": " + std::to_string(gc->moments.size()) +
-                       " GameController events on the video clock from " + f.path + " (" +
-                       gc->basis + ")");
-      videoMoments.insert(videoMoments.end(), gc->moments.begin(), gc->moments.end());
-      if (!gcPlacement) gcPlacement = std::move(*gc);
     }
 
     for (const auto& l : *logs) {
       RobotSync rs{l.id, game.name, l.path, l.playerNumber, std::nullopt, "", ""};
-      auto local = media.locate(mediaRef(l));
-      auto moments = local ? logMoments(*local, *rules)
-                           : core::Result<std::vector<LogMoment>>(core::Error{local.error()});
-      if (!moments) {
-        rs.error = moments.error();
+      const auto& logMomentsOfL = moments(l);
+      if (!logMomentsOfL) {
+        rs.error = logMomentsOfL.error();
       } else {
-        auto fit = autoSync(*moments, videoMoments, options.whistleLatency);
+        // Entries of whole seconds (Java logs) widen every state change's lag window by 1 s.
+        auto fit = autoSync(*logMomentsOfL, videoMoments, options.whistleLatency, 0.4,
+                            0.5 + (gcPlacement ? gcPlacement->resolution : 0.0));
         if (fit && gcPlacement && fit->basis.find("game-state") != std::string::npos) {
           // The states are placed through the GameController log: its own placement on the
           // video adds to the packet range.

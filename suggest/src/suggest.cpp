@@ -12,7 +12,9 @@
 #include "kicklab/log/gc_log.h"
 #include "kicklab/log/log_analysis.h"
 #include "kicklab/log/log_reader.h"
+#include "kicklab/pipeline/gc_choice.h"
 #include "kicklab/pipeline/media.h"
+#include "kicklab/pipeline/sync.h"
 
 namespace kicklab::suggest {
 namespace {
@@ -80,26 +82,32 @@ core::Result<GameInput> gatherEvidence(db::Database& db, const db::Game& game,
     if (report) report(line);
   };
   GameInput in;
-  auto files = db.gameFiles(game.id);
-  if (!files) return Error{files.error()};
   std::vector<log::GcEvent> gcEvents;
-  for (const db::GameFile& f : *files) {
-    if (f.kind != "gc_log") continue;
-    auto local = locator.locate(pipeline::mediaRef(f));
-    if (!local) {
-      say(local.error() + " (suggestions without the GameController log)");
-      continue;
-    }
-    auto gc = log::readGcLog(*local);
+  // Several GameController logs: the one that fits the robot logs (pipeline/gc_choice.h), whose
+  // moments are read for that only.
+  auto choice = pipeline::chooseGcLog(
+      db, game, locator,
+      [&locator](const db::RobotLog& l) -> core::Result<std::vector<pipeline::LogMoment>> {
+        auto local = locator.locate(pipeline::mediaRef(l));
+        if (!local) return Error{local.error()};
+        return pipeline::readLogMoments(*local);
+      },
+      report, "(suggestions without the GameController log)");
+  if (!choice) return Error{choice.error()};
+  if (choice->storedPath.empty() && !choice->line.empty())
+    say(choice->line);  // none fits: a problem
+  else
+    in.gcChoice = choice->line;
+  if (!choice->storedPath.empty()) {
+    auto gc = log::readGcLog(choice->path);
     if (!gc) {
       say(gc.error() + " (suggestions without the GameController log)");
-      continue;
+    } else {
+      for (const std::string& p : gc->problems) say(p);
+      gcEvents = gc->events;
+      in.evidence.hasGameController = !gcEvents.empty();
+      in.evidence.gameController = detail::gcMoments(gcEvents);
     }
-    for (const std::string& p : gc->problems) say(p);
-    gcEvents = gc->events;
-    in.evidence.hasGameController = !gcEvents.empty();
-    in.evidence.gameController = detail::gcMoments(gcEvents);
-    break;
   }
   std::vector<detail::StateChange> gcStates;
   for (const GcMoment& m : in.evidence.gameController)
@@ -197,6 +205,7 @@ core::Result<SuggestSummary> suggestGames(db::Database& db, const SuggestOptions
     found = true;
     auto input = gatherEvidence(db, game, report, options.media);
     if (!input) return Error{input.error()};
+    if (!input->gcChoice.empty() && options.report) options.report(input->gcChoice);
     input->evidence.ownSide = ownSideFromGoals(input->evidence, field);
     // One transaction per game: all of its events' suggestions, or none.
     auto tx = db.begin();

@@ -326,9 +326,10 @@ void RealInput::expectHotkeysOwnTheKeyboard(const std::string& after, const std:
   // label_sheet.h): each key changes the stored labels of the event, each Ctrl+Z restores
   // exactly the state before.
   std::vector<StoredLabels> states{labels(annotator)};
-  for (const auto& [k, label] : probes) {
+  for (const auto& [k, probe] : probes) {
     key(k);
     const StoredLabels was = states.back();
+    const std::string label = probe;  // a lambda cannot capture a structured binding (clang 14)
     EXPECT_TRUE(waitLabels(
         [&](const StoredLabels& l) {
           const auto a = l.find(id), b = was.find(id);

@@ -35,9 +35,11 @@ class JavaGcCli : public ::testing::Test {
     dir_ = fs::path(KICKLAB_BINARY_DIR) / "cli-tests" / ("java-gc-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    // The demo the fixtures were driven from (their README: `replay demo --minutes 1 --seed 3`).
-    const auto demo =
-        cli_test::replay("demo --out " + q(dir_ / "games") + " --minutes 1 --seed 3", dir_);
+    // The demo the fixtures were driven from (their README: `replay demo --minutes 1 --seed 3`);
+    // a small video (the logs and the GameController log do not depend on its size) keeps the
+    // generation well inside run_replay's 60 s on a slow machine.
+    const auto demo = cli_test::replay(
+        "demo --out " + q(dir_ / "games") + " --minutes 1 --seed 3 --size 320x180", dir_);
     ASSERT_EQ(demo.exitCode, 0) << demo.err;
   }
   static void TearDownTestSuite() {
@@ -126,6 +128,101 @@ TEST_F(JavaGcCli, RoboCup2022LogGivesTheSameAnswersAsGameController3) {
 TEST_F(JavaGcCli, RoboCup2015LogGivesTheSameAnswersAsGameController3) {
   expectSameAnswers("RC15-demo-half1", "demo-seed3-1min-RC15-half1-RoboCup2015.txt");
   expectSameAnswers("GO15-demo-half1", "demo-seed3-1min-GO15-half1-RoboCup2015.txt");
+}
+
+// A game folder with two GameController logs (issue 25): each is paired with the robot logs,
+// the one that fits is used by sync and suggest, and both say which.
+TEST_F(JavaGcCli, OfTwoGameControllerLogsTheOneThatFitsTheRobotLogsIsUsedAndNamed) {
+  const std::string game = "RC15-demo-half1";
+  const Answers alone = suggest(game, "");
+  struct Case {
+    std::string name;
+    std::vector<std::string> extra;  ///< Java logs put beside the half's GameController 3 log
+    bool keepGc3;
+    std::string want;  ///< in the output of both sync and suggest
+  };
+  const std::vector<Case> cases = {
+      // Another game's log: the half's own fits, the other does not.
+      {"unrelated", {"RoboCup2015-full.txt"}, true, ".yaml fits the robot logs ("},
+      // The same half on the Java program: both fit, the GameController 3 log (milliseconds) wins.
+      {"same-half",
+       {"demo-seed3-1min-RC15-half1-RoboCup2015.txt"},
+       true,
+       ".yaml fits the robot logs ("},
+      // Two logs of other games: none is used, and the line names the best and the other.
+      {"none",
+       {"RoboCup2015-full.txt", "RoboCup2022-full.txt"},
+       false,
+       "no GameController log fits the robot logs (best "},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path copy = dir_ / ("two-" + c.name) / game;
+    fs::remove_all(copy);
+    fs::create_directories(copy.parent_path());
+    fs::copy(dir_ / "games" / game, copy, fs::copy_options::recursive);
+    if (!c.keepGc3) {
+      fs::remove_all(copy / "gc_logs");
+      fs::create_directories(copy / "gc_logs");
+    }
+    for (const auto& extra : c.extra) fs::copy_file(kJavaGc / extra, copy / "gc_logs" / extra);
+    const fs::path db = copy.parent_path() / "k.db";
+    fs::remove(db);
+    ASSERT_EQ(cli_test::replay("import " + q(copy) + " --db " + q(db) + " -q", dir_).exitCode, 0);
+    const auto sync = cli_test::replay("sync --db " + q(db), dir_);
+    EXPECT_NE((sync.out + sync.err).find(c.want), std::string::npos) << sync.out << sync.err;
+    for (const auto& extra : c.extra)
+      EXPECT_NE((sync.out + sync.err).find(extra + (c.keepGc3 ? " left out (" : "")),
+                std::string::npos)
+          << "the line does not name " << extra << ":\n"
+          << sync.out << sync.err;
+    const auto suggested = cli_test::replay("suggest --db " + q(db), dir_);
+    // No log that fits is a log left out: exit 3, as for an unreadable one (docs/cli.md).
+    EXPECT_EQ(suggested.exitCode, c.keepGc3 ? 0 : 3) << suggested.err;
+    EXPECT_NE((suggested.out + suggested.err).find(c.want), std::string::npos)
+        << suggested.out << suggested.err;
+    if (!c.keepGc3) continue;
+    // The answers are those of the half's own log alone.
+    db::OpenOptions options;
+    options.mode = db::OpenMode::kReadOnly;
+    auto opened = db::Database::open(db.string(), options);
+    ASSERT_TRUE(opened) << opened.error();
+    auto all = opened->allSuggestions();
+    ASSERT_TRUE(all) << all.error();
+    Answers got;
+    for (const db::Suggestion& s : *all)
+      for (const char* key : {"pushed", "sideOut", "oppOut", "ownOut", "oppgoal"})
+        if (s.key == key)
+          got[{s.eventId, s.key}] = std::string(valueName(s.value)) + " (" + s.evidence + ")";
+    EXPECT_EQ(got, alone);
+  }
+}
+
+// Java entries have whole seconds (truncated): sync widens each state change's lag window by 1 s
+// and says so, where a GameController 3 log gives 0–533 ms.
+TEST_F(JavaGcCli, SyncOnAJavaLogUsesItsOneSecondResolution) {
+  const std::string game = "RC15-demo-half1";
+  for (const auto& [log, window] : std::vector<std::pair<std::string, std::string>>{
+           {"", "(each 0–533 ms after its GameController entry)"},
+           {"demo-seed3-1min-RC15-half1-RoboCup2015.txt",
+            "(each 0–1533 ms after its GameController entry)"}}) {
+    SCOPED_TRACE(log.empty() ? "GameController 3" : log);
+    const fs::path copy = dir_ / ("resolution-" + std::to_string(log.size())) / game;
+    fs::remove_all(copy);
+    fs::create_directories(copy.parent_path());
+    fs::copy(dir_ / "games" / game, copy, fs::copy_options::recursive);
+    if (!log.empty()) {
+      fs::remove_all(copy / "gc_logs");
+      fs::create_directories(copy / "gc_logs");
+      fs::copy_file(kJavaGc / log, copy / "gc_logs" / log);
+    }
+    const fs::path db = copy.parent_path() / "k.db";
+    fs::remove(db);
+    ASSERT_EQ(cli_test::replay("import " + q(copy) + " --db " + q(db) + " -q", dir_).exitCode, 0);
+    const auto sync = cli_test::replay("sync --db " + q(db), dir_);
+    EXPECT_EQ(sync.exitCode, 0) << sync.err;
+    EXPECT_NE(sync.out.find(window), std::string::npos) << sync.out;
+  }
 }
 
 // `replay inspect` lists what a GameController log holds, undos applied and marked, instead of

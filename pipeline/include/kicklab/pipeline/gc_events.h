@@ -28,6 +28,11 @@ struct GcPlacement {
   /// reaction over the paired whistles / sqrt(n); 0 when the placement rests on READY only.
   double uncertainty = 0.0;
   std::string basis;  ///< one line: what the placement rests on
+  /// s: the log's time resolution. The Java GameController writes whole seconds, truncated
+  /// (tests/logparsing/data/java-gc/FORMAT.md §2): an event is up to 1 s after its entry's time,
+  /// so a robot's state change comes up to the packet interval plus 1 s after it. 0 for
+  /// GameController 3 logs (nanoseconds).
+  double resolution = 0.0;
   /// The GameController log's malformed entries or lines (skipped), one line each with its place.
   std::vector<std::string> problems;
 };

@@ -33,6 +33,9 @@ namespace kicklab::suggest {
 struct GameInput {
   GameEvidence evidence;
   std::vector<KickOnClock> kicks;
+  /// Which of several GameController logs is used and why (pipeline/gc_choice.h); "" with one
+  /// log or none. Not a problem: the caller says it (a log that fits none is reported as one).
+  std::string gcChoice;
 };
 /// Files are found through `media` (nullptr: at their stored paths); one that is not found is
 /// a problem reported like an unreadable one.
