@@ -191,9 +191,11 @@ TEST(StartEvent, EventNOpensEventNAndANonsensicalNumberIsRefused) {
     p.start(KICKLAB_APP_EXE, {"--event", bad});
     ASSERT_TRUE(p.waitForFinished(30000));
     EXPECT_EQ(p.exitCode(), 2) << bad;
-    EXPECT_EQ(
-        QString::fromUtf8(p.readAllStandardError()),
-        QStringLiteral("kicklab: --event %1: expected an event number, 1 or more\n").arg(bad));
+    // The line (a sanitizer build may add its summary after it).
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    EXPECT_TRUE(err.contains(
+        QStringLiteral("kicklab: --event %1: expected an event number, 1 or more\n").arg(bad)))
+        << err.toStdString();
   }
 }
 
