@@ -85,29 +85,6 @@ bool AnnotationModel::writeComment(std::int64_t eventId, const std::string& comm
   return true;
 }
 
-bool AnnotationModel::writeLabels(std::int64_t eventId, const std::set<std::string>& labels,
-                                  const QString& what) {
-  if (beforeWrite_) beforeWrite_();
-  const db::AnnotationRef ref{eventId, session_.annotator(), session_.scheme().name};
-  auto stored = session_.db().annotation(eventId, session_.annotator());
-  if (!stored) {
-    writeFailed(eventId, tr("the labels (%1)").arg(what), stored.error());
-    return false;
-  }
-  const std::string comment = stored->has_value() ? (*stored)->comment : std::string();
-  if (auto s = session_.db().putAnnotation(ref, {labels.begin(), labels.end()}, comment); !s) {
-    writeFailed(eventId, tr("the labels (%1)").arg(what), s.error());
-    return false;
-  }
-  session_.refreshEvent(eventId);
-  if (eventId == eventId_) {
-    reload();
-    emit changed();
-  }
-  emit saved(what);
-  return true;
-}
-
 QString AnnotationModel::eventName(std::int64_t eventId) const {
   const int i = session_.eventIndex(eventId);
   if (i < 0) return tr("event id %1").arg(eventId);

@@ -64,10 +64,6 @@ class AnnotationModel : public QObject {
   /// Sets or clears a label of any event of the session; true when stored.
   bool writeLabel(std::int64_t eventId, const std::string& key, bool on);
   bool writeComment(std::int64_t eventId, const std::string& comment);
-  /// Makes the annotator's labels of any event of the session exactly `labels`, keeping its
-  /// stored comment, with one db::Database::putAnnotation (one transaction, an audit row per
-  /// changed label); `what` names the change for saved(). True when stored.
-  bool writeLabels(std::int64_t eventId, const std::set<std::string>& labels, const QString& what);
   /// Makes event `eventId` what `snapshot` says: its labels (keeping the stored comment) with one
   /// putAnnotation, or no annotation (removeAnnotation; a stored comment stays, with no label),
   /// and its draft. True when stored; on failure nothing changes (the draft neither).

@@ -20,6 +20,7 @@
 #include <QTest>
 #include <algorithm>
 
+#include "app_fixture.h"
 #include "demo_fixture.h"
 #include "kicklab/db/database.h"
 #include "label_panel.h"
@@ -33,17 +34,6 @@
 
 namespace kicklab::app::test {
 namespace {
-
-template <typename F>
-bool waitUntil(F done, int ms = 20000) {
-  QElapsedTimer t;
-  t.start();
-  while (!done()) {
-    if (t.elapsed() > ms) return done();
-    QTest::qWait(10);
-  }
-  return true;
-}
 
 QRect globalRect(const QWidget* w) {
   return {w->mapToGlobal(QPoint(0, 0)), w->size()};
@@ -108,8 +98,8 @@ class Laptop : public ::testing::Test {
     win->show();
     EXPECT_TRUE(win->openDatabase(QString::fromStdString(db_))) << win->lastError().toStdString();
     EXPECT_TRUE(QTest::qWaitForWindowExposed(win.get()));
-    EXPECT_TRUE(
-        waitUntil([&] { return win->workspace() && win->workspace()->session().hasTracks(); }));
+    EXPECT_TRUE(waitFor([&] { return win->workspace() && win->workspace()->session().hasTracks(); },
+                        20000));
     QTest::qWait(300);
     return win;
   }
@@ -201,10 +191,9 @@ class LaptopRealInput : public Laptop {
     app_.start(KICKLAB_APP_EXE, {QString::fromStdString(db_), "--annotator", "tester", "--event",
                                  QString::number(certainAt_)});
     ASSERT_TRUE(app_.waitForStarted(10000));
-    ASSERT_TRUE(
-        waitUntil([this] { return !(window_ = findWindow("^KickLab — ")).isEmpty(); }, 60000))
+    ASSERT_TRUE(waitFor([this] { return !(window_ = findWindow("^KickLab — ")).isEmpty(); }, 60000))
         << "no kicklab window";
-    ASSERT_TRUE(waitUntil([this] { return event() == certainAt_; }, 60000))
+    ASSERT_TRUE(waitFor([this] { return event() == certainAt_; }, 60000))
         << "--event " << certainAt_ << " did not open event " << certainAt_ << ": "
         << titleText().toStdString();
     xdotool({"windowactivate", "--sync", window_});
@@ -279,29 +268,29 @@ TEST_F(LaptopRealInput, TheWindowFitsTheScreen) {
 TEST_F(LaptopRealInput, FSReturnStoresTheTogglesAndTheRestAsSuggestedAndReturnNeverOverwrites) {
   key("f s Return");
   const std::set<std::string> want{"moved", "touch", "fall", "balldirection"};
-  EXPECT_TRUE(waitUntil([&] { return event() > certainAt_; }, 10000))
+  EXPECT_TRUE(waitFor([&] { return event() > certainAt_; }, 10000))
       << "Return did not move on: " << titleText().toStdString();
   EXPECT_EQ(stored(stored_.certain), want)
       << "stored is not what the screen showed: fall and touch toggled, the rest as suggested";
 
   // Back to it: Return on a confirmed event changes nothing and moves on.
   key("Up");
-  ASSERT_TRUE(waitUntil([&] { return event() == certainAt_; }, 10000)) << titleText().toStdString();
+  ASSERT_TRUE(waitFor([&] { return event() == certainAt_; }, 10000)) << titleText().toStdString();
   key("a");  // moved off: the person's correction
   const std::set<std::string> corrected{"touch", "fall", "balldirection"};
-  ASSERT_TRUE(waitUntil([&] { return stored(stored_.certain) == corrected; }, 10000));
+  ASSERT_TRUE(waitFor([&] { return stored(stored_.certain) == corrected; }, 10000));
   const std::size_t audit = auditRows();
   key("Return");
-  EXPECT_TRUE(waitUntil([&] { return event() > certainAt_; }, 10000));
+  EXPECT_TRUE(waitFor([&] { return event() > certainAt_; }, 10000));
   QTest::qWait(300);
   EXPECT_EQ(stored(stored_.certain), corrected) << "Return reverted a corrected event";
   EXPECT_EQ(auditRows(), audit) << "Return on a confirmed event wrote something";
 
   // Undo goes to the event it changes.
   key("ctrl+z");
-  EXPECT_TRUE(waitUntil([&] { return event() == certainAt_; }, 10000))
+  EXPECT_TRUE(waitFor([&] { return event() == certainAt_; }, 10000))
       << "undo did not show the event it changed: " << titleText().toStdString();
-  EXPECT_TRUE(waitUntil([&] { return stored(stored_.certain) == want; }, 10000));
+  EXPECT_TRUE(waitFor([&] { return stored(stored_.certain) == want; }, 10000));
 }
 
 TEST_F(LaptopRealInput, NavigationAndReturnVisitKicksOnly) {
@@ -310,18 +299,18 @@ TEST_F(LaptopRealInput, NavigationAndReturnVisitKicksOnly) {
   for (const char* k : {"Up", "Down"})
     for (int i = 0; i < static_cast<int>(ids_.size()); ++i) {
       key(k);
-      if (!waitUntil([&] { return event() != last; }, 1500)) break;  // an end of the list
+      if (!waitFor([&] { return event() != last; }, 1500)) break;  // an end of the list
       last = event();
       ASSERT_GE(last, 1);
       EXPECT_FALSE(turn_[last - 1]) << k << " landed on event " << last << ", a turn";
     }
   for (int i = 0; i < 3; ++i) {
     key("Up");
-    waitUntil([&] { return event() != last; }, 1500);
+    waitFor([&] { return event() != last; }, 1500);
     last = event();
     EXPECT_FALSE(turn_[last - 1]) << "Up landed on event " << last << ", a turn";
     key("Return");
-    waitUntil([&] { return event() != last; }, 1500);
+    waitFor([&] { return event() != last; }, 1500);
     last = event();
     EXPECT_FALSE(turn_[last - 1]) << "Return's advance landed on event " << last << ", a turn";
   }
@@ -330,11 +319,11 @@ TEST_F(LaptopRealInput, NavigationAndReturnVisitKicksOnly) {
 TEST_F(LaptopRealInput, F1ShowsTheKeys) {
   key("F1");
   QString keys;
-  ASSERT_TRUE(waitUntil([&] { return !(keys = findWindow("^Keys$")).isEmpty(); }, 10000))
+  ASSERT_TRUE(waitFor([&] { return !(keys = findWindow("^Keys$")).isEmpty(); }, 10000))
       << "F1 opened no Keys window";
   xdotool({"windowactivate", "--sync", keys});
   key("Escape");
-  EXPECT_TRUE(waitUntil([&] { return findWindow("^Keys$").isEmpty(); }, 10000))
+  EXPECT_TRUE(waitFor([&] { return findWindow("^Keys$").isEmpty(); }, 10000))
       << "Escape did not close the Keys window";
 }
 
