@@ -7,6 +7,7 @@ add_library(kicklab_demo
   src/audio_track.cpp
   src/demo_game.cpp
   src/gc_log_writer.cpp
+  src/java_gc_log_writer.cpp
   src/robot_log.cpp
 )
 target_include_directories(kicklab_demo PUBLIC include)

@@ -3,17 +3,20 @@
 # automatic mapping over the logged span (begin and end of the log), the reported uncertainty
 # and what the fit rests on. Default: a 10-minute 2015-style half (no robot whistles: the fit
 # rests on game-state changes and the GameController log).
-# Usage: bench/pipeline/sync_accuracy.sh [BUILD_DIR] [MINUTES] [LOG_STYLE] [SEED]
+# GC_LOG: the demo's GameController log (auto: the 2015 Java program's text log for the 2015
+# style, GameController 3 for 2019; java; gc3).
+# Usage: bench/pipeline/sync_accuracy.sh [BUILD_DIR] [MINUTES] [LOG_STYLE] [SEED] [GC_LOG]
 set -euo pipefail
 build="${1:-build}"
 minutes="${2:-10}"
 style="${3:-2015}"
 seed="${4:-1}"
+gclog="${5:-auto}"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 
 "$build/replay/replay" demo --out "$out" --home rc15 --minutes "$minutes" --size 320x180 \
-  --log-style "$style" --seed "$seed" >/dev/null 2>&1
+  --log-style "$style" --seed "$seed" --gc-log "$gclog" >/dev/null 2>&1
 "$build/replay/replay" import "$out" --db "$out/k.db" --quiet >/dev/null
 "$build/replay/replay" sync --db "$out/k.db" --json >"$out/sync.json"
 sqlite3 -readonly -separator ' ' "$out/k.db" \
@@ -25,7 +28,8 @@ truth = json.loads(next(out.glob("*/truth.json")).read_text())
 spans = {int(i): (int(b) / 1000, int(e) / 1000)
          for i, b, e in (l.split() for l in (out / "spans.txt").read_text().split("\n") if l)}
 rows = json.loads((out / "sync.json").read_text())
-print(f"{truth['game']}: {truth['minutes']} min, log style {truth['log_style']}")
+print(f"{truth['game']}: {truth['minutes']} min, log style {truth['log_style']}, "
+      f"GameController log {truth.get('gc_log', {}).get('format', 'gc3')}")
 print(f"{'robot':>5} {'max error ms':>13} {'± ms':>6}  basis")
 worst = 0
 for r in rows:

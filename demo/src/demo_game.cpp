@@ -11,6 +11,7 @@
 
 #include "audio_track.h"
 #include "gc_log_writer.h"
+#include "java_gc_log_writer.h"
 #include "kicklab/config/presets.h"
 #include "kicklab/core/sim/game.h"
 #include "kicklab/labels/io.h"
@@ -79,6 +80,10 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
                               const fs::path& outDir, const DemoProgress& progress) {
   const auto style = log::parseLogStyle(spec.logStyle);
   if (!style) return core::Error{"log style '" + spec.logStyle + "': expected 2015 or 2019"};
+  if (spec.gcLog != "auto" && spec.gcLog != "java" && spec.gcLog != "gc3")
+    return core::Error{"GameController log '" + spec.gcLog + "': expected auto, java or gc3"};
+  const bool javaGcLog =
+      spec.gcLog == "java" || (spec.gcLog == "auto" && *style == log::LogStyle::Naoth2015);
   const fs::path dir = outDir / spec.name;
   std::error_code ec;
   fs::remove_all(dir, ec);
@@ -136,10 +141,23 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
   }
 
   const double gcStart = -clockRng.uniform(30.0, 120.0);
-  if (auto s = demo::writeGcLog(dir / "gc_logs" / ("gc_" + stamp + ".yaml"), truthRun,
-                                {gcStart, "2015-07-20T14:00:00Z"}, "NaoTH", "Opponents");
-      !s)
+  // The GameController log as the program of the style's year wrote it (spec.gcLog): 2015 the
+  // Java program's text log (whole seconds), 2019 style a GameController 3 YAML log. gcZero is
+  // the true time of the log's own time 0.
+  double gcZero = gcStart;
+  if (javaGcLog) {
+    core::Rng wallRng(core::Rng::deriveSeed(spec.seed, 0x1A7A));
+    // 2015-07-20 14:00 local time, with the milliseconds of whenever Start was pressed.
+    const double wallStart = 1437400800.0 + std::floor(wallRng.uniform(0.0, 1000.0)) / 1000.0;
+    auto file = demo::writeJavaGcLog(dir / "gc_logs", truthRun, {gcStart, wallStart},
+                                     {"Berlin United", "Red"}, {"Nao-Team HTWK", "Blue"});
+    if (!file) return core::Error{file.error()};
+    gcZero = file->zeroTime;
+  } else if (auto s = demo::writeGcLog(dir / "gc_logs" / ("gc_" + stamp + ".yaml"), truthRun,
+                                       {gcStart, "2015-07-20T14:00:00Z"}, "NaoTH", "Opponents");
+             !s) {
     return s;
+  }
 
   std::vector<double> whistleVideoTimes;
   for (const auto& w : truthRun.whistles()) whistleVideoTimes.push_back(w.time - videoStart);
@@ -216,10 +234,13 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
   // t_video = t_gc + offset for the GameController log's own clock; and each whistled entry's
   // delay after its whistle (the operator's reaction), for judging sync from 2015 logs.
   json reactions = json::array();
-  for (const auto& c : truthRun.stateChanges())
-    if (c.gcTime > c.time) reactions.push_back(c.gcTime - c.time);
+  for (const auto& c : truthRun.stateChanges())  // a goal's READY is the goal's own entry
+    if (c.gcTime > c.time && c.state != core::sim::GameState::Ready)
+      reactions.push_back(c.gcTime - c.time);
   for (const auto& g : truthRun.goals()) reactions.push_back(g.gcTime - g.time);
-  truth["gc_log"] = {{"video_offset_s", gcStart - videoStart}, {"operator_delays_s", reactions}};
+  truth["gc_log"] = {{"format", javaGcLog ? "java-2015" : "gc3"},
+                     {"video_offset_s", gcZero - videoStart},
+                     {"operator_delays_s", reactions}};
   json goals = json::array();
   for (const auto& g : truthRun.goals())
     goals.push_back(
@@ -235,7 +256,7 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
                         {"side", side(c.team)},
                         {"out", core::labelName(c.out)},
                         {"entered", c.entered},
-                        {"gc_s", c.gcTime - gcStart}});
+                        {"gc_s", c.gcTime - gcZero}});
   truth["set_plays"] = setPlays;
   json fouls = json::array();
   for (const auto& f : truthRun.pushingFouls()) {
@@ -246,7 +267,7 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
                      {"kick_robot", k.number},
                      {"kick_begin_frame", robots[k.number - 1].clock.frameBase + k.beginCycle},
                      {"entered", f.entered},
-                     {"gc_s", f.gcTime - gcStart}});
+                     {"gc_s", f.gcTime - gcZero}});
   }
   truth["pushing_fouls"] = fouls;
   // The truth labels per robot, by the first frame of their kick.
@@ -327,14 +348,15 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
 }
 
 core::Result<std::vector<DemoGameSpec>> defaultDemoGames(std::uint64_t seed, double minutes,
-                                                         const std::string& style) {
+                                                         const std::string& style,
+                                                         const std::string& gcLog) {
   auto legacy = config::loadPreset(config::kBaselinePreset);
   if (!legacy) return core::Error{legacy.error()};
   auto rc15 = config::loadPreset(config::kDefaultPreset);
   if (!rc15) return core::Error{rc15.error()};
   std::vector<DemoGameSpec> games;
-  games.push_back({"GO15-demo-half1", "old", *legacy, *legacy, seed, minutes, style});
-  games.push_back({"RC15-demo-half1", "new", *rc15, *legacy, seed + 1, minutes, style});
+  games.push_back({"GO15-demo-half1", "old", *legacy, *legacy, seed, minutes, style, gcLog});
+  games.push_back({"RC15-demo-half1", "new", *rc15, *legacy, seed + 1, minutes, style, gcLog});
   return games;
 }
 

@@ -83,6 +83,10 @@ std::string_view gcEventKindName(GcEventKind kind) {
   return "?";
 }
 
+double gcLogResolution(GcLogFormat format) {
+  return format == GcLogFormat::JavaText ? 1.0 : 0.0;
+}
+
 std::optional<double> parseRfc3339(const std::string& text) {
   int y, mo, d, h, mi, s, n = 0;
   if (std::sscanf(text.c_str(), "%4d-%2d-%2d%*1[Tt ]%2d:%2d:%2d%n", &y, &mo, &d, &h, &mi, &s, &n) !=

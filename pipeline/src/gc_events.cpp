@@ -7,13 +7,17 @@ namespace kicklab::pipeline {
 
 core::Result<GcPlacement> mapGcEvents(const std::vector<GcEvent>& events,
                                       const std::vector<VideoMoment>& whistles,
-                                      double operatorDelay) {
+                                      double operatorDelay, double resolution) {
   if (events.empty()) return core::Error{"GameController log: no events"};
+  // A whistle is followed by its entry after the operator's reaction, and the entry's logged
+  // time is up to `resolution` before the entry: half of it on average.
+  const double entryToLogged = resolution / 2;
   // What the referee whistles and the operator then enters: PLAYING, goals, the end of a half.
   const auto whistled = [](const GcEvent& e) {
     return e.kind == "playing" || e.kind == "goal" || e.kind == "finished";
   };
-  constexpr double kTolerance = 1.0;  // s: the referee whistles, then the operator clicks
+  // s: the referee whistles, then the operator clicks; the log cuts the click's time.
+  const double tolerance = 1.0 + resolution;
   // Vote for the GameController → video offset that pairs the most whistled events.
   double bestOffset = 0.0;
   int bestCount = 0;
@@ -26,10 +30,10 @@ core::Result<GcPlacement> mapGcEvents(const std::vector<GcEvent>& events,
       double spread = 0.0;
       for (const auto& e2 : events) {
         if (!whistled(e2)) continue;
-        double nearest = kTolerance;
+        double nearest = tolerance;
         for (const auto& w2 : whistles)
           nearest = std::min(nearest, std::abs(w2.time - e2.time - offset));
-        if (nearest < kTolerance) {
+        if (nearest < tolerance) {
           ++count;
           spread += nearest;
         }
@@ -53,7 +57,7 @@ core::Result<GcPlacement> mapGcEvents(const std::vector<GcEvent>& events,
       bestOffset = -ready->time;
       placement.basis = "video starts at the first READY";
     } else {
-      bestOffset += operatorDelay;
+      bestOffset += operatorDelay - entryToLogged;
       placement.whistlesPaired = bestCount;
       placement.uncertainty = 0.3;  // one reaction time, unknown within ±0.35 s
       placement.basis = "1 whistle";
@@ -64,7 +68,7 @@ core::Result<GcPlacement> mapGcEvents(const std::vector<GcEvent>& events,
     for (const auto& e : events) {
       if (!whistled(e)) continue;
       for (const auto& w : whistles)
-        if (std::abs(w.time - e.time - bestOffset) < kTolerance) {
+        if (std::abs(w.time - e.time - bestOffset) < tolerance) {
           diffs.push_back(w.time - e.time);
           break;
         }
@@ -77,7 +81,7 @@ core::Result<GcPlacement> mapGcEvents(const std::vector<GcEvent>& events,
     const double n = static_cast<double>(diffs.size());
     // The reaction's spread from the pairs themselves; never below that of a 0.3–1.0 s range.
     const double spread = std::max(std::sqrt(s2 / std::max(1.0, n - 1.0)), 0.2);
-    bestOffset = mean + operatorDelay;
+    bestOffset = mean + operatorDelay - entryToLogged;
     placement.whistlesPaired = static_cast<int>(diffs.size());
     placement.uncertainty = spread / std::sqrt(n);
     placement.basis =
@@ -111,7 +115,8 @@ core::Result<GcPlacement> gameControllerMoments(const std::filesystem::path& gcL
       events.push_back({e.time, "goal"});
     }
   }
-  auto mapped = mapGcEvents(events, whistles, operatorDelay);
+  const double resolution = log::gcLogResolution(parsed->format);
+  auto mapped = mapGcEvents(events, whistles, operatorDelay, resolution);
   if (!mapped) {
     // Skipped entries may be why nothing places the log: name the first one.
     if (parsed->problems.empty()) return core::Error{gcLog.string() + ": " + mapped.error()};
@@ -119,7 +124,7 @@ core::Result<GcPlacement> gameControllerMoments(const std::filesystem::path& gcL
                        " malformed entries skipped; " + mapped.error() + ")"};
   }
   mapped->problems = std::move(parsed->problems);
-  mapped->resolution = parsed->format == log::GcLogFormat::JavaText ? 1.0 : 0.0;
+  mapped->resolution = resolution;
   return mapped;
 }
 

@@ -21,6 +21,7 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
     std::string home, away = config::kBaselinePreset;
     std::string x264Preset = "ultrafast";
     std::string logStyle = "2015";
+    std::string gcLog = "auto";
     int chapters = 1;
   };
   auto opt = std::make_shared<Options>();
@@ -43,6 +44,12 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
                   "from GameController packets) or 2019 (robots hear and log whistles)")
       ->capture_default_str()
       ->check(CLI::IsMember({"2015", "2019"}));
+  cmd->add_option("--gc-log", opt->gcLog,
+                  "GameController log: java (the text log of the Java program of RoboCup 2015, "
+                  "whole seconds), gc3 (GameController 3 YAML) or auto (java for --log-style "
+                  "2015, gc3 for 2019)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "java", "gc3"}));
   cmd->add_option("--chapters", opt->chapters,
                   "Write each video as N GoPro chapter files (GH010042.MP4, GH020042.MP4, ...)")
       ->capture_default_str()
@@ -59,7 +66,7 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
     video.chapters = opt->chapters;
     std::vector<demo::DemoGameSpec> games;
     if (opt->home.empty()) {
-      auto d = demo::defaultDemoGames(opt->seed, opt->minutes, opt->logStyle);
+      auto d = demo::defaultDemoGames(opt->seed, opt->minutes, opt->logStyle, opt->gcLog);
       if (!d) {
         std::cerr << "replay demo: " << d.error() << "\n";
         exitCode = 1;
@@ -75,7 +82,7 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
         return;
       }
       games.push_back({home->name + "-demo-half1", home->name, *home, *away, opt->seed,
-                       opt->minutes, opt->logStyle});
+                       opt->minutes, opt->logStyle, opt->gcLog});
     }
     render::ensureOffscreenGui();  // rendering needs Qt's fonts, not a display
     for (const auto& g : games) {

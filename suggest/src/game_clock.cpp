@@ -6,7 +6,7 @@ namespace kicklab::suggest::detail {
 
 std::optional<ClockFit> fitGameClock(const std::vector<StateChange>& robot,
                                      const std::vector<StateChange>& gameController,
-                                     double packetInterval, int minPairs) {
+                                     double packetInterval, int minPairs, double resolution) {
   // d = robot time - GameController time of every same-state pair.
   std::vector<double> d;
   for (const StateChange& r : robot)
@@ -14,7 +14,7 @@ std::optional<ClockFit> fitGameClock(const std::vector<StateChange>& robot,
       if (r.state == g.state) d.push_back(r.time - g.time);
   if (d.empty()) return std::nullopt;
   std::sort(d.begin(), d.end());
-  const double window = packetInterval + 0.1;
+  const double window = packetInterval + resolution + 0.1;
   std::size_t bestStart = 0, bestCount = 0;
   for (std::size_t i = 0, j = 0; i < d.size(); ++i) {
     while (j < d.size() && d[j] <= d[i] + window) ++j;

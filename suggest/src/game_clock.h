@@ -20,10 +20,13 @@ struct ClockFit {
 
 /// A robot learns a state from the first GameController packet after the entry, so each of its
 /// changes comes 0..`packetInterval` s after its entry. The offset is the one most pairs of the
-/// same state agree on (within packetInterval + 0.1 s), placed at the middle of the lag range.
-/// Empty when fewer than `minPairs` changes pair.
+/// same state agree on (within packetInterval + `resolution` + 0.1 s), placed at the middle of
+/// the lag range. `resolution`: the log's (log::gcLogResolution); its entries' times are the
+/// middle of the interval each entry was made in (gc_moments.h), so the lag range is that much
+/// wider on both sides and its middle the same. Empty when fewer than `minPairs` changes pair.
 std::optional<ClockFit> fitGameClock(const std::vector<StateChange>& robot,
                                      const std::vector<StateChange>& gameController,
-                                     double packetInterval = 0.5, int minPairs = 2);
+                                     double packetInterval = 0.5, int minPairs = 2,
+                                     double resolution = 0.0);
 
 }  // namespace kicklab::suggest::detail

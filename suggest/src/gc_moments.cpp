@@ -5,11 +5,13 @@
 
 namespace kicklab::suggest::detail {
 
-std::vector<GcMoment> gcMoments(const std::vector<log::GcEvent>& events) {
+std::vector<GcMoment> gcMoments(const std::vector<log::GcEvent>& events, double resolution) {
   std::vector<GcMoment> out;
+  const double slack = resolution > 0.0 ? resolution / 2 + kClockFitSlack : 0.0;
   for (const log::GcEvent& e : events) {
     GcMoment m;
-    m.time = e.time;
+    m.time = e.time + resolution / 2;
+    m.slack = slack;
     switch (e.kind) {
       case log::GcEventKind::StateChange:
         m.kind = GcMoment::Kind::kState;

@@ -13,12 +13,12 @@ using core::Vec2;
 using db::SuggestedValue;
 
 std::string fmt(const char* format, double a) {
-  char buf[96];
+  char buf[256];
   std::snprintf(buf, sizeof buf, format, a);
   return buf;
 }
 std::string fmt2(const char* format, double a, double b) {
-  char buf[128];
+  char buf[256];
   std::snprintf(buf, sizeof buf, format, a, b);
   return buf;
 }
@@ -115,7 +115,10 @@ struct Context {
   double nextKick = 1e300;           ///< begin of the game's next kick event after this one
   double nextOwnKick = 1e300;        ///< begin of the kicker's own next kick event
   const GcMoment* result = nullptr;  ///< the first goal or set play in the result window
-  double settledBy = 0.0;            ///< end of the "ball lies" window
+  /// The result's entry lies within its slack of the window's start or end (a Java log's whole
+  /// seconds): whether it is this kick's result the log cannot tell.
+  bool resultAtEdge = false;
+  double settledBy = 0.0;  ///< end of the "ball lies" window
   int movedObservers = 0;
   Point displacement;  ///< where the ball came to lie: median over the robots that saw it
   int earlyObservers = 0;
@@ -135,12 +138,13 @@ void gather(Context& c, const std::vector<KickOnClock>& kicks) {
   }
   const double windowEnd = std::min(c.kick.end + c.rules.gameController.windowS, c.nextKick);
   for (const GcMoment& m : c.ev.gameController) {
-    if (m.time < c.kick.begin) continue;
-    if (m.time > windowEnd) break;
+    if (m.time + m.slack < c.kick.begin) continue;
+    if (m.time - m.slack > windowEnd) break;
     if (m.kind == GcMoment::Kind::kGoal ||
         (m.kind == GcMoment::Kind::kSetPlay && m.setPlay != "pushingFreeKick" &&
          m.setPlay != "kickOff" && m.setPlay != "penaltyKick")) {
       c.result = &m;
+      c.resultAtEdge = m.time - m.slack < c.kick.begin || m.time + m.slack > windowEnd;
       break;
     }
   }
@@ -338,7 +342,7 @@ bool ownGoalFor(const Context& c, const GcMoment& m) {
 Out towardGoal(const Context& c, const Out& movedOut, bool opponent) {
   if (movedOut.value == SuggestedValue::kNo)
     return no(movedOut.confidence, "the ball did not move");
-  if (c.result && c.result->kind == GcMoment::Kind::kGoal) {
+  if (c.result && c.result->kind == GcMoment::Kind::kGoal && !c.resultAtEdge) {
     const bool theirs = ownGoalFor(c, *c.result);
     if (opponent != theirs)
       return yes(0.9, std::string("GameController: goal") + (theirs ? " against us" : "") +
@@ -370,8 +374,19 @@ std::string noOtherKick(const Context& c) {
                             : std::string(", no other kick between");
 }
 
+/// The answer when the result window's edge lies within the result's slack.
+Out atTheEdge(const Context& c) {
+  const GcMoment& m = *c.result;
+  const std::string what = m.kind == GcMoment::Kind::kGoal ? "goal" : m.setPlay;
+  return unknown("GameController: " + what + afterKick(c, m) +
+                 fmt(", at the edge of the result window: the log's whole seconds (± %.2f s) "
+                     "cannot tell whether it is this kick's result",
+                     m.slack));
+}
+
 Out oppGoal(const Context& c) {
   if (!c.ev.hasGameController) return unknown("no GameController log");
+  if (c.result && c.resultAtEdge) return atTheEdge(c);
   if (c.result && c.result->kind == GcMoment::Kind::kGoal) {
     if (ownGoalFor(c, *c.result))
       return no(0.9, "GameController: goal for the other team" + afterKick(c, *c.result));
@@ -457,6 +472,7 @@ std::string outLine(const Context& c, std::string& evidence) {
 Out outOver(const Context& c, const std::string& line, const std::string& which,
             const std::string& evidence) {
   if (!c.ev.hasGameController) return unknown("no GameController log");
+  if (c.result && c.resultAtEdge) return atTheEdge(c);
   if (which == "?") return unknown(evidence + " (which ground line unknown)");
   if (which == line) return yes(0.9, evidence);
   if (which == "later") return no(0.8, evidence);
@@ -469,9 +485,11 @@ Out outOver(const Context& c, const std::string& line, const std::string& which,
 Out pushed(const Context& c) {
   if (!c.ev.hasGameController) return unknown("no GameController log");
   const auto& g = c.rules.gameController;
+  const double from = c.kick.begin - g.pushedBeforeS, to = c.kick.end + g.pushedAfterS;
+  const GcMoment* atEdge = nullptr;  // a pushing entry the log's resolution puts on a window edge
   for (const GcMoment& m : c.ev.gameController) {
-    if (m.time < c.kick.begin - g.pushedBeforeS) continue;
-    if (m.time > c.kick.end + g.pushedAfterS) break;
+    if (m.time + m.slack < from) continue;
+    if (m.time - m.slack > to) break;
     // GC3 calls a pushing foul "foul" (its free kick follows), older logs "pushing".
     const bool pushing = (m.kind == GcMoment::Kind::kPenalty &&
                           (m.call == "foul" || m.call.find("ushing") != std::string::npos)) ||
@@ -483,6 +501,10 @@ Out pushed(const Context& c) {
           m.kind == GcMoment::Kind::kPenalty ? m.side != c.ev.ownSide : m.side == c.ev.ownSide;
       if (!against) continue;
     }
+    if (m.time - m.slack < from || m.time + m.slack > to) {
+      if (!atEdge) atEdge = &m;
+      continue;
+    }
     return yes(0.85, "GameController: " +
                          (m.kind == GcMoment::Kind::kPenalty
                               ? "penalty " + m.call +
@@ -491,6 +513,12 @@ Out pushed(const Context& c) {
                          (m.side.empty() ? "" : " (" + m.side + ")") +
                          fmt(" %.1f s from the kick's start", m.time - c.kick.begin));
   }
+  if (atEdge)
+    return unknown(
+        fmt2("GameController: a pushing penalty %.1f s from the kick's start, at "
+             "the edge of the window: the log's whole seconds (± %.2f s) cannot "
+             "tell whether it is around the kick",
+             atEdge->time - c.kick.begin, atEdge->slack));
   return no(0.8, "GameController: no pushing penalty around the kick");
 }
 

@@ -83,6 +83,7 @@ core::Result<GameInput> gatherEvidence(db::Database& db, const db::Game& game,
   };
   GameInput in;
   std::vector<log::GcEvent> gcEvents;
+  double gcResolution = 0.0;  // s: the GameController log's (log::gcLogResolution)
   // Several GameController logs: the one that fits the robot logs (pipeline/gc_choice.h), whose
   // moments are read for that only.
   auto choice = pipeline::chooseGcLog(
@@ -106,7 +107,8 @@ core::Result<GameInput> gatherEvidence(db::Database& db, const db::Game& game,
       for (const std::string& p : gc->problems) say(p);
       gcEvents = gc->events;
       in.evidence.hasGameController = !gcEvents.empty();
-      in.evidence.gameController = detail::gcMoments(gcEvents);
+      gcResolution = log::gcLogResolution(gc->format);
+      in.evidence.gameController = detail::gcMoments(gcEvents, gcResolution);
     }
   }
   std::vector<detail::StateChange> gcStates;
@@ -141,7 +143,8 @@ core::Result<GameInput> gatherEvidence(db::Database& db, const db::Game& game,
     double drift = 0.0;
     bool placed = false;
     if (in.evidence.hasGameController) {
-      if (auto fit = detail::fitGameClock(stateChanges(analysis.states), gcStates)) {
+      if (auto fit =
+              detail::fitGameClock(stateChanges(analysis.states), gcStates, 0.5, 2, gcResolution)) {
         track.logToGameOffset = fit->offset;
         track.clockBasis = std::to_string(fit->pairs) +
                            " game-state changes paired with the "

@@ -35,7 +35,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// One short game (seed 5, 1.5 min, 320x180) per log style and chapter count, made once:
+// One short game (seed 7, 1.5 min, 320x180) per log style and chapter count, made once:
 // ctest runs every test in its own process, so it is generated into a private folder, renamed
 // into place and reused by the others. `chapters` > 1 writes its video as GoPro chapters.
 // Bump the "-v4" when the generator changes what it writes. Returns the folder that holds
@@ -43,7 +43,7 @@ namespace {
 fs::path sharedDemoGame(const std::string& style, int chapters = 1) {
   render::ensureOffscreenGui();  // rendering needs Qt's fonts
   const fs::path shared = fs::path(KICKLAB_BINARY_DIR) / "test-data" /
-                          ("demo-rc15-seed5-v4-" + style +
+                          ("demo-rc15-seed7-v5-" + style +
                            (chapters > 1 ? "-chapters" + std::to_string(chapters) : ""));
   if (!fs::exists(shared / "RC15-test-half1" / "truth.json")) {
     const fs::path mine = shared.string() + ".tmp" + std::to_string(getpid());
@@ -51,7 +51,7 @@ fs::path sharedDemoGame(const std::string& style, int chapters = 1) {
     auto rc15 = config::loadPreset("rc15");
     auto legacy = config::loadPreset("legacy");
     if (!rc15 || !legacy) return {};
-    DemoGameSpec spec{"RC15-test-half1", "new", *rc15, *legacy, 5, 1.5, style};
+    DemoGameSpec spec{"RC15-test-half1", "new", *rc15, *legacy, 7, 1.5, style};
     DemoVideoSettings video;
     video.width = 320;
     video.height = 180;
@@ -350,7 +350,10 @@ void expectBodyEvidenceMatchesTheTruth(const fs::path& game, const nlohmann::jso
 
 // Issue 16: what the operator entered is in the GameController log as GC3 writes it, read back
 // with parseGc3Log: every entered set play after an out, every entered pushing foul (with the
-// pushing free kick GC3 starts from it), nothing the operator missed.
+// pushing free kick GC3 starts from it), nothing the operator missed. Issue 25: a 2015 game's
+// log is the Java program's text log: an out as `Out by <colour>` (set play "out", the side
+// that gets the ball), a foul as `Player Pushing` without a free kick, each at the whole second
+// of its entry (cut off).
 void expectGcLogHoldsTheEnteredCalls(const fs::path& game, const nlohmann::json& truth) {
   const auto dir = game / "gc_logs";
   ASSERT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
@@ -368,15 +371,26 @@ void expectGcLogHoldsTheEnteredCalls(const fs::path& game, const nlohmann::json&
     if (c["entered"].get<bool>()) entered.push_back(c);
   for (const auto& f : truth["pushing_fouls"])
     if (f["entered"].get<bool>()) fouls.push_back(f);
-  // The 2019 test game has two outs and a foul, the 2015 one three fouls and no out.
+  // The 2019 test game has three outs and two fouls, the 2015 one four fouls and an out.
   EXPECT_GE(truth["set_plays"].size() + truth["pushing_fouls"].size(), 1u)
       << "the test game should hold a call";
   EXPECT_EQ(truth["set_plays"].size(), truth["outs"].get<std::size_t>());
+  const bool java = gc->format == log::GcLogFormat::JavaText;
+  EXPECT_EQ(java, truth["log_style"] == "2015");
+  // The entry's time as the log holds it: GC3 exactly, Java its whole second.
+  const auto expectEntryTime = [&](double logged, double gcS, std::size_t i) {
+    if (java)
+      EXPECT_DOUBLE_EQ(logged, std::floor(gcS + 1e-9)) << i;
+    else
+      EXPECT_NEAR(logged, gcS, 1e-6) << i;
+  };
   ASSERT_EQ(setPlays.size(), entered.size());
   for (std::size_t i = 0; i < entered.size(); ++i) {
-    EXPECT_EQ(setPlays[i]->setPlay, entered[i]["set_play"]) << i;
+    EXPECT_EQ(setPlays[i]->setPlay,
+              java ? std::string("out") : entered[i]["set_play"].get<std::string>())
+        << i;
     EXPECT_EQ(setPlays[i]->side, entered[i]["side"]) << i;
-    EXPECT_NEAR(setPlays[i]->time, entered[i]["gc_s"].get<double>(), 1e-6) << i;
+    expectEntryTime(setPlays[i]->time, entered[i]["gc_s"].get<double>(), i);
     const double delay = entered[i]["gc_s"].get<double>() +
                          truth["gc_log"]["video_offset_s"].get<double>() -
                          entered[i]["video_s"].get<double>();
@@ -384,12 +398,13 @@ void expectGcLogHoldsTheEnteredCalls(const fs::path& game, const nlohmann::json&
     EXPECT_LE(delay, 1.0 + 1e-6) << i;
   }
   ASSERT_EQ(penalties.size(), fouls.size());
-  ASSERT_EQ(freeKicks.size(), fouls.size());
+  ASSERT_EQ(freeKicks.size(), java ? 0u : fouls.size());
   for (std::size_t i = 0; i < fouls.size(); ++i) {
-    EXPECT_EQ(penalties[i]->call, "foul");
+    EXPECT_EQ(penalties[i]->call, java ? "pushing" : "foul");
     EXPECT_EQ(penalties[i]->side, fouls[i]["side"]);
     EXPECT_EQ(penalties[i]->player, fouls[i]["player"].get<int>());
-    EXPECT_NEAR(penalties[i]->time, fouls[i]["gc_s"].get<double>(), 1e-6);
+    expectEntryTime(penalties[i]->time, fouls[i]["gc_s"].get<double>(), i);
+    if (java) continue;
     EXPECT_EQ(freeKicks[i]->side, "home");  // the fouled team
     EXPECT_DOUBLE_EQ(freeKicks[i]->time, penalties[i]->time);
   }
@@ -432,8 +447,18 @@ TEST_F(DemoGame2015, SyncRecoversTheTrueClocksFromGameControllerStates) {
   ASSERT_EQ(synced->size(), 5u);
   auto logs = db->robotLogs(db->games()->front().id);
   ASSERT_TRUE(logs);
+  // The 2015 program's log has whole seconds (issue 25): every entry may be up to 1 s before
+  // it was made, which widens what one half's few state changes can pin down (issue 27 narrows
+  // it with the packet phase); the bounds are those of the GC3 log plus that.
+  const bool java = truth_["gc_log"]["format"] == "java-2015";
+  const double maxUncertainty = java ? 0.8 : 0.3, maxError = java ? 0.5 : 0.25;
   for (const auto& r : *synced) {
     ASSERT_TRUE(r.result) << r.error;
+    if (java) {
+      EXPECT_NE(r.result->basis.find("(each 0–1533 ms after its GameController entry)"),
+                std::string::npos)
+          << r.result->basis;
+    }
     const nlohmann::json* truth = truthRobot(truth_, r.playerNumber);
     ASSERT_NE(truth, nullptr);
     const double offset = (*truth)["offset_s"], drift = (*truth)["drift"];
@@ -447,12 +472,12 @@ TEST_F(DemoGame2015, SyncRecoversTheTrueClocksFromGameControllerStates) {
     EXPECT_NE(r.result->basis.find("game-state changes"), std::string::npos) << r.result->basis;
     EXPECT_NE(r.result->basis.find("whistles paired"), std::string::npos) << r.result->basis;
     EXPECT_GT(r.result->uncertainty, 0.0);
-    EXPECT_LT(r.result->uncertainty, 0.3);
+    EXPECT_LT(r.result->uncertainty, maxUncertainty);
     for (const auto& l : *logs) {
       if (l.id != r.robotLogId) continue;
       for (double t : {l.beginMs / 1000.0, l.endMs / 1000.0}) {
         const double error = r.result->toVideo(t) - ((1 + drift) * t + offset);
-        EXPECT_LT(std::abs(error), 0.25) << "robot " << r.playerNumber << " at log time " << t;
+        EXPECT_LT(std::abs(error), maxError) << "robot " << r.playerNumber << " at log time " << t;
         EXPECT_LT(std::abs(error), 3 * r.result->uncertainty + 0.034)
             << "robot " << r.playerNumber << ": the reported uncertainty must cover the error";
       }

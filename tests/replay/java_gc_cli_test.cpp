@@ -1,7 +1,9 @@
 // Issue 25 through the real binary: the demo half of seed 3 (1 minute) replayed on the real Java
 // GameController (tests/logparsing/data/java-gc, versions RoboCup2015 and RoboCup2022: every
 // button pressed at the second the demo's GameController 3 log has it) gives `replay suggest`
-// the same pushed / sideOut / oppOut / ownOut / oppgoal answers as the GameController 3 log.
+// the same pushed / sideOut / oppOut / ownOut / oppgoal answers as the GameController 3 log,
+// except where an entry's whole second reaches over a window's edge: there it says unknown,
+// and why, never the opposite answer.
 
 #include <gtest/gtest.h>
 
@@ -22,6 +24,9 @@ using cli_test::q;
 
 const fs::path kJavaGc = fs::path(KICKLAB_SOURCE_DIR) / "tests" / "logparsing" / "data" / "java-gc";
 
+// The Java GameController log `replay demo` writes for 2015-style logs by default.
+const std::string kDemosOwn = "demo-own-java-log";
+
 const char* valueName(db::SuggestedValue v) {
   return v == db::SuggestedValue::kYes ? "yes" : v == db::SuggestedValue::kNo ? "no" : "unknown";
 }
@@ -38,24 +43,34 @@ class JavaGcCli : public ::testing::Test {
     // The demo the fixtures were driven from (their README: `replay demo --minutes 1 --seed 3`);
     // a small video (the logs and the GameController log do not depend on its size) keeps the
     // generation well inside run_replay's 60 s on a slow machine.
+    // The fixtures were driven from its GameController 3 log (`--gc-log gc3`); the same half
+    // with the demo's own Java log (the default for 2015-style logs) is written beside it.
     const auto demo = cli_test::replay(
-        "demo --out " + q(dir_ / "games") + " --minutes 1 --seed 3 --size 320x180", dir_);
+        "demo --out " + q(dir_ / "games") + " --minutes 1 --seed 3 --size 320x180 --gc-log gc3",
+        dir_);
     ASSERT_EQ(demo.exitCode, 0) << demo.err;
+    const auto java = cli_test::replay("demo --out " + q(dir_ / "games-java") +
+                                           " --minutes 1 --seed 3 --size "
+                                           "320x180",
+                                       dir_);
+    ASSERT_EQ(java.exitCode, 0) << java.err;
   }
   static void TearDownTestSuite() {
     std::error_code ec;
     fs::remove_all(dir_, ec);
   }
 
-  // The game `game` with its GameController log replaced by `javaLog` (none: as the demo wrote
-  // it), imported into a database of its own and suggested; the answers for `keys`.
+  // The game `game` with its GameController log replaced by `javaLog` (none: the demo's GC3 log;
+  // kDemosOwn: the log of `replay demo` without --gc-log), imported into a database of its own
+  // and suggested; the answers for `keys`.
   static Answers suggest(const std::string& game, const std::string& javaLog) {
     const std::string variant = javaLog.empty() ? "gc3" : javaLog;
     const fs::path copy = dir_ / variant / game;
     fs::remove_all(copy);
     fs::create_directories(copy.parent_path());
-    fs::copy(dir_ / "games" / game, copy, fs::copy_options::recursive);
-    if (!javaLog.empty()) {
+    fs::copy(dir_ / (javaLog == kDemosOwn ? "games-java" : "games") / game, copy,
+             fs::copy_options::recursive);
+    if (!javaLog.empty() && javaLog != kDemosOwn) {
       fs::remove_all(copy / "gc_logs");
       fs::create_directories(copy / "gc_logs");
       fs::copy_file(kJavaGc / javaLog, copy / "gc_logs" / javaLog);
@@ -93,25 +108,20 @@ class JavaGcCli : public ::testing::Test {
       const std::string other = java.at(k).substr(0, java.at(k).find(' '));
       pushedYes += k.second == "pushed" && value == "yes";
       if (value == other) continue;
-      // The Java log has whole seconds (truncated) and its operator pressed each penalty 0.2-0.3 s
-      // after the GameController 3 time (README.md of the fixtures): a penalty within 1.3 s of
-      // an edge of the pushed window (1 s before the kick's start .. 3 s after its end) may fall
-      // on the other side of it. At most one such event per half; every other answer agrees.
-      const std::string& yes = value == "yes" ? v : java.at(k);
-      const auto at = yes.rfind(" s from the kick's start");
-      const auto from = yes.rfind(' ', at - 1);
-      const double offset = at == std::string::npos || from == std::string::npos
-                                ? 99.0
-                                : std::stod(yes.substr(from + 1, at - from - 1));
-      const bool edge = k.second == "pushed" && (offset < -1.0 + 1.3 || offset > 3.0 - 1.3 + 0.3);
-      if (edge && ++atAnEdge <= 1) {
-        std::cout << "at the pushed window's edge (1 s resolution): event " << k.first
+      // The Java log has whole seconds (truncated): an entry within its slack of a window's
+      // edge cannot be told in or out, and the suggestion says so (unknown), never the
+      // opposite of what the GameController 3 log tells.
+      if (other == "unknown" && java.at(k).find("at the edge of the") != std::string::npos) {
+        ++atAnEdge;
+        std::cout << "at a window's edge (1 s resolution): event " << k.first << " " << k.second
                   << "\n  GC3:  " << v << "\n  Java: " << java.at(k) << "\n";
         continue;
       }
       ADD_FAILURE() << "event " << k.first << " " << k.second << ":\n  GC3:  " << v
                     << "\n  Java: " << java.at(k);
     }
+    std::cout << game << " with " << javaLog << ": " << gc3.size() - atAnEdge << " of "
+              << gc3.size() << " answers the same, " << atAnEdge << " unknown at an edge\n";
     if (game == "RC15-demo-half1") {
       EXPECT_GT(pushedYes, 0) << "the half's fouls name no kick";
     }
@@ -128,6 +138,19 @@ TEST_F(JavaGcCli, RoboCup2022LogGivesTheSameAnswersAsGameController3) {
 TEST_F(JavaGcCli, RoboCup2015LogGivesTheSameAnswersAsGameController3) {
   expectSameAnswers("RC15-demo-half1", "demo-seed3-1min-RC15-half1-RoboCup2015.txt");
   expectSameAnswers("GO15-demo-half1", "demo-seed3-1min-GO15-half1-RoboCup2015.txt");
+}
+
+// Issue 25: `replay demo` writes a 2015-style half's GameController log as the 2015 Java program
+// did (text, whole seconds, Out by, Player Pushing), and it tells suggest what the GC3 log does.
+TEST_F(JavaGcCli, TheDemosOwnJavaLogGivesTheSameAnswersAsGameController3) {
+  for (const char* game : {"RC15-demo-half1", "GO15-demo-half1"}) {
+    const fs::path logs = dir_ / "games-java" / game / "gc_logs";
+    ASSERT_EQ(std::distance(fs::directory_iterator(logs), fs::directory_iterator{}), 1);
+    const std::string name = fs::directory_iterator(logs)->path().filename().string();
+    EXPECT_EQ(name.rfind("log_2015-07-20_14-00-00-", 0), 0u) << name;  // Start, as the program
+    EXPECT_EQ(name.substr(name.size() - 4), ".txt") << name;
+    expectSameAnswers(game, kDemosOwn);
+  }
 }
 
 // A game folder with two GameController logs (issue 25): each is paired with the robot logs,

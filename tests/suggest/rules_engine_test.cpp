@@ -114,7 +114,7 @@ TEST(SuggestionRules, ASidekickThatMissesTheBall) {
 TEST(SuggestionRules, GoalsAndSetPlaysOfTheGameController) {
   Fixture f;
   roll(f.ev, {0.2, 0.0}, {4.6, 0.3}, 10.5);
-  f.ev.gameController = {{13.2, GcMoment::Kind::kGoal, "home", "", "", 0, ""}};
+  f.ev.gameController = {{13.2, GcMoment::Kind::kGoal, "home", "", "", 0, "", 0.0}};
   auto s = f.run();
   EXPECT_EQ(s.at("oppgoal").value, SuggestedValue::kYes);
   EXPECT_NE(s.at("oppgoal").evidence.find("GameController: goal for home 2.4 s after the kick"),
@@ -126,7 +126,7 @@ TEST(SuggestionRules, GoalsAndSetPlaysOfTheGameController) {
   EXPECT_EQ(f.run().at("oppgoal").value, SuggestedValue::kNo) << f.run().at("oppgoal").evidence;
   // A later kick between: the goal is that kick's.
   Fixture g;
-  g.ev.gameController = {{13.2, GcMoment::Kind::kGoal, "home", "", "", 0, ""}};
+  g.ev.gameController = {{13.2, GcMoment::Kind::kGoal, "home", "", "", 0, "", 0.0}};
   const KickOnClock next{2, 1, 12.0, 12.8, "kick_short"};
   auto t = suggestLabels(g.kick, {g.kick, next}, g.ev, g.rules, g.field);
   EXPECT_EQ(t[9].key, "oppgoal");
@@ -135,13 +135,13 @@ TEST(SuggestionRules, GoalsAndSetPlaysOfTheGameController) {
   // opponent's ground line.
   Fixture h;
   roll(h.ev, {0.2, 0.0}, {1.0, 3.2}, 10.5);
-  h.ev.gameController = {{14.0, GcMoment::Kind::kSetPlay, "away", "kickIn", "", 0, ""}};
+  h.ev.gameController = {{14.0, GcMoment::Kind::kSetPlay, "away", "kickIn", "", 0, "", 0.0}};
   s = h.run();
   EXPECT_EQ(s.at("sideOut").value, SuggestedValue::kYes) << s.at("sideOut").evidence;
   EXPECT_EQ(s.at("oppOut").value, SuggestedValue::kNo);
   Fixture k;
   roll(k.ev, {0.2, 0.0}, {4.6, 1.5}, 10.5);
-  k.ev.gameController = {{14.0, GcMoment::Kind::kSetPlay, "away", "goalKick", "", 0, ""}};
+  k.ev.gameController = {{14.0, GcMoment::Kind::kSetPlay, "away", "goalKick", "", 0, "", 0.0}};
   s = k.run();
   EXPECT_EQ(s.at("oppOut").value, SuggestedValue::kYes) << s.at("oppOut").evidence;
   EXPECT_EQ(s.at("ownOut").value, SuggestedValue::kNo);
@@ -156,17 +156,52 @@ TEST(SuggestionRules, GoalsAndSetPlaysOfTheGameController) {
 
 TEST(SuggestionRules, PushingFoulsOfTheOtherTeamAroundTheKick) {
   Fixture f;
-  f.ev.gameController = {{11.0, GcMoment::Kind::kPenalty, "away", "", "foul", 3, ""},
-                         {11.0, GcMoment::Kind::kSetPlay, "home", "pushingFreeKick", "", 0, ""}};
+  f.ev.gameController = {
+      {11.0, GcMoment::Kind::kPenalty, "away", "", "foul", 3, "", 0.0},
+      {11.0, GcMoment::Kind::kSetPlay, "home", "pushingFreeKick", "", 0, "", 0.0}};
   auto s = f.run();
   EXPECT_EQ(s.at("pushed").value, SuggestedValue::kYes);
   EXPECT_NE(s.at("pushed").evidence.find("penalty foul of player 3 (away)"), std::string::npos)
       << s.at("pushed").evidence;
   // Our own player penalized is no push against us; long after the kick neither.
-  f.ev.gameController = {{11.0, GcMoment::Kind::kPenalty, "home", "", "foul", 2, ""}};
+  f.ev.gameController = {{11.0, GcMoment::Kind::kPenalty, "home", "", "foul", 2, "", 0.0}};
   EXPECT_EQ(f.run().at("pushed").value, SuggestedValue::kNo);
-  f.ev.gameController = {{30.0, GcMoment::Kind::kPenalty, "away", "", "foul", 3, ""}};
+  f.ev.gameController = {{30.0, GcMoment::Kind::kPenalty, "away", "", "foul", 3, "", 0.0}};
   EXPECT_EQ(f.run().at("pushed").value, SuggestedValue::kNo);
+}
+
+// Issue 25: a Java log's whole seconds (slack 0.65 s): an entry that its slack puts on both
+// sides of a window's edge gives unknown, never a confident yes or no; inside or outside by
+// more than the slack it is decided as before.
+TEST(SuggestionRules, AnEntryWithinItsSlackOfAWindowEdgeIsUnknown) {
+  Fixture f;  // kick 10.0-10.8 s; pushed window 9.0-13.8 s; result window to 20.8 s
+  const double slack = 0.65;
+  f.ev.gameController = {{11.0, GcMoment::Kind::kPenalty, "away", "", "pushing", 3, "", slack}};
+  EXPECT_EQ(f.run().at("pushed").value, SuggestedValue::kYes) << f.run().at("pushed").evidence;
+  f.ev.gameController[0].time = 13.5;
+  auto s = f.run();
+  EXPECT_EQ(s.at("pushed").value, SuggestedValue::kUnknown) << s.at("pushed").evidence;
+  EXPECT_NE(s.at("pushed").evidence.find("cannot tell whether it is around the kick"),
+            std::string::npos)
+      << s.at("pushed").evidence;
+  f.ev.gameController[0].slack = 0.0;  // the same time in a GameController 3 log: inside
+  EXPECT_EQ(f.run().at("pushed").value, SuggestedValue::kYes);
+  f.ev.gameController = {{8.2, GcMoment::Kind::kPenalty, "away", "", "pushing", 3, "", slack}};
+  EXPECT_EQ(f.run().at("pushed").value, SuggestedValue::kNo) << f.run().at("pushed").evidence;
+
+  Fixture h;
+  roll(h.ev, {0.2, 0.0}, {1.0, 3.2}, 10.5);
+  h.ev.gameController = {{14.0, GcMoment::Kind::kSetPlay, "away", "kickIn", "", 0, "", slack}};
+  EXPECT_EQ(h.run().at("sideOut").value, SuggestedValue::kYes) << h.run().at("sideOut").evidence;
+  h.ev.gameController[0].time = 20.5;
+  s = h.run();
+  for (const char* key : {"sideOut", "ownOut", "oppOut", "oppgoal"}) {
+    EXPECT_EQ(s.at(key).value, SuggestedValue::kUnknown) << key << ": " << s.at(key).evidence;
+    EXPECT_NE(s.at(key).evidence.find("at the edge of the result window"), std::string::npos)
+        << s.at(key).evidence;
+  }
+  h.ev.gameController[0].time = 21.6;  // after the window by more than the slack
+  EXPECT_EQ(h.run().at("sideOut").value, SuggestedValue::kNo) << h.run().at("sideOut").evidence;
 }
 
 TEST(SuggestionRules, FallNoBallAndDelocalizedFromTheKickersSymbols) {
@@ -256,14 +291,14 @@ TEST(SuggestionRules, AnOutAfterTheBallLayStillIsSomeoneElses) {
   for (RobotTrack& r : f.ev.robots)
     for (Observation& o : r.cycles)
       if (o.time >= 14.0) o.ball = {1.5, 3.2};  // someone kicks it out at 14 s
-  f.ev.gameController = {{16.0, GcMoment::Kind::kSetPlay, "away", "kickIn", "", 0, ""}};
+  f.ev.gameController = {{16.0, GcMoment::Kind::kSetPlay, "away", "kickIn", "", 0, "", 0.0}};
   auto s = f.run();
   EXPECT_EQ(s.at("sideOut").value, SuggestedValue::kNo) << s.at("sideOut").evidence;
   EXPECT_NE(s.at("sideOut").evidence.find("lay still"), std::string::npos);
   // Straight out from the kick: its result.
   Fixture g;
   roll(g.ev, {0.2, 0.0}, {1.0, 3.2}, 10.5);
-  g.ev.gameController = {{16.0, GcMoment::Kind::kSetPlay, "away", "kickIn", "", 0, ""}};
+  g.ev.gameController = {{16.0, GcMoment::Kind::kSetPlay, "away", "kickIn", "", 0, "", 0.0}};
   EXPECT_EQ(g.run().at("sideOut").value, SuggestedValue::kYes) << g.run().at("sideOut").evidence;
 }
 

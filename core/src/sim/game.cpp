@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "kicklab/core/ball.h"
 
@@ -158,13 +159,15 @@ struct GameSimulator::Impl {
   }
 
   // ---------------------------------------------------------------- game flow
-  void changeState(GameState s) {
+  // `enteredAt`: when the operator's entry that causes the change was made, if another entry
+  // causes it (a goal's entry sets READY in both GameControllers: GC3 goal.rs, Java Goal.java).
+  void changeState(GameState s, std::optional<double> enteredAt = std::nullopt) {
     state = s;
     stateSince = now();
     const bool whistle = s == GameState::Playing;
     // The operator enters what the referee whistles (PLAYING, the end of the half) after it.
     const bool whistled = whistle || s == GameState::Finished;
-    const double gcTime = whistled ? now() + operatorDelay() : now();
+    const double gcTime = enteredAt ? *enteredAt : whistled ? now() + operatorDelay() : now();
     changes.push_back({now(), s, gcTime});
     if (whistle) whistles.push_back({now(), WhistleKind::Playing});
     const bool hearing = cfg.gameController.robotsHearWhistles;
@@ -257,7 +260,7 @@ struct GameSimulator::Impl {
       goalWhistle(scorer);
       kickoff = scorer == Team::Home ? Team::Away : Team::Home;
       ballVelocity = Vec2::Zero();
-      changeState(GameState::Ready);
+      changeState(GameState::Ready, goals.back().gcTime);
     } else if (where != SampleLabel::Infield) {
       ++outs;
       outSince = now();

@@ -48,6 +48,9 @@ struct DemoGameSpec {
   /// WhistlePercept, robots learn every state from GameController packets; 2019: robots hear
   /// whistles and log them, as NaoTH does from 2018 on.
   std::string logStyle = "2015";  ///< "2015" or "2019"
+  /// Which program's GameController log: "java" (the Java program of RoboCup 2015, its text
+  /// log), "gc3" (GameController 3 YAML) or "auto": java for the 2015 style, gc3 for 2019.
+  std::string gcLog = "auto";
 };
 
 /// Called with (game name, fraction done in [0, 1]).
@@ -61,6 +64,7 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
 /// (group "old", game "GO15-demo-half1") and with `rc15` (group "new", game "RC15-demo-half1").
 /// Presets come from dataDir(). Returns the games written.
 core::Result<std::vector<DemoGameSpec>> defaultDemoGames(std::uint64_t seed, double minutes,
-                                                         const std::string& logStyle = "2015");
+                                                         const std::string& logStyle = "2015",
+                                                         const std::string& gcLog = "auto");
 
 }  // namespace kicklab::demo

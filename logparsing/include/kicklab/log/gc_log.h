@@ -92,6 +92,9 @@ struct GcLog {
 };
 
 std::string_view gcEventKindName(GcEventKind kind);
+/// s: how finely a log of this format times its entries: 0 for GameController 3 (ns), 1 for
+/// the Java program (whole seconds, truncated: an entry made at 12.9 s is logged at 12 s).
+double gcLogResolution(GcLogFormat format);
 
 /// Parses GameController 3 YAML text. Error only when nothing in it is a GC3 entry; the error
 /// is then the first problem (with its line) when there was one.

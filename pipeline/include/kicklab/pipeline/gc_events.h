@@ -43,10 +43,14 @@ inline constexpr double kDefaultOperatorDelay = 0.65;
 /// Maps `events` onto the video clock. `whistles` are the video's whistle moments; a whistled
 /// event is entered `operatorDelay` s (on average) after its whistle. Without two paired
 /// whistles the video is taken to start at the first READY. Error when there is no
-/// GameController event at all.
+/// GameController event at all. `resolution`: the log's (log::gcLogResolution); an event
+/// logged at t was entered in [t, t + resolution), on average half of it later, so each moment
+/// is placed where its logged time (the cut-off second) falls on the video: up to `resolution`
+/// before the entry (GcPlacement::resolution).
 core::Result<GcPlacement> mapGcEvents(const std::vector<GcEvent>& events,
                                       const std::vector<VideoMoment>& whistles,
-                                      double operatorDelay = kDefaultOperatorDelay);
+                                      double operatorDelay = kDefaultOperatorDelay,
+                                      double resolution = 0.0);
 
 /// Reads a GameController log (GameController 3 YAML or the older text log) and maps it.
 core::Result<GcPlacement> gameControllerMoments(const std::filesystem::path& gcLog,

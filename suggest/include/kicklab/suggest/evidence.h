@@ -46,6 +46,11 @@ struct GcMoment {
   std::string call;     ///< kPenalty: e.g. "pushing"
   int player = 0;       ///< kPenalty: the penalized player's number
   std::string state;    ///< kState: the new state, lower case
+  /// s: the entry was made within time ± slack on the game clock. 0 for a GameController 3 log;
+  /// a Java log's whole seconds (truncated) leave half a second each way, and the robot clocks
+  /// fitted to them a little more (detail::gcMoments). A window whose edge lies within the
+  /// slack cannot tell whether the entry is in it.
+  double slack = 0.0;
 };
 
 struct GameEvidence {
