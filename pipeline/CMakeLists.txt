@@ -7,6 +7,7 @@ add_library(kicklab_pipeline
   src/gc_choice.cpp
   src/gc_events.cpp
   src/import.cpp
+  src/label_archive.cpp
   src/media.cpp
   src/replay_run.cpp
   src/sync.cpp

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "database_impl.h"
+#include "kicklab/base/utf8.h"
 #include "kicklab/db/database.h"
 #include "kicklab/db/transaction.h"
 
@@ -170,6 +174,8 @@ Status Database::setLabel(const AnnotationRef& ref, const std::string& key, bool
 }
 
 Status Database::setComment(const AnnotationRef& ref, const std::string& comment) {
+  if (base::firstInvalidUtf8(comment) != std::string_view::npos)
+    return impl_->error("set comment", "the comment is not valid UTF-8");
   auto tx = begin();
   if (!tx) return Error{tx.error()};
   auto labels = schemeLabels(*impl_, ref.scheme);
@@ -186,6 +192,8 @@ Status Database::setComment(const AnnotationRef& ref, const std::string& comment
 
 Status Database::putAnnotation(const AnnotationRef& ref, const std::vector<std::string>& labels,
                                const std::string& comment) {
+  if (base::firstInvalidUtf8(comment) != std::string_view::npos)
+    return impl_->error("put annotation", "the comment is not valid UTF-8");
   auto tx = begin();
   if (!tx) return Error{tx.error()};
   auto scheme = schemeLabels(*impl_, ref.scheme);
@@ -237,6 +245,98 @@ Status Database::removeAnnotation(const AnnotationRef& ref) {
   }
   if (auto a = impl_->audit(ref.annotator, "remove_annotation", "annotations", annotationId,
                             "event " + std::to_string(ref.eventId));
+      !a) {
+    return Error{a.error()};
+  }
+  return tx->commit();
+}
+
+Result<int> Database::moveAnnotations(std::int64_t from, std::int64_t to,
+                                      const std::string& actor) {
+  auto tx = begin();
+  if (!tx) return Error{tx.error()};
+  std::vector<std::pair<std::int64_t, std::string>> moving;
+  {
+    auto s = impl_->prepare(
+        "SELECT id, annotator FROM annotations WHERE event_id = ?1 AND annotator NOT IN "
+        "(SELECT annotator FROM annotations WHERE event_id = ?2) ORDER BY id",
+        "find annotations to move");
+    if (!s) return Error{s.error()};
+    Query q(*s);
+    q.bind(1, from).bind(2, to);
+    int rc;
+    while ((rc = q.step()) == detail::kRow) moving.emplace_back(q.i64(0), q.text(1));
+    if (rc != detail::kDone) return impl_->error("find annotations to move");
+  }
+  for (const auto& [id, annotator] : moving) {
+    auto s =
+        impl_->prepare("UPDATE annotations SET event_id = ?2 WHERE id = ?1", "move annotation");
+    if (!s) return Error{s.error()};
+    {
+      Query q(*s);
+      q.bind(1, id).bind(2, to);
+      if (q.step() != detail::kDone) return impl_->error("move annotation");
+    }
+    if (auto a = impl_->audit(
+            actor, "move_annotation", "annotations", id,
+            "event " + std::to_string(from) + " -> " + std::to_string(to) + " (" + annotator + ")");
+        !a) {
+      return Error{a.error()};
+    }
+  }
+  if (auto c = tx->commit(); !c) return Error{c.error()};
+  return static_cast<int>(moving.size());
+}
+
+Status Database::removeRobotLog(std::int64_t robotLogId, const std::string& actor) {
+  auto tx = begin();
+  if (!tx) return Error{tx.error()};
+  std::string path;
+  {
+    auto s = impl_->prepare("SELECT path FROM robot_logs WHERE id = ?1", "find robot log");
+    if (!s) return Error{s.error()};
+    Query q(*s);
+    q.bind(1, robotLogId);
+    const int rc = q.step();
+    if (rc == detail::kDone) return tx->commit();  // nothing to remove
+    if (rc != detail::kRow) return impl_->error("find robot log");
+    path = q.text(0);
+  }
+  std::int64_t events = 0, annotations = 0;
+  {
+    auto s = impl_->prepare(
+        "SELECT (SELECT COUNT(*) FROM kick_events WHERE robot_log_id = ?1), (SELECT COUNT(*) "
+        "FROM annotations a JOIN kick_events e ON e.id = a.event_id WHERE e.robot_log_id = ?1)",
+        "count what a robot log holds");
+    if (!s) return Error{s.error()};
+    Query q(*s);
+    q.bind(1, robotLogId);
+    if (q.step() != detail::kRow) return impl_->error("count what a robot log holds");
+    events = q.i64(0);
+    annotations = q.i64(1);
+  }
+  // Children first: every table that refers to the log's events, then the events, then the log.
+  for (const char* sql :
+       {"DELETE FROM annotation_labels WHERE annotation_id IN (SELECT a.id FROM annotations a "
+        "JOIN kick_events e ON e.id = a.event_id WHERE e.robot_log_id = ?1)",
+        "DELETE FROM annotations WHERE event_id IN (SELECT id FROM kick_events WHERE "
+        "robot_log_id = ?1)",
+        "DELETE FROM suggestions WHERE event_id IN (SELECT id FROM kick_events WHERE "
+        "robot_log_id = ?1)",
+        "DELETE FROM replayed_decisions WHERE event_id IN (SELECT id FROM kick_events WHERE "
+        "robot_log_id = ?1)",
+        "DELETE FROM kick_events WHERE robot_log_id = ?1",
+        "DELETE FROM sync_results WHERE robot_log_id = ?1",
+        "DELETE FROM robot_logs WHERE id = ?1"}) {
+    auto s = impl_->prepare(sql, "remove robot log");
+    if (!s) return Error{s.error()};
+    Query q(*s);
+    q.bind(1, robotLogId);
+    if (q.step() != detail::kDone) return impl_->error("remove robot log");
+  }
+  if (auto a = impl_->audit(actor, "remove_robot_log", "robot_logs", robotLogId,
+                            path + ": " + std::to_string(events) + " events, " +
+                                std::to_string(annotations) + " annotations");
       !a) {
     return Error{a.error()};
   }

@@ -2,6 +2,7 @@
 
 #include <fnmatch.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <sstream>
 
 #include "internal.h"
+#include "kicklab/core/input_file.h"
 #include "kicklab/db/transaction.h"
 #include "kicklab/labels/io.h"
 #include "kicklab/labels/scheme.h"
@@ -120,6 +122,23 @@ db::KickEvent eventFromInterval(std::int64_t logId, const LabeledInterval& i) {
   e.poseRot = i.poseR;
   e.ballX = i.ballX / 1000.0;
   e.ballY = i.ballY / 1000.0;
+  return e;
+}
+
+// The labeling tool's cycle rate: its intervals are runs of 30 Hz behavior frames.
+constexpr double kCyclesPerSecond = 30.0;
+
+// An event of a list in seconds (the tool's types, FrameInfo.time / 1000) whose robot log is
+// not stored: its times are the tool's; its frame numbers are not in the file and stand as
+// time × 30 cycles/s, NaoTH's FrameInfo.frameNumber for a log without dropped cycles (they key
+// the event until the log is imported: pipeline/label_archive.h).
+db::KickEvent eventFromSeconds(std::int64_t logId, const LabeledInterval& i) {
+  db::KickEvent e = eventFromInterval(logId, i);
+  e.beginMs = std::llround(i.begin * 1000.0);
+  e.endMs = std::llround(i.end * 1000.0);
+  e.beginFrame = std::llround(i.begin * kCyclesPerSecond);
+  e.endFrame = std::max<std::int64_t>(e.beginFrame, std::llround(i.end * kCyclesPerSecond) - 1);
+  e.action = actionOfToolType(i.type);
   return e;
 }
 
@@ -319,11 +338,10 @@ core::Status importArchive(db::Database& db, const db::LabelScheme& scheme,
       const std::string at = where + "[" + std::to_string(k) + "]";
       std::int64_t logId = 0;
       if (create) {
-        if (inSeconds(entries[k])) {
-          return Error{at + ": game '" + name + "' half " + std::to_string(half) +
-                       " is not imported; the labeling tool's times (seconds) name events of "
-                       "imported robot logs: import the game first"};
-        }
+        // The game's robot logs are not stored: a stand-in log per entry holds its events,
+        // from frame numbers (KickLab's older files) or from the tool's seconds; `replay
+        // import` of the logs later joins it to its log (pipeline/label_archive.h).
+        const bool seconds = inSeconds(entries[k]);
         db::RobotLog log;
         log.gameId = game.id;
         log.path = archiveLogPath(key, k);
@@ -331,13 +349,21 @@ core::Status importArchive(db::Database& db, const db::LabelScheme& scheme,
         if (!id) return Error{id.error()};
         logId = *id;
         ++summary.robotLogsCreated;
-        std::set<double> made;
+        std::map<std::int64_t, double> firstFrames;  // first frame -> begin of the interval
         for (const auto& [annotator, list] : entries[k]) {
-          for (const LabeledInterval& i : list.intervals) {
-            if (!made.insert(i.begin).second) continue;
-            if (auto e = db.upsertKickEvent(eventFromInterval(logId, i)); !e) {
-              return Error{e.error()};
+          for (std::size_t n = 0; n < list.intervals.size(); ++n) {
+            const LabeledInterval& i = list.intervals[n];
+            if (seconds && i.type == "none") continue;  // the runs between kicks
+            const db::KickEvent e =
+                seconds ? eventFromSeconds(logId, i) : eventFromInterval(logId, i);
+            const auto [it, added] = firstFrames.emplace(e.beginFrame, i.begin);
+            if (!added) {
+              if (it->second == i.begin) continue;  // the same interval of another annotator
+              return Error{at + "." + annotator + ".intervals[" + std::to_string(n) + "]: begins " +
+                           placeOf(i, list.unit) +
+                           ", within one frame of another interval's begin"};
             }
+            if (auto eventId = db.upsertKickEvent(e); !eventId) return Error{eventId.error()};
             ++summary.eventsCreated;
           }
         }
@@ -476,11 +502,9 @@ core::Result<LabelImportSummary> importLabelsText(db::Database& db, const std::s
 
 core::Result<LabelImportSummary> importLabels(db::Database& db, const fs::path& file,
                                               const LabelImportOptions& options) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return Error{file.string() + ": cannot open label file"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return importLabelsText(db, text.str(), file, options);
+  auto text = core::readInputFile(file, core::kRecordFileLimit, "label file");
+  if (!text) return Error{text.error()};
+  return importLabelsText(db, *text, file, options);
 }
 
 }  // namespace kicklab::labels

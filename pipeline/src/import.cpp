@@ -1,4 +1,5 @@
 #include "kicklab/pipeline/import.h"
+#include "kicklab/pipeline/label_archive.h"
 
 #include <sys/stat.h>
 
@@ -437,6 +438,12 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
     }
     for (const fs::path& l : g.robotLogs)
       if (auto s = importRobotLog(l, *gameId, db, *rules, options, summary); !s) skip(s.error());
+    // Labels of this half imported from the labeling tool's archive before its logs: onto the
+    // logs' own events now (label_archive.h).
+    auto joined = joinLabelArchive(db, *gameId);
+    if (!joined) return core::Error{joined.error()};
+    for (const std::string& line : *joined)
+      if (options.report) options.report(line);
   }
   if (auto s = tx->commit(); !s) return core::Error{s.error()};
   return summary;

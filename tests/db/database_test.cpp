@@ -141,6 +141,62 @@ TEST_P(DatabaseTest, RemovingAnAnnotationLeavesTheEventUnlabeledAndIsAudited) {
   EXPECT_EQ(rows->size(), 1u);
 }
 
+// Issue 25: a label archive's stand-in events hand their annotations to the log's own events
+// (an annotator who has one there already keeps both apart), then the stand-in log goes with
+// everything on it; each step audited.
+TEST_P(DatabaseTest, AnnotationsMoveToAnotherEventAndARobotLogIsRemovedWhole) {
+  Database db = openStore();
+  const auto s = seed(db);
+  ASSERT_TRUE(db.putAnnotation({s.events[0], "anna", "test"}, {"moved"}, "archive"));
+  ASSERT_TRUE(db.putAnnotation({s.events[0], "bob", "test"}, {"oppgoal"}, ""));
+  ASSERT_TRUE(db.putAnnotation({s.events[1], "bob", "test"}, {"delocalized"}, ""));
+  auto start = db.audit();
+  ASSERT_TRUE(start);
+  auto moved = db.moveAnnotations(s.events[0], s.events[1], "import");
+  ASSERT_TRUE(moved) << moved.error();
+  EXPECT_EQ(*moved, 1);  // anna's; bob's stays, he has one on the other event
+  auto anna = db.annotation(s.events[1], "anna");
+  ASSERT_TRUE(anna && anna->has_value());
+  EXPECT_EQ((*anna)->labels, std::vector<std::string>{"moved"});
+  EXPECT_EQ((*anna)->comment, "archive");
+  auto bob = db.annotation(s.events[0], "bob");
+  ASSERT_TRUE(bob && bob->has_value());
+  EXPECT_EQ((*bob)->labels, std::vector<std::string>{"oppgoal"});
+  auto rows = db.audit(start->back().id);
+  ASSERT_TRUE(rows);
+  ASSERT_EQ(rows->size(), 1u);
+  EXPECT_EQ((*rows)[0].action, "move_annotation");
+  EXPECT_EQ((*rows)[0].actor, "import");
+
+  ASSERT_TRUE(db.putSuggestions(
+      s.events[0], {{s.events[0], "fall", SuggestedValue::kYes, 0.9, "fell", "default v1"}}));
+  ASSERT_TRUE(db.removeRobotLog(s.log, "import"));
+  auto logs = db.robotLogs(s.game);
+  ASSERT_TRUE(logs);
+  EXPECT_TRUE(logs->empty());
+  auto events = db.kickEvents(s.log);
+  ASSERT_TRUE(events);
+  EXPECT_TRUE(events->empty());
+  auto all = db.eventAnnotations();
+  ASSERT_TRUE(all);
+  EXPECT_TRUE(all->empty());
+  auto suggestions = db.allSuggestions();
+  ASSERT_TRUE(suggestions);
+  EXPECT_TRUE(suggestions->empty());
+  rows = db.audit(start->back().id);
+  ASSERT_TRUE(rows);
+  ASSERT_FALSE(rows->empty());
+  const std::size_t audited = rows->size();
+  EXPECT_EQ(rows->back().action, "remove_robot_log");
+  EXPECT_NE(rows->back().detail.find("3 events, 3 annotations"), std::string::npos)
+      << rows->back().detail;
+  EXPECT_TRUE(db.integrityCheck());
+  ASSERT_TRUE(db.removeRobotLog(s.log, "import"));  // gone already: nothing changes
+  rows = db.audit(start->back().id);
+  ASSERT_TRUE(rows);
+  EXPECT_EQ(rows->size(), audited);
+}
+
 TEST_P(DatabaseTest, BadLabelChangesAreRejectedWithoutChange) {
   Database db = openStore();
   const auto s = seed(db);
@@ -157,6 +213,13 @@ TEST_P(DatabaseTest, BadLabelChangesAreRejectedWithoutChange) {
   EXPECT_FALSE(db.setLabel({s.events[0], "", "test"}, "moved", true));
   auto badPut = db.putAnnotation({s.events[0], "bob", "test"}, {"moved", "bogus"}, "x");
   EXPECT_FALSE(badPut);
+  // Issue 26: a comment that is not well-formed UTF-8 is refused on both backends.
+  for (const std::string bad : {"caf\xE9", "\xC0\xAF", "\xED\xA0\x80", "ok\xF0\x9F"}) {
+    auto put = db.putAnnotation({s.events[0], "bob", "test"}, {"moved"}, bad);
+    ASSERT_FALSE(put);
+    EXPECT_NE(put.error().find("not valid UTF-8"), std::string::npos) << put.error();
+    EXPECT_FALSE(db.setComment({s.events[0], "bob", "test"}, bad));
+  }
   auto after = db.audit();
   ASSERT_TRUE(after);
   EXPECT_EQ(after->size(), start->size());

@@ -242,18 +242,39 @@ TEST_F(ToolFormat, ExportWritesTheToolsIntervalsAndImportsBack) {
   }
 }
 
-// Times in seconds name events of imported logs; they cannot create a game (no frame numbers).
-TEST_F(ToolFormat, ArchiveInSecondsNeedsTheGameImported) {
+// Issue 25: an archive in seconds of a half that is not stored creates it: a stand-in robot log
+// per entry with the labeled kicks (times as the tool wrote them, its types as KickLab's
+// actions, none runs left out), labels on them; twice is the same.
+TEST_F(ToolFormat, ArchiveInSecondsOfAHalfNotStoredCreatesIt) {
   const std::string archive = R"({"2016-06-30-RC-Other-half2": [{"anna": {"intervals": [
-    {"type": "kick_short", "begin": 12.5, "end": 13.0, "labels": {"basisLabels": ["noBall"]}}]}}]})";
-  auto r = labels::importLabelsText(*db_, archive, "labels_all.json", {});
-  ASSERT_FALSE(r);
-  EXPECT_NE(r.error().find("labels_all.json: 2016-06-30-RC-Other-half2[0]: game "
-                           "'2016-06-30-RC-Other' half 2 is not imported"),
-            std::string::npos)
-      << r.error();
-  auto games = db_->games();
-  EXPECT_EQ(games->size(), 1u);
+    {"type": "none", "begin": 10.0, "end": 12.5},
+    {"type": "kick_left", "begin": 12.5, "end": 13.0, "pose": {"x": 1000, "y": -500, "r": 0.5},
+     "ball": {"x": 1200, "y": -450}, "labels": {"basisLabels": ["noBall"]}},
+    {"type": "kick_short", "begin": 20.25, "end": 21.0}]}}]})";
+  for (int pass = 0; pass < 2; ++pass) {
+    auto r = labels::importLabelsText(*db_, archive, "labels_all.json", {});
+    ASSERT_TRUE(r) << r.error();
+    EXPECT_EQ(r->annotations, 1);
+    EXPECT_EQ(r->annotationsChanged, pass == 0 ? 1 : 0);
+    auto game = db_->findGame("2016-06-30-RC-Other", 2);
+    ASSERT_TRUE(game && game->has_value());
+    auto logs = db_->robotLogs((*game)->id);
+    ASSERT_EQ(logs->size(), 1u);
+    EXPECT_EQ(logs->front().path, "labels-archive/2016-06-30-RC-Other-half2/00");
+    auto events = db_->kickEvents(logs->front().id);
+    ASSERT_EQ(events->size(), 2u);
+    const db::KickEvent& e = events->front();
+    EXPECT_EQ(e.action, "sidekick_left");
+    EXPECT_EQ(e.beginMs, 12500);
+    EXPECT_EQ(e.endMs, 13000);
+    EXPECT_EQ(e.beginFrame, 375);  // 12.5 s x 30 cycles/s
+    EXPECT_NEAR(e.poseX, 1.0, 1e-12);
+    EXPECT_NEAR(e.ballY, -0.45, 1e-12);
+    auto a = db_->annotation(e.id, "anna");
+    ASSERT_TRUE(a && a->has_value());
+    EXPECT_EQ((*a)->labels, std::vector<std::string>{"noBall"});
+    EXPECT_EQ((*events)[1].beginMs, 20250);
+  }
 }
 
 // KickLab's older files (frame numbers, its own action names) stay importable.

@@ -159,6 +159,16 @@ class Database {
   /// "remove_annotation"; none there: nothing changes. The undo of a first change to an event
   /// (issue 24): the event is unlabeled by this person again.
   Status removeAnnotation(const AnnotationRef& ref);
+  /// Moves every annotation of event `from` (labels and comment) to event `to`, except that of
+  /// an annotator who has one on `to` already: that one stays on `from`. One audit row
+  /// "move_annotation" per moved annotation (by `actor`). Returns how many moved. The step that
+  /// joins a label archive's events to the robot log's own once the log is imported (issue 25).
+  Result<int> moveAnnotations(std::int64_t from, std::int64_t to, const std::string& actor);
+  /// Removes a robot log with its kick events and everything stored on them (annotations with
+  /// their labels, suggestions, replayed decisions) and its sync results; one audit row
+  /// "remove_robot_log" naming what went. A label archive's stand-in log after its
+  /// annotations moved to the imported log (issue 25).
+  Status removeRobotLog(std::int64_t robotLogId, const std::string& actor);
 
   // --- Label suggestions (`replay suggest`), apart from people's annotations. ---
   /// Makes the event's suggestions exactly `suggestions` (all of `eventId`; keys unique), in one

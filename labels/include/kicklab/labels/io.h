@@ -34,9 +34,13 @@
 // FrameInfo.time lies within one frame (1/30 s) of begin, and whose action is its type.
 // Intervals without labels or comment are checked but store nothing (with `replace`, an empty
 // "labels" object clears the annotation of a matched event); a none interval may not carry
-// labels. Frame-number archives of games that are not stored create the game, robot logs
-// (path "labels-archive/<game>-<half>/<index>") and events from the intervals (log times 0);
-// files in seconds need the robot logs imported.
+// labels. An archive of a game half that is not stored (the team's labeledData.json without
+// its hundreds of GB of logs) creates the game, one stand-in robot log per entry (path
+// "labels-archive/<game>-<half>/<NN>") and its events from the intervals: from frame numbers
+// (log times 0), or from the tool's seconds (times as written, frame numbers time × 30, none
+// intervals skipped), with type, pose and ball. `replay import` of the half's logs later joins
+// each stand-in to the log whose events it names and removes it (pipeline/label_archive.h),
+// so no kick is stored twice.
 //
 // Error behaviour: an import is one transaction. A parse error, an unknown key, type or label,
 // a label in the wrong group, a number that is not finite or out of range (begin < 0, end before
