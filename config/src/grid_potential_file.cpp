@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "json_fields.h"
+#include "kicklab/core/input_file.h"
 
 namespace kicklab::config {
 using core::Error;
@@ -76,11 +77,9 @@ core::Status saveGrid(const GridData& grid, const std::filesystem::path& path) {
 }
 
 core::Result<GridData> loadGrid(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path.string() + ": cannot open file"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseGrid(text.str(), path.string());
+  auto text = core::readInputFile(path, core::kConfigFileLimit, "grid file");
+  if (!text) return Error{text.error()};
+  return parseGrid(*text, path.string());
 }
 
 core::GridPotential toPotential(const GridData& grid) {

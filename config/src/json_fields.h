@@ -15,6 +15,7 @@
 #include <string>
 
 #include "kicklab/base/result.h"
+#include "kicklab/core/input_file.h"
 
 namespace kicklab::config::json_fields {
 
@@ -78,13 +79,11 @@ auto required(const nlohmann::json& obj, const char* key, const std::string& par
   return read(*it, keyPath(parent, key));
 }
 
-/// The whole file; error "PATH: cannot open file".
-inline base::Result<std::string> readText(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return base::Error{path.string() + ": cannot open file"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+/// The whole file, a regular file of at most core::kConfigFileLimit bytes (core/input_file.h:
+/// a named pipe or a device is refused without blocking); error "PATH: cannot open file", ...
+inline base::Result<std::string> readText(const std::filesystem::path& path,
+                                          std::string_view what = "settings file") {
+  return core::readInputFile(path, core::kConfigFileLimit, what);
 }
 
 /// An editor on Windows may begin a file with a UTF-8 byte order mark; it is not content.

@@ -154,7 +154,7 @@ core::Result<core::DecisionParams> parsePreset(const std::string& text, const st
 
 core::Result<core::DecisionParams> loadPreset(const std::string& nameOrPath) {
   const fs::path path = resolve(nameOrPath, "presets");
-  auto text = readText(path);
+  auto text = readText(path, "preset");
   if (!text) {
     std::string known;
     for (const auto& n : presetNames()) known += (known.empty() ? "" : ", ") + n;
@@ -210,7 +210,7 @@ core::Result<core::FieldGeometry> parseField(const std::string& text, const std:
 
 core::Result<core::FieldGeometry> loadField(const std::string& nameOrPath) {
   const fs::path path = resolve(nameOrPath, "fields");
-  auto text = readText(path);
+  auto text = readText(path, "field file");
   if (!text) return Error{text.error()};
   return parseField(*text, path.string());
 }

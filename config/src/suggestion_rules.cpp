@@ -160,7 +160,7 @@ core::Result<SuggestionRules> loadSuggestionRules(const std::string& nameOrPath)
   const fs::path path = nameOrPath.find('/') != std::string::npos || nameOrPath.ends_with(".json")
                             ? fs::path(nameOrPath)
                             : dataDir() / (nameOrPath + ".json");
-  auto text = jf::readText(path);
+  auto text = jf::readText(path, "rules file");
   if (!text) return Error{text.error()};
   return parseSuggestionRules(*text, path.string());
 }

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "internal.h"
+#include "kicklab/base/utf8.h"
 #include "kicklab/core/action.h"
 #include "kicklab/db/transaction.h"
 #include "kicklab/labels/io.h"
@@ -213,6 +214,12 @@ core::Result<LabelImportSummary> importCsv(db::Database& db, const std::string& 
                                            const std::filesystem::path& source,
                                            const LabelImportOptions& options) {
   const std::string file = source.string();
+  // Text stored must be well-formed UTF-8 (issue 26): an export would fail on it later.
+  if (const auto bad = base::firstInvalidUtf8(text); bad != std::string_view::npos) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(bad), '\n');
+    return Error{file + ":" + std::to_string(line) + ": not valid UTF-8 (byte " +
+                 std::to_string(bad + 1) + " of the file); save it as UTF-8"};
+  }
   auto rows = parseCsv(text, file);
   if (!rows) return Error{rows.error()};
   if (rows->empty()) return Error{file + ": empty CSV file"};

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "kicklab/config/presets.h"
+#include "kicklab/core/input_file.h"
 
 namespace kicklab::labels {
 
@@ -74,11 +75,9 @@ bool storedAgrees(const db::LabelScheme& file, const db::LabelScheme& stored) {
 
 core::Result<db::LabelScheme> loadLabelScheme(const std::string& nameOrPath) {
   const std::filesystem::path path = schemePath(nameOrPath);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path.string() + ": cannot open label scheme"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseLabelScheme(text.str(), path.string());
+  auto text = core::readInputFile(path, core::kConfigFileLimit, "label scheme");
+  if (!text) return Error{text.error()};
+  return parseLabelScheme(*text, path.string());
 }
 
 core::Result<db::LabelScheme> ensureLabelScheme(db::Database& db, const std::string& nameOrPath) {

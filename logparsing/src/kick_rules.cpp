@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "kicklab/core/input_file.h"
+
 namespace kicklab::log {
 using core::Error;
 using nlohmann::json;
@@ -51,11 +53,9 @@ core::Result<KickRules> KickRules::parse(const std::string& text, const std::str
 }
 
 core::Result<KickRules> KickRules::load(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path.string() + ": cannot open file"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path.string());
+  auto text = core::readInputFile(path, core::kConfigFileLimit, "kick rules file");
+  if (!text) return Error{text.error()};
+  return parse(*text, path.string());
 }
 
 KickRules KickRules::naoth2015() {

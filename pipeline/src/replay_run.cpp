@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "kicklab/config/kick_rules_file.h"
 #include "kicklab/config/presets.h"
+#include "kicklab/core/output_file.h"
 #include "kicklab/db/database.h"
 #include "kicklab/db/transaction.h"
 #include "kicklab/log/log_analysis.h"
@@ -172,8 +174,8 @@ core::Result<std::vector<ReplayedState>> replayRun(db::Database& db, const RunOp
 }
 
 core::Status writeRunOutput(const fs::path& out, const std::vector<ReplayedState>& states) {
-  std::ofstream f(out);
-  if (!f) return core::Error{out.string() + ": cannot create file"};
+  // Built whole, then written at once: a full disk leaves the old file or none (output_file.h).
+  std::ostringstream f;
   if (out.extension() == ".json") {
     nlohmann::json all = nlohmann::json::array();
     for (const auto& s : states) {
@@ -224,9 +226,7 @@ core::Status writeRunOutput(const fs::path& out, const std::vector<ReplayedState
       f << "\n";
     }
   }
-  f.close();
-  if (!f) return core::Error{out.string() + ": write failed"};
-  return core::Ok{};
+  return core::writeOutputFile(out, f.str());
 }
 
 std::string formatRunSummary(const RunSummary& s) {

@@ -33,6 +33,20 @@ inline CLI::Validator finiteRange(double min, double max) {
       "NUMBER in " + range.str());
 }
 
+/// The check of every option naming a database: one that is kept. An empty path and SQLite's
+/// ":memory:" (gone when the command ends, so an import would "succeed" and keep nothing) are
+/// usage errors. No description: the option's --help line stays as documented.
+inline CLI::Validator keptDatabase() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        if (value.empty()) return "an empty path names no database";
+        if (value == ":memory:")
+          return "':memory:' keeps nothing after the command; give a file or a postgresql:// URI";
+        return {};
+      },
+      "");
+}
+
 /// Open options with `mode` (see db::OpenMode: which commands may create or write a database).
 inline db::OpenOptions openMode(db::OpenMode mode) {
   db::OpenOptions options;

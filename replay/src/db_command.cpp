@@ -22,10 +22,13 @@ void addDbCommand(CLI::App& app, int& exitCode) {
   auto copy = std::make_shared<CopyOptions>();
   auto* cp = dbCmd->add_subcommand(
       "copy", "Copy every row (ids, labels, suggestions, audit) into a new database");
-  cp->add_option("SRC", copy->source, "Database file or postgresql:// URI (read only)")->required();
+  cp->add_option("SRC", copy->source, "Database file or postgresql:// URI (read only)")
+      ->required()
+      ->check(keptDatabase());
   cp->add_option("DST", copy->destination,
                  "New database: a missing or 0-byte file, or an empty server database")
-      ->required();
+      ->required()
+      ->check(keptDatabase());
   cp->callback([copy, &exitCode] {
     if (copy->source == copy->destination) {
       std::cerr << "replay db copy: SRC and DST are the same database (" << copy->source << ")\n";
@@ -52,7 +55,9 @@ void addDbCommand(CLI::App& app, int& exitCode) {
   auto dump = std::make_shared<DumpOptions>();
   auto* dp = dbCmd->add_subcommand(
       "dump", "Every row of every table as JSON lines (equal databases give equal bytes)");
-  dp->add_option("--db", dump->db, "Database file or postgresql:// URI (read only)")->required();
+  dp->add_option("--db", dump->db, "Database file or postgresql:// URI (read only)")
+      ->required()
+      ->check(keptDatabase());
   dp->add_option("--out", dump->out, "Output file (default: stdout)");
   dp->callback([dump, &exitCode] {
     auto db = db::Database::open(dump->db, openMode(db::OpenMode::kReadOnly));

@@ -20,7 +20,8 @@ void addImportCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--db", opt->db,
                   "KickLab database: a file (created when missing; a 0-byte file is initialised) "
                   "or a postgresql:// URI (an empty server database is initialised)")
-      ->required();
+      ->required()
+      ->check(keptDatabase());
   cmd->add_option("--group", opt->group, "Group tag for reports, e.g. old/new or GO15/RC15");
   cmd->add_option("--event", opt->event, "Competition name (default: guessed from the name)");
   cmd->add_flag("--quiet,-q", opt->quiet, "No progress lines on stderr");

@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "created_files.h"
 #include "kicklab/config/defaults.h"
+#include "kicklab/core/output_file.h"
 #include "kicklab/db/database.h"
 #include "kicklab/labels/io.h"
 
@@ -26,7 +27,8 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
       "import", "Import labels-<annotator>.json, the merged label archive, or CSV");
   imp->add_option("FILE", in->file, "Label file")->required();
   imp->add_option("--db", in->db, "Database file (created when missing) or postgresql:// URI")
-      ->required();
+      ->required()
+      ->check(keptDatabase());
   imp->add_option("--group", in->groups, "GAME_PATTERN=TAG (glob on <game>-<half>), repeatable");
   imp->add_option("--annotator", in->annotator, "Annotator name (overrides the file's)");
   imp->add_option("--scheme", in->scheme, "Label scheme of JSON imports")->capture_default_str();
@@ -72,7 +74,9 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
   };
   auto ex = std::make_shared<ExportOptions>();
   auto* exp = labels->add_subcommand("export", "Export every annotation");
-  exp->add_option("--db", ex->db, "Database file or postgresql:// URI")->required();
+  exp->add_option("--db", ex->db, "Database file or postgresql:// URI")
+      ->required()
+      ->check(keptDatabase());
   exp->add_option("--format", ex->format, "videologlabeling or csv")->capture_default_str();
   auto* outOpt = exp->add_option("--out", ex->out, "Output file (default: stdout)");
   exp->add_option("--out-dir", ex->outDir,
@@ -115,10 +119,14 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
         const std::filesystem::path path = std::filesystem::path(ex->outDir) / relative;
         std::error_code ec;
         std::filesystem::create_directories(path.parent_path(), ec);
-        std::ofstream out(path, std::ios::binary | std::ios::trunc);
-        out << text;
-        if (ec || !out.flush()) {
-          std::cerr << "replay labels export: " << path.string() << ": cannot write\n";
+        if (ec) {
+          std::cerr << "replay labels export: " << path.parent_path().string()
+                    << ": cannot create the folder (" << ec.message() << ")\n";
+          exitCode = 1;
+          return;
+        }
+        if (auto s = core::writeOutputFile(path, text); !s) {
+          std::cerr << "replay labels export: " << s.error() << "\n";
           exitCode = 1;
           return;
         }
@@ -137,10 +145,8 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
       std::cout << *text;
       return;
     }
-    std::ofstream out(ex->out, std::ios::binary | std::ios::trunc);
-    out << *text;
-    if (!out.flush()) {
-      std::cerr << "replay labels export: " << ex->out << ": cannot write\n";
+    if (auto s = core::writeOutputFile(ex->out, *text); !s) {
+      std::cerr << "replay labels export: " << s.error() << "\n";
       exitCode = 1;
     }
   });

@@ -2,6 +2,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 
@@ -40,6 +43,15 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     // Library code reports expected failures as values; this is the last line of defence.
     std::cerr << "replay: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  // What went to stdout (a report, a table, inspect --json) must have arrived: a full disk or a
+  // closed pipe is a failure, not a success with a partial or empty output (issue 26).
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::cerr << "replay: cannot write the output to stdout"
+              << (errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : std::string())
+              << "\n";
     return 1;
   }
   return exitCode;

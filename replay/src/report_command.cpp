@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "kicklab/core/output_file.h"
 #include "kicklab/db/database.h"
 #include "kicklab/report/report.h"
 
@@ -16,7 +17,9 @@ void addReportCommand(CLI::App& app, int& exitCode) {
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("report", "Table 4.1 statistics per group from the labels");
-  cmd->add_option("--db", opt->db, "Database file or postgresql:// URI")->required();
+  cmd->add_option("--db", opt->db, "Database file or postgresql:// URI")
+      ->required()
+      ->check(keptDatabase());
   cmd->add_option("--group-by", opt->groupBy, "tag, event, robot or annotator")
       ->capture_default_str();
   cmd->add_option("--format", opt->format, "md, csv, json or html")->capture_default_str();
@@ -76,10 +79,8 @@ void addReportCommand(CLI::App& app, int& exitCode) {
       std::cout << *text;
       return;
     }
-    std::ofstream out(opt->out, std::ios::binary | std::ios::trunc);
-    out << *text;
-    if (!out.flush()) {
-      std::cerr << "replay report: " << opt->out << ": cannot write\n";
+    if (auto s = core::writeOutputFile(opt->out, *text); !s) {
+      std::cerr << "replay report: " << s.error() << "\n";
       exitCode = 1;
     }
   });

@@ -22,7 +22,9 @@ void addRunCommand(CLI::App& app, int& exitCode) {
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("run", "Replay the kick decision on every logged state");
-  cmd->add_option("--db", opt->db, "KickLab database: a file or a postgresql:// URI")->required();
+  cmd->add_option("--db", opt->db, "KickLab database: a file or a postgresql:// URI")
+      ->required()
+      ->check(keptDatabase());
   auto* preset = cmd->add_option("--preset", opt->preset, "Preset name")->capture_default_str();
   cmd->add_option("--params", opt->params, "Preset JSON file")->excludes(preset);
   cmd->add_option("--events", opt->events, "kicks, all (kicks and turns) or decisions (frames)")

@@ -24,7 +24,8 @@ void addSuggestCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--db", opt->db,
                   "KickLab database (after import; sync for logs without a "
                   "GameController log)")
-      ->required();
+      ->required()
+      ->check(keptDatabase());
   cmd->add_option("--game", opt->game, "only this game (name)");
   addMediaOption(cmd, opt->media);
   cmd->add_option("--rules", opt->rules, "suggestion rules: a name in the data folder or a file")

@@ -66,7 +66,9 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("sync", "Synchronise every robot log with its game's video");
-  cmd->add_option("--db", opt->db, "KickLab database: a file or a postgresql:// URI")->required();
+  cmd->add_option("--db", opt->db, "KickLab database: a file or a postgresql:// URI")
+      ->required()
+      ->check(keptDatabase());
   cmd->add_option("--game", opt->game, "Only this game");
   addMediaOption(cmd, opt->media);
   cmd->add_flag("--json", opt->json, "Print JSON (with every anchor and its residual)");

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
 
 #include "run_replay.h"
 
@@ -93,6 +97,92 @@ TEST(BadInput, NamedPipeInPlaceOfALogIsRefusedAtOnce) {
   expectOneLine(r, 1, "not a regular file (a named pipe)");
   const auto d = cli_test::replay("inspect '" + dir.string() + "'", dir);
   expectOneLine(d, 1, "not a regular file (a directory)");
+}
+
+// Issue 26: every input file goes through one way of opening (core/input_file.h): a named pipe
+// or a device in place of a preset, a field, kick rules or a label file is refused at once, one
+// line naming it, and a failed labels import leaves no new database behind.
+TEST(BadInput, NamedPipesAndDevicesInPlaceOfAnyInputFileAreRefusedAtOnce) {
+  const fs::path dir = scratch("pipes");
+  const fs::path fifo = dir / "input.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string f = "'" + fifo.string() + "'";
+  const std::string decide = "decide --pose 0,0,0 --ball 1,0 ";
+  for (const std::string& args :
+       {decide + "--preset " + f, decide + "--field " + f,
+        "inspect --rules " + f + " /nonexistent/game.log",
+        "labels import " + f + " --db '" + (dir / "new.db").string() + "'"}) {
+    SCOPED_TRACE(args);
+    const auto r = cli_test::replay(args, dir);
+    expectOneLine(r, 1, "not a regular file (a named pipe)");
+    EXPECT_NE(r.err.find(fifo.string()), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "new.db"));
+  EXPECT_FALSE(fs::exists(dir / "new.db-wal"));
+  for (const std::string& args :
+       {decide + "--preset /dev/zero",
+        "labels import /dev/zero --db '" + (dir / "new.db").string() + "'"}) {
+    SCOPED_TRACE(args);
+    expectOneLine(cli_test::replay(args, dir), 1, "/dev/zero: not a regular file (a device)");
+  }
+  EXPECT_FALSE(fs::exists(dir / "new.db"));
+}
+
+// Issue 26: a database that is not kept is a usage error, before anything runs.
+TEST(BadInput, ADatabaseThatIsNotKeptIsAUsageError) {
+  const fs::path dir = scratch("not-kept");
+  for (const std::string& args :
+       {std::string("import '") + dir.string() + "' --db :memory:", std::string("report --db ''"),
+        std::string("labels import x.json --db :memory:"), std::string("db copy k.db ''")}) {
+    SCOPED_TRACE(args);
+    const auto r = cli_test::replay(args, dir);
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_TRUE(r.err.find("keeps nothing after the command") != std::string::npos ||
+                r.err.find("an empty path names no database") != std::string::npos)
+        << r.err;
+  }
+}
+
+// Issue 26: output that cannot be written is a failure (exit 1, one line), whether it goes to
+// stdout or to --out; a file that could not be written whole is not left behind.
+TEST(BadInput, OutputThatCannotBeWrittenIsAFailure) {
+  const fs::path dir = scratch("full");
+  const fs::path err = dir / "err.txt";
+  const auto run = [&](const std::string& args, const std::string& stdoutTo) {
+    const std::string cmd = std::string("timeout -s KILL 60 '") + KICKLAB_REPLAY + "' " + args +
+                            " > " + stdoutTo + " 2> '" + err.string() + "' < /dev/null";
+    const int status = std::system(cmd.c_str());
+    cli_test::Run r;
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.err = cli_test::slurp(err);
+    return r;
+  };
+  expectOneLine(run("decide --pose 0,0,0 --ball 1,0", "/dev/full"), 1,
+                "replay: cannot write the output to stdout");
+  std::ofstream(dir / "archive.json") << R"({"RC15-archive-half1": [{"anna": {"intervals": [
+    {"type": "kick_long", "begin": 120, "end": 150, "labels": {"comment": "ok"}}]}}]})";
+  const std::string db = "'" + (dir / "k.db").string() + "'";
+  ASSERT_EQ(
+      cli_test::replay("labels import '" + (dir / "archive.json").string() + "' --db " + db, dir)
+          .exitCode,
+      0);
+  expectOneLine(run("labels export --db " + db + " --format csv", "/dev/full"), 1,
+                "cannot write the output to stdout");
+  expectOneLine(run("labels export --db " + db + " --format csv --out /dev/full", "/dev/null"), 1,
+                "/dev/full: cannot write (No space left on device)");
+  expectOneLine(run("report --db " + db + " --out /dev/full", "/dev/null"), 1,
+                "/dev/full: cannot write (No space left on device)");
+  // Into a folder that does not exist: refused, nothing made.
+  expectOneLine(
+      run("report --db " + db + " --out '" + (dir / "no" / "r.md").string() + "'", "/dev/null"), 1,
+      "r.md: cannot write (No such file or directory)");
+  // A good --out is written whole, and no temporary file stays beside it.
+  ASSERT_EQ(
+      run("report --db " + db + " --out '" + (dir / "r.md").string() + "'", "/dev/null").exitCode,
+      0);
+  EXPECT_NE(cli_test::slurp(dir / "r.md").find("Table 4.1"), std::string::npos);
+  for (const auto& f : fs::directory_iterator(dir))
+    EXPECT_EQ(f.path().filename().string().find(".kicklab-"), std::string::npos) << f.path();
 }
 
 }  // namespace

@@ -116,6 +116,24 @@ TEST(ReaderMessages, ByteOrderMarkIsAcceptedInLabelCsvAndJson) {
   EXPECT_NE(exported.out.find("RC15-archive,1,"), std::string::npos) << exported.out;
 }
 
+// Issue 26: a CSV comment in another encoding (Latin-1 "é") is refused with the file and line,
+// nothing is stored, and the database stays exportable.
+TEST(ReaderMessages, LabelCsvThatIsNotUtf8IsRefusedWithItsLine) {
+  const fs::path dir = scratch("latin1-labels");
+  const fs::path csv = dir / "labels.csv", archive = dir / "archive.json", db = dir / "k.db";
+  write(archive, kArchive);
+  ASSERT_EQ(cli_test::replay("labels import " + q(archive) + " --db " + q(db), dir).exitCode, 0);
+  std::string text = labelCsv();
+  text.replace(text.find("from a Windows editor"), 4, "caf\xE9");
+  write(csv, text);
+  const auto r = cli_test::replay("labels import " + q(csv) + " --db " + q(db), dir);
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("labels.csv:2: not valid UTF-8"), std::string::npos) << r.err;
+  const auto exported = cli_test::replay("labels export --format csv --db " + q(db), dir);
+  ASSERT_EQ(exported.exitCode, 0) << exported.err;
+  EXPECT_EQ(exported.out.find("RC15-bom"), std::string::npos) << exported.out;
+}
+
 TEST(ReaderMessages, ByteOrderMarkIsAcceptedInAGameControllerLog) {
   const auto r = syncWithGcLog(scratch("bom-gc"), "gc.yaml", kBom + gcYaml());
   EXPECT_NE(r.err.find("3 GameController events on the video clock"), std::string::npos) << r.err;
