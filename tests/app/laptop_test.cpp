@@ -6,11 +6,15 @@
 //   place whatever the event's state;
 // - the real kicklab binary under real keys (xdotool): `f s Return` stores fall and touch as
 //   toggled and the rest as suggested, Return on a confirmed event changes nothing, undo shows
-//   the event it changes, navigation visits kicks only, F1 shows the keys.
+//   the event it changes, navigation visits kicks only, Shift+U goes back to an unlabeled kick,
+//   the game's position comes back after a restart, + / the wheel zoom the video and 0 fits it,
+//   F1 shows the keys.
 #include <QApplication>
 #include <QCheckBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QImage>
+#include <QPixmap>
 #include <QProcess>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -184,20 +188,43 @@ class LaptopRealInput : public Laptop {
     ASSERT_GE(certainAt_, 1);
     ASSERT_FALSE(turn_[certainAt_ - 1]) << "the suggested event is a turn";
     config_ = std::make_unique<QTemporaryDir>();
+    startApp({"--event", QString::number(certainAt_)});
+    ASSERT_FALSE(HasFatalFailure());
+    ASSERT_TRUE(waitFor([this] { return event() == certainAt_; }, 60000))
+        << "--event " << certainAt_ << " did not open event " << certainAt_ << ": "
+        << titleText().toStdString();
+  }
+  /// Starts the real binary on the test's database as annotator "tester" with `extra`
+  /// arguments, its settings in the test's own folder; waits for its window and activates it.
+  void startApp(const QStringList& extra) {
     auto env = QProcessEnvironment::systemEnvironment();
     env.insert("XDG_CONFIG_HOME", config_->path());
     app_.setProcessEnvironment(env);
     app_.setProcessChannelMode(QProcess::ForwardedChannels);
-    app_.start(KICKLAB_APP_EXE, {QString::fromStdString(db_), "--annotator", "tester", "--event",
-                                 QString::number(certainAt_)});
+    app_.start(KICKLAB_APP_EXE,
+               QStringList{QString::fromStdString(db_), "--annotator", "tester"} + extra);
     ASSERT_TRUE(app_.waitForStarted(10000));
     ASSERT_TRUE(waitFor([this] { return !(window_ = findWindow("^KickLab — ")).isEmpty(); }, 60000))
         << "no kicklab window";
-    ASSERT_TRUE(waitFor([this] { return event() == certainAt_; }, 60000))
-        << "--event " << certainAt_ << " did not open event " << certainAt_ << ": "
-        << titleText().toStdString();
+    ASSERT_TRUE(waitFor([this] { return event() >= 1; }, 60000)) << titleText().toStdString();
     xdotool({"windowactivate", "--sync", window_});
     QTest::qWait(300);
+  }
+  /// The window's place on the screen (xwininfo's absolute position: xdotool's counts a
+  /// reparenting window manager's frame twice), and xwininfo's text.
+  QRect windowRect(QString* info = nullptr) {
+    QProcess p;
+    p.start("xwininfo", {"-id", window_});
+    EXPECT_TRUE(p.waitForFinished(10000));
+    const QString text = QString::fromUtf8(p.readAllStandardOutput());
+    if (info != nullptr) *info = text;
+    const auto number = [&text](const char* field) {
+      const QRegularExpression re(QStringLiteral("%1:\\s*(-?\\d+)").arg(QLatin1String(field)));
+      const auto m = re.match(text);
+      return m.hasMatch() ? m.captured(1).toInt() : -100000;
+    };
+    return {number("Absolute upper-left X"), number("Absolute upper-left Y"), number("Width"),
+            number("Height")};
   }
   void TearDown() override {
     if (app_.state() != QProcess::NotRunning) {
@@ -248,18 +275,8 @@ class LaptopRealInput : public Laptop {
 };
 
 TEST_F(LaptopRealInput, TheWindowFitsTheScreen) {
-  // xwininfo's absolute position (xdotool's counts a reparenting window manager's frame twice).
-  QProcess p;
-  p.start("xwininfo", {"-id", window_});
-  ASSERT_TRUE(p.waitForFinished(10000));
-  const QString info = QString::fromUtf8(p.readAllStandardOutput());
-  const auto number = [&info](const char* field) {
-    const QRegularExpression re(QStringLiteral("%1:\\s*(-?\\d+)").arg(QLatin1String(field)));
-    const auto m = re.match(info);
-    return m.hasMatch() ? m.captured(1).toInt() : -100000;
-  };
-  const QRect window(number("Absolute upper-left X"), number("Absolute upper-left Y"),
-                     number("Width"), number("Height"));
+  QString info;
+  const QRect window = windowRect(&info);
   EXPECT_TRUE(QGuiApplication::primaryScreen()->geometry().contains(window))
       << "the kicklab window is not inside the " << laptopScreenSize()
       << " screen: " << info.toStdString();
@@ -314,6 +331,57 @@ TEST_F(LaptopRealInput, NavigationAndReturnVisitKicksOnly) {
     last = event();
     EXPECT_FALSE(turn_[last - 1]) << "Return's advance landed on event " << last << ", a turn";
   }
+}
+
+// Shift+U goes back to the nearest kick not labeled yet; the game's position is remembered: the
+// app quit with Ctrl+Q and opened again (no --event) comes back to the same event.
+TEST_F(LaptopRealInput, ShiftUGoesBackToAnUnlabeledKickAndThePositionComesBackAfterARestart) {
+  key("Return");  // the suggested event stored; on to the next kick
+  ASSERT_TRUE(waitFor([&] { return event() > certainAt_; }, 10000)) << titleText().toStdString();
+  int from = event();
+  key("Down");
+  if (waitFor([&] { return event() != from; }, 3000)) from = event();
+  int expected = -1;
+  for (int i = from - 1; i >= 1 && expected < 0; --i)
+    if (!turn_[i - 1] && !stored(ids_[i - 1])) expected = i;
+  ASSERT_GT(expected, 0) << "no unlabeled kick before event " << from;
+  key("shift+u");
+  EXPECT_TRUE(waitFor([&] { return event() == expected; }, 10000))
+      << "Shift+U from event " << from << " did not go to event " << expected
+      << ", the nearest kick before it not labeled yet: " << titleText().toStdString();
+
+  const int at = event();
+  key("ctrl+q");
+  ASSERT_TRUE(app_.waitForFinished(20000)) << "Ctrl+Q did not quit";
+  startApp({});
+  ASSERT_FALSE(HasFatalFailure());
+  EXPECT_TRUE(waitFor([&] { return event() == at; }, 20000))
+      << "opened again, the app is not at event " << at << ": " << titleText().toStdString();
+}
+
+// The video zooms through real keys (+) and the wheel over it, and 0 fits it again: the pixels
+// in the middle of the video change, and come back.
+TEST_F(LaptopRealInput, KeysAndTheWheelZoomTheVideoAndZeroFitsItAgain) {
+  const QRect window = windowRect();
+  // The video is the window's middle column (the Field and Labels docks left and right of it).
+  const QPoint middle(window.x() + window.width() / 2, window.y() + window.height() * 3 / 10);
+  const auto grab = [&] {
+    QTest::qWait(500);
+    return QGuiApplication::primaryScreen()
+        ->grabWindow(0, middle.x() - 90, middle.y() - 50, 180, 100)
+        .toImage();
+  };
+  const QImage fit = grab();
+  key("plus");
+  EXPECT_NE(grab(), fit) << "+ did not zoom the video";
+  key("0");
+  EXPECT_EQ(grab(), fit) << "0 did not fit the video again";
+  xdotool({"mousemove", QString::number(middle.x()), QString::number(middle.y())});
+  xdotool({"click", "4"});  // wheel up
+  xdotool({"mousemove", QString::number(window.x() + 2), QString::number(window.bottom() - 2)});
+  EXPECT_NE(grab(), fit) << "the wheel did not zoom the video";
+  key("0");
+  EXPECT_EQ(grab(), fit) << "0 did not fit the video again after the wheel";
 }
 
 TEST_F(LaptopRealInput, F1ShowsTheKeys) {
