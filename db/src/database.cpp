@@ -1,9 +1,12 @@
 #include "kicklab/db/database.h"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 
 #include "database_impl.h"
 #include "kicklab/db/transaction.h"
+#include "pg_connection.h"
 #include "schema.h"
 
 namespace kicklab::db {
@@ -61,11 +64,27 @@ bool isServerUri(const std::string& spec) {
   return spec.rfind("postgresql://", 0) == 0 || spec.rfind("postgres://", 0) == 0;
 }
 
+namespace {
+
+// "POSTGRESQL://", "Postgres://": meant as a server, but libpq reads the scheme in lower case only.
+bool serverUriInOtherCase(const std::string& spec) {
+  std::string head = spec.substr(0, 13);
+  for (char& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return !isServerUri(spec) &&
+         isServerUri(head + spec.substr(std::min<std::size_t>(13, spec.size())));
+}
+
+}  // namespace
+
 Result<Database> Database::open(const std::string& path, const OpenOptions& options) {
+  // A URI never shows with its password, whatever its form (it is not taken as a file name).
+  if (serverUriInOtherCase(path))
+    return Error{"db: " + detail::displayUri(path) +
+                 ": write the scheme in lower case (postgresql://); libpq reads no other"};
   if (options.schemaVersion < 1 || options.schemaVersion > kSchemaVersion) {
-    return Error{"db: " + path + ": cannot create schema version " +
-                 std::to_string(options.schemaVersion) + " (this build knows 1.." +
-                 std::to_string(kSchemaVersion) + ")"};
+    return Error{"db: " + (isServerUri(path) ? detail::displayUri(path) : path) +
+                 ": cannot create schema version " + std::to_string(options.schemaVersion) +
+                 " (this build knows 1.." + std::to_string(kSchemaVersion) + ")"};
   }
   int version = 0;
   bool fresh = false;

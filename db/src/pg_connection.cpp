@@ -2,6 +2,7 @@
 
 #include <libpq-fe.h>
 
+#include <cctype>
 #include <charconv>
 #include <cstdlib>
 #include <map>
@@ -226,10 +227,45 @@ std::map<std::string, std::string> uriOptions(const std::string& uri, bool& vali
 
 }  // namespace
 
+namespace {
+
+// `text` with every password it may hold masked, by its form alone (for a URI libpq cannot
+// parse): the part after ':' in the user info of "scheme://user:password@host", and the value
+// of a "password=" option (URI query or key/value form), up to '&', a space or the end.
+std::string maskedCredentials(std::string text) {
+  if (const auto scheme = text.find("://"); scheme != std::string::npos) {
+    const auto authorityEnd = text.find_first_of("/?#", scheme + 3);
+    const auto at = text.rfind('@', authorityEnd == std::string::npos ? text.size() : authorityEnd);
+    if (at != std::string::npos && at > scheme + 3) {
+      const auto colon = text.find(':', scheme + 3);
+      if (colon != std::string::npos && colon < at) text.replace(colon + 1, at - colon - 1, "***");
+    }
+  }
+  for (std::size_t from = 0;;) {
+    // libpq's keywords are lower case; PASSWORD= in a URI it cannot parse is masked as well.
+    std::size_t key = std::string::npos;
+    for (std::size_t i = from; i + 9 <= text.size() && key == std::string::npos; ++i) {
+      bool same = true;
+      for (std::size_t k = 0; k < 9 && same; ++k)
+        same = std::tolower(static_cast<unsigned char>(text[i + k])) == "password="[k];
+      if (same) key = i;
+    }
+    if (key == std::string::npos) break;
+    const std::size_t value = key + 9;
+    const auto end = text.find_first_of("& \t", value);
+    text.replace(value, (end == std::string::npos ? text.size() : end) - value, "***");
+    from = value + 3;
+  }
+  return text;
+}
+
+}  // namespace
+
 std::string displayUri(const std::string& uri) {
   bool valid = false;
   auto options = uriOptions(uri, valid);
-  if (options.count("password") == 0) return uri;
+  if (!valid) return maskedCredentials(uri);
+  if (options.count("password") == 0) return maskedCredentials(uri);
   std::string shown = "postgresql://";
   if (options.count("user") > 0) shown += options["user"] + "@";
   if (options.count("host") > 0) shown += options["host"];

@@ -33,6 +33,32 @@ inline CLI::Validator finiteRange(double min, double max) {
       "NUMBER in " + range.str());
 }
 
+/// An unsigned option's check (a seed): digits only, so "-1" is refused instead of wrapping to
+/// 2^64 - 1. No description: the option's --help line stays as documented.
+inline CLI::Validator noMinusSign() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        if (value.find('-') != std::string::npos)
+          return "'" + value + "' is not a number from 0 up (no minus sign)";
+        return {};
+      },
+      "");
+}
+
+/// A time's check: a finite number, not below 0 (nan, inf and -1 are usage errors). No
+/// description: the option's --help line stays as documented.
+inline CLI::Validator finiteTime() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        double v = 0;
+        std::istringstream in(value);
+        if (!(in >> v) || !(in >> std::ws).eof()) return "'" + value + "' is not a number";
+        if (!std::isfinite(v) || v < 0) return "'" + value + "' is not a finite time from 0 up";
+        return {};
+      },
+      "");
+}
+
 /// The check of every option naming a database: one that is kept. An empty path and SQLite's
 /// ":memory:" (gone when the command ends, so an import would "succeed" and keep nothing) are
 /// usage errors. No description: the option's --help line stays as documented.

@@ -29,7 +29,7 @@ void addDecideCommand(CLI::App& app, int& exitCode) {
       ->check(finiteRange(-100.0, 100.0));
   cmd->add_option("--preset", opt->preset, "Preset name or JSON file")->capture_default_str();
   cmd->add_option("--field", opt->field, "Field geometry name or JSON file")->capture_default_str();
-  cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str()->check(noMinusSign());
   cmd->add_flag("--json", opt->json, "Print one JSON object");
   cmd->add_flag("--samples", opt->samples, "With --json: include every sample");
   cmd->callback([opt, &exitCode] {

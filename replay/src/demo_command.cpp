@@ -29,7 +29,7 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
       "demo", "Generate synthetic games: logs, GameController log, video with audio, truth.json");
   cmd->add_option("--out", opt->out, "Output folder (one sub-folder per game)")
       ->capture_default_str();
-  cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str()->check(noMinusSign());
   cmd->add_option("--minutes", opt->minutes, "PLAYING time per half (min)")
       ->capture_default_str()
       ->check(finiteRange(0.1, 60.0));

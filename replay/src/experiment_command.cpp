@@ -22,7 +22,9 @@ void addExperimentCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--threads", opt->run.threads, "Worker threads (0: all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 256));
-  cmd->add_option("--seed", opt->run.seed, "Random seed")->capture_default_str();
+  cmd->add_option("--seed", opt->run.seed, "Random seed")
+      ->capture_default_str()
+      ->check(noMinusSign());
   cmd->add_option("--preset", opt->run.preset, "Preset name or JSON file (default: thesis)");
   cmd->add_option("--field", opt->run.field, "Field geometry name or JSON file")
       ->capture_default_str();

@@ -29,7 +29,8 @@ void addFrameCommand(CLI::App& app, int& exitCode) {
                   "creation time and duration; any order)")
       ->required();
   auto* byFrame = cmd->add_option("--frame", opt->frame, "Frame number (0 = first frame)");
-  auto* byTime = cmd->add_option("--time", opt->time, "Video time in seconds from the first frame");
+  auto* byTime = cmd->add_option("--time", opt->time, "Video time in seconds from the first frame")
+                     ->check(finiteTime());
   byFrame->excludes(byTime);
   cmd->add_option("--out", opt->out, "Output image, .png or .ppm")->required();
   cmd->add_option("--index-cache", opt->indexCache,

@@ -50,6 +50,12 @@ void addReportCommand(CLI::App& app, int& exitCode) {
         exitCode = 2;
         return;
       }
+      if (a == b) {
+        std::cerr << "replay report: --compare " << a << "," << b
+                  << ": compare two different groups (or auto,ANNOTATOR)\n";
+        exitCode = 2;
+        return;
+      }
       if (a == suggestions || b == suggestions) {
         options.suggestionsVersus = a == suggestions ? b : a;
       } else {

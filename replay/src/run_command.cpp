@@ -32,7 +32,7 @@ void addRunCommand(CLI::App& app, int& exitCode) {
       ->capture_default_str();
   cmd->add_option("--threads", opt->threads, "Worker threads (0 = all cores)")
       ->check(CLI::Range(0, 256));
-  cmd->add_option("--seed", opt->seed, "Base seed")->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "Base seed")->capture_default_str()->check(noMinusSign());
   cmd->add_option("--game", opt->game, "Only this game");
   addMediaOption(cmd, opt->media);
   cmd->add_option("--field", opt->field, "Field geometry name or JSON file")->capture_default_str();

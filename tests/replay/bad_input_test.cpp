@@ -143,6 +143,48 @@ TEST(BadInput, ADatabaseThatIsNotKeptIsAUsageError) {
   }
 }
 
+// Issue 26: numbers that make no sense are usage errors, as docs/cli.md says (exit 2).
+TEST(BadInput, NonsensicalNumbersAndOptionsAreUsageErrors) {
+  const fs::path dir = scratch("numbers");
+  expectOneLine(cli_test::replay("decide --pose 0,0,0 --ball 1,0 --seed -1", dir), 2,
+                "'-1' is not a number from 0 up");
+  expectOneLine(cli_test::replay("demo --out '" + dir.string() + "' --seed -5", dir), 2,
+                "'-5' is not a number from 0 up");
+  for (const char* time : {"nan", "inf", "-1"}) {
+    const auto r = cli_test::replay(
+        std::string("frame /nonexistent.mp4 --time ") + time + " --out x.png", dir);
+    EXPECT_EQ(r.exitCode, 2) << time << ": " << r.err;
+    EXPECT_NE(r.err.find(std::string("'") + time + "'"), std::string::npos) << r.err;
+  }
+  expectOneLine(cli_test::replay("report --db x.db --compare new,new", dir), 2,
+                "--compare new,new: compare two different groups");
+  EXPECT_FALSE(fs::exists(dir / "x.db"));
+}
+
+// Issue 26: a password in a database URI never shows, whatever the URI's form: one libpq
+// cannot parse, an upper-case scheme (never taken as a file name), a password option.
+TEST(BadInput, APasswordInADatabaseUriNeverShows) {
+  const fs::path dir = scratch("password");
+  for (const std::string& uri :
+       {std::string("postgresql://kicklab:s3cr3t@/kicklab?host=/tmp&bogus=1"),
+        std::string("POSTGRESQL://kicklab:s3cr3t@/kicklab?host=/tmp"),
+        std::string("Postgres://kicklab:s3cr3t@localhost/kicklab"),
+        std::string("postgresql:///kicklab?password=s3cr3t&bogus=1"),
+        std::string("postgresql:///kicklab?host=/tmp&password=s3cr3t")}) {
+    SCOPED_TRACE(uri);
+    for (const std::string& command :
+         {std::string("report --db '") + uri + "'",
+          std::string("db copy '") + uri + "' '" + (dir / "copy.db").string() + "'"}) {
+      const auto r = cli_test::replay(command, dir);
+      EXPECT_EQ(r.exitCode, 1) << r.err;
+      EXPECT_EQ(r.err.find("s3cr3t"), std::string::npos) << r.err;
+      EXPECT_EQ(r.out.find("s3cr3t"), std::string::npos) << r.out;
+      EXPECT_FALSE(r.err.empty());
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir / "copy.db"));
+}
+
 // Issue 26: output that cannot be written is a failure (exit 1, one line), whether it goes to
 // stdout or to --out; a file that could not be written whole is not left behind.
 TEST(BadInput, OutputThatCannotBeWrittenIsAFailure) {
