@@ -28,12 +28,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption shot("screenshot", "Grab the window into FILE (PNG) after loading, quit",
                                 "file");
   for (const auto& o : {hotkey, jumps, play, shot}) cli.addOption(o);
-  cli.process(app);
-  for (const QString& problem : {start.mediaProblem(), start.eventProblem()})
-    if (!problem.isEmpty()) {
-      std::fprintf(stderr, "kicklab: %s\n", problem.toUtf8().constData());
-      return 2;
-    }
+  if (const int stop = kicklab::app::parseStartCommandLine(cli, start, app.arguments()); stop >= 0)
+    return stop;
 
   kicklab::app::MainWindow window(start.windowOptions());
   window.show();

@@ -15,12 +15,8 @@ int main(int argc, char** argv) {
   cli.setApplicationDescription("KickLab: label kick decisions on synchronized video.");
   cli.addHelpOption();
   const kicklab::app::StartCommandLine start(cli);
-  cli.process(app);
-  for (const QString& problem : {start.mediaProblem(), start.eventProblem()})
-    if (!problem.isEmpty()) {
-      std::fprintf(stderr, "kicklab: %s\n", problem.toUtf8().constData());
-      return 2;
-    }
+  if (const int stop = kicklab::app::parseStartCommandLine(cli, start, app.arguments()); stop >= 0)
+    return stop;
 
   kicklab::app::MainWindow window(start.windowOptions());
   window.show();

@@ -1,8 +1,11 @@
 #include "start_command_line.h"
 
+#include <QFileInfo>
 #include <cstdio>
 
 #include "kicklab/config/defaults.h"
+#include "kicklab/config/presets.h"
+#include "kicklab/db/database.h"
 #include "kicklab/pipeline/media.h"
 #include "workspace.h"
 
@@ -65,6 +68,44 @@ QString StartCommandLine::mediaProblem() const {
   if (!cli_.isSet(media_)) return {};
   auto folder = pipeline::MediaLocator::open(cli_.value(media_).toStdString());
   return folder ? QString() : QString::fromStdString(folder.error());
+}
+
+QString StartCommandLine::usageProblem() const {
+  const auto args = cli_.positionalArguments();
+  if (args.size() > 1)
+    return QStringLiteral("one database at a time (given: %1)")
+        .arg(args.join(QStringLiteral(", ")));
+  if (cli_.isSet(preset_)) {
+    auto preset = config::loadPreset(cli_.value(preset_).toStdString());
+    if (!preset)
+      return QStringLiteral("--preset %1: %2")
+          .arg(cli_.value(preset_), QString::fromStdString(preset.error()));
+  }
+  return {};
+}
+
+int parseStartCommandLine(QCommandLineParser& cli, const StartCommandLine& start,
+                          const QStringList& arguments) {
+  const auto say = [](const QString& line) {
+    std::fprintf(stderr, "kicklab: %s\n", line.toUtf8().constData());
+  };
+  if (!cli.parse(arguments)) {
+    say(cli.errorText() + QStringLiteral(" (kicklab --help lists the options)"));
+    return 2;
+  }
+  if (cli.isSet(QStringLiteral("help"))) cli.showHelp(0);
+  for (const QString& problem : {start.usageProblem(), start.mediaProblem(), start.eventProblem()})
+    if (!problem.isEmpty()) {
+      say(problem);
+      return 2;
+    }
+  // Only replay import and labels import create a database; the app opens one.
+  const QString db = start.database();
+  if (!db.isEmpty() && !db::isServerUri(db.toStdString()) && !QFileInfo::exists(db)) {
+    say(QStringLiteral("%1: no such database (create it with replay import)").arg(db));
+    return 1;
+  }
+  return -1;
 }
 
 bool openStartDatabase(MainWindow& window, const StartCommandLine& start) {

@@ -29,11 +29,21 @@ class StartCommandLine {
   /// `--media DIR` when it is not a folder: one line ("--media DIR: not a folder"), to print
   /// and exit 2 with before any window opens; "" when it is fine or not given.
   QString mediaProblem() const;
+  /// More than one database, or a --preset that does not load: one line; "" when fine.
+  QString usageProblem() const;
 
  private:
   QCommandLineParser& cli_;
   QCommandLineOption annotator_, scheme_, preset_, event_, verbose_, media_;
 };
+
+/// Parses `arguments` into `cli` the way the `replay` CLI treats its own (docs/cli.md): --help
+/// prints the help and exits 0; a usage error (an unknown option, a missing value, a second
+/// database, --event not 1 or more, --media not a folder, a --preset that does not load) is one
+/// line on stderr and exit 2; a database file that does not exist is one line and exit 1, and
+/// nothing is created. Returns the exit code to stop with, or -1 to go on.
+int parseStartCommandLine(QCommandLineParser& cli, const StartCommandLine& start,
+                          const QStringList& arguments);
 
 /// Opens the command line's database in `window` (when one was given) and goes to its start
 /// event. False when it could not be opened: the reason is on stderr, the window stays empty.

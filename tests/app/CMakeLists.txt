@@ -52,7 +52,7 @@ target_link_libraries(app_real_input_tests PRIVATE kicklab_app kicklab_demo kick
 target_compile_definitions(app_real_input_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
                                                         KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                                         KICKLAB_APP_EXE="$<TARGET_FILE:kicklab>"
-                                                        KICKLAB_DEMO_FOLDER="demo-s7-0.5min-2019-v3-x")
+                                                        KICKLAB_DEMO_FOLDER="demo-s7-0.5min-2019-v4-x")
 add_dependencies(app_real_input_tests kicklab)
 kicklab_configure_target(app_real_input_tests)
 add_test(NAME app_real_input_tests COMMAND app_real_input_tests)
@@ -73,7 +73,7 @@ target_link_libraries(app_live_tests PRIVATE kicklab_app kicklab_demo kicklab_re
                                              Qt5::Test kicklab_test_support)
 target_compile_definitions(app_live_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
                                                   KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
-                                                  KICKLAB_DEMO_FOLDER="demo-s7-0.5min-2019-v3-live"
+                                                  KICKLAB_DEMO_FOLDER="demo-s7-0.5min-2019-v4-live"
                                                   KICKLAB_PG_TEST_SERVER="${KICKLAB_PG_TEST_SERVER}")
 kicklab_configure_target(app_live_tests)
 add_test(NAME app_live_tests COMMAND app_live_tests)
@@ -97,7 +97,7 @@ target_link_libraries(app_live_input_tests PRIVATE kicklab_app kicklab_demo kick
 target_compile_definitions(app_live_input_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
                                                         KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                                         KICKLAB_APP_EXE="$<TARGET_FILE:kicklab>"
-                                                        KICKLAB_DEMO_FOLDER="demo-s7-0.5min-2019-v3-live-x"
+                                                        KICKLAB_DEMO_FOLDER="demo-s7-0.5min-2019-v4-live-x"
                                                         KICKLAB_PG_TEST_SERVER="${KICKLAB_PG_TEST_SERVER}")
 add_dependencies(app_live_input_tests kicklab)
 kicklab_configure_target(app_live_input_tests)

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 // Test binaries that ctest may run at the same time each make their own copy of the demo game.
 #ifndef KICKLAB_DEMO_FOLDER
-#define KICKLAB_DEMO_FOLDER "demo-s7-0.5min-2019-v3"
+#define KICKLAB_DEMO_FOLDER "demo-s7-0.5min-2019-v4"
 #endif
 // Its length: half a minute unless a binary needs more (the laptop tests want turns).
 #ifndef KICKLAB_DEMO_MINUTES
