@@ -27,7 +27,10 @@ int main(int argc, char** argv) {
                                 "0");
   const QCommandLineOption shot("screenshot", "Grab the window into FILE (PNG) after loading, quit",
                                 "file");
-  for (const auto& o : {hotkey, jumps, play, shot}) cli.addOption(o);
+  const QCommandLineOption state("print-state",
+                                 "Print a line whenever the title, status bar, Edit menu or label "
+                                 "panel header changes; keep running");
+  for (const auto& o : {hotkey, jumps, play, shot, state}) cli.addOption(o);
   if (const int stop = kicklab::app::parseStartCommandLine(cli, start, app.arguments()); stop >= 0)
     return stop;
 
@@ -39,6 +42,7 @@ int main(int argc, char** argv) {
   run.jumps = cli.value(jumps).toInt();
   run.playSeconds = cli.value(play).toDouble();
   run.screenshot = cli.value(shot);
+  run.printState = cli.isSet(state);
   kicklab::app::startScriptedRun(window, run);
   return QApplication::exec();
 }

@@ -5,11 +5,13 @@
 #include <QElapsedTimer>
 #include <QKeySequence>
 #include <QTimer>
+#include <QUndoStack>
 #include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <vector>
 
+#include "label_panel.h"
 #include "main_window.h"
 #include "video_view.h"
 #include "workspace.h"
@@ -136,12 +138,39 @@ void runPlayback(Workspace& w, double seconds) {
   });
 }
 
+// What the annotator sees, as one line (ScriptedRun::printState).
+QString stateLine(MainWindow& window, Workspace& w) {
+  const auto field = [](const char* name, QString text) {
+    text.replace('\t', ' ').replace('\n', ' ');
+    return QStringLiteral("\t%1=%2").arg(QLatin1String(name), text);
+  };
+  return QStringLiteral("state") + field("title", window.windowTitle()) +
+         field("status", window.statusText()) + field("undo", w.undoStack().undoText()) +
+         field("redo", w.undoStack().redoText()) +
+         field("progress", w.labelPanel()->progressText()) +
+         field("annotator", w.labelPanel()->annotatorText());
+}
+
+void printStates(MainWindow& window, Workspace& w) {
+  auto* timer = new QTimer(&w);
+  timer->setInterval(30);
+  auto last = std::make_shared<QString>();
+  QObject::connect(timer, &QTimer::timeout, &w, [&window, &w, last] {
+    const QString now = stateLine(window, w);
+    if (now == *last) return;
+    *last = now;
+    say(now);
+  });
+  timer->start();
+}
+
 }  // namespace
 
 void startScriptedRun(MainWindow& window, const ScriptedRun& run) {
   Workspace* w = window.workspace();
   if (w == nullptr) return;
   whenSettled(*w, [&window, w, run] {
+    if (run.printState) printStates(window, *w);
     if (!run.hotkey.isEmpty()) {
       QAction* a = window.actionFor(QKeySequence(run.hotkey));
       if (a == nullptr) {

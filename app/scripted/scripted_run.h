@@ -15,6 +15,11 @@ struct ScriptedRun {
   int jumps = 0;           ///< jump event to event this many times; print latency figures
   double playSeconds = 0;  ///< play from the first event at 1× this long; print shown/dropped
   QString screenshot;      ///< grab the window into this PNG after a short settle, then quit
+  /// Keep running and print one line whenever what the annotator sees changes: "state" then
+  /// tab-separated `title=…`, `status=…` (the status bar), `undo=…` / `redo=…` (the Edit
+  /// menu's texts), `progress=…` and `annotator=…` (the label panel's header), for tests that
+  /// drive the window with real input and read what the screen says.
+  bool printState = false;
 };
 
 /// Arms the run on `window` (which must have a database open).

@@ -60,6 +60,12 @@ class LabelPanel : public QWidget {
   QPushButton* confirmButton() const { return confirm_; }
   /// The filters, the annotator's progress and the event table, for a dock of their own.
   QWidget* eventList() const { return eventList_; }
+  /// The annotator as the header names them, with the warning after it when there is one
+  /// ("anna", "root · the login name: set yours in Settings ▸ Annotator…").
+  QString annotatorText() const {
+    return annotatorWarning_.isEmpty() ? annotatorName_
+                                       : annotatorName_ + QStringLiteral(" · ") + annotatorWarning_;
+  }
   /// The header's progress line: "37 of 90 kicks labeled by you · 12 uncertain suggestions left".
   QString progressText() const;
   /// What Return will do on the current event, in words (LabelSheet::returnText).

@@ -280,9 +280,7 @@ void MainWindow::placeViews() {
   setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
   dock(w->labelPanel(), tr("Labels"), "labels", Qt::RightDockWidgetArea);
   w->labelPanel()->setAnnotatorNote(options_.annotator, annotatorWarning_);
-  connect(w->labelPanel(), &LabelPanel::status, this, [this](const QString& text, bool problem) {
-    problem ? showProblem(text) : showStatus(text);
-  });
+  connect(w->labelPanel(), &LabelPanel::status, this, &MainWindow::showEventStatus);
   hotkeyFocus_->allowEditor(w->labelPanel()->commentEdit());
   auto* field = dock(w->fieldView(), tr("Field"), "field", Qt::LeftDockWidgetArea);
   auto* sync = dock(w->syncPanel(), tr("Sync"), "sync", Qt::LeftDockWidgetArea);
@@ -329,7 +327,17 @@ bool MainWindow::openDatabase(const QString& path) {
     if (options_.verbose) std::fprintf(stderr, "kicklab: %s\n", message.toUtf8().constData());
   });
   connect(workspace_.get(), &Workspace::labelsRefreshed, this, &MainWindow::reportRefresh);
-  connect(&workspace_->annotations(), &AnnotationModel::announced, this, &MainWindow::showStatus);
+  connect(&workspace_->annotations(), &AnnotationModel::announced, this,
+          [this](const QString& text) { showEventStatus(text, false); });
+  connect(&workspace_->events(), &EventListModel::currentChanged, this, [this](int event) {
+    const auto& events = workspace_->session().events();
+    const std::int64_t shown =
+        event >= 0 && event < static_cast<int>(events.size()) ? events[event].event.id : 0;
+    if (statusEvent_ != 0 && shown != statusEvent_) {
+      status_->clear();
+      statusEvent_ = 0;
+    }
+  });
   placeViews();
   installShortcuts();
   rebuildGameMenu();
@@ -411,11 +419,21 @@ void MainWindow::showProblem(const QString& message) {
   lastError_ = message;
   status_->setText(message);
   status_->setStyleSheet(QStringLiteral("color: #c02020"));
+  statusEvent_ = 0;
 }
 
 void MainWindow::showStatus(const QString& text) {
   status_->setText(text);
   status_->setStyleSheet(QString());
+  statusEvent_ = 0;
+}
+
+void MainWindow::showEventStatus(const QString& text, bool problem) {
+  problem ? showProblem(text) : showStatus(text);
+  if (!workspace_) return;
+  const int event = workspace_->events().current();
+  const auto& events = workspace_->session().events();
+  statusEvent_ = event >= 0 && event < static_cast<int>(events.size()) ? events[event].event.id : 0;
 }
 
 void MainWindow::rememberRecent(const QString& path) {

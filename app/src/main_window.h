@@ -91,6 +91,9 @@ class MainWindow : public QMainWindow {
   void exportReport();
   void showProblem(const QString& message);
   void showStatus(const QString& text);
+  /// A message about the event shown now (an undo, Return's result): cleared once another
+  /// event is shown, so that it never stands next to the wrong event (issue 24).
+  void showEventStatus(const QString& text, bool problem);
   void updateTitle();
   QAction* addKey(const QString& text, const QList<QKeySequence>& keys, std::function<void()> slot);
 
@@ -103,6 +106,7 @@ class MainWindow : public QMainWindow {
   QMenu* gameMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QLabel* status_ = nullptr;
+  std::int64_t statusEvent_ = 0;  ///< the event the status message is about; 0: none
   HotkeyFocus* hotkeyFocus_ = nullptr;
   QString dbName_;
   QString lastError_;

@@ -130,9 +130,10 @@ target_link_libraries(app_laptop_tests PRIVATE kicklab_app kicklab_demo kicklab_
 target_compile_definitions(app_laptop_tests PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
                                                     KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                                     KICKLAB_APP_EXE="$<TARGET_FILE:kicklab>"
-                                                    KICKLAB_DEMO_FOLDER="demo-s7-2min-2019-v3-laptop"
+                                                    KICKLAB_SCRIPTED_EXE="$<TARGET_FILE:kicklab-scripted>"
+                                                    KICKLAB_DEMO_FOLDER="demo-s7-2min-2019-v4-laptop"
                                                     KICKLAB_DEMO_MINUTES=2.0)
-add_dependencies(app_laptop_tests kicklab)
+add_dependencies(app_laptop_tests kicklab kicklab-scripted)
 kicklab_configure_target(app_laptop_tests)
 foreach(screen 1366x768 1280x720)
   add_test(NAME app_laptop_tests_${screen} COMMAND app_laptop_tests --screen ${screen})

@@ -23,6 +23,7 @@
 #include <QSettings>
 #include <QTest>
 #include <algorithm>
+#include <map>
 
 #include "app_fixture.h"
 #include "demo_fixture.h"
@@ -196,13 +197,21 @@ class LaptopRealInput : public Laptop {
   }
   /// Starts the real binary on the test's database as annotator "tester" with `extra`
   /// arguments, its settings in the test's own folder; waits for its window and activates it.
-  void startApp(const QStringList& extra) {
-    auto env = QProcessEnvironment::systemEnvironment();
+  /// `scripted`: kicklab-scripted --print-state (the same window; what the screen says is read
+  /// from its stdout, state()); `annotator` "" starts without --annotator.
+  void startApp(const QStringList& extra, bool scripted = false,
+                const QString& annotator = QStringLiteral("tester"),
+                const QProcessEnvironment& environment = QProcessEnvironment::systemEnvironment()) {
+    auto env = environment;
     env.insert("XDG_CONFIG_HOME", config_->path());
     app_.setProcessEnvironment(env);
-    app_.setProcessChannelMode(QProcess::ForwardedChannels);
-    app_.start(KICKLAB_APP_EXE,
-               QStringList{QString::fromStdString(db_), "--annotator", "tester"} + extra);
+    app_.setProcessChannelMode(scripted ? QProcess::ForwardedErrorChannel
+                                        : QProcess::ForwardedChannels);
+    QStringList args{QString::fromStdString(db_)};
+    if (!annotator.isEmpty()) args << "--annotator" << annotator;
+    if (scripted) args << "--print-state";
+    output_.clear();
+    app_.start(scripted ? KICKLAB_SCRIPTED_EXE : KICKLAB_APP_EXE, args + extra);
     ASSERT_TRUE(app_.waitForStarted(10000));
     ASSERT_TRUE(waitFor([this] { return !(window_ = findWindow("^KickLab — ")).isEmpty(); }, 60000))
         << "no kicklab window";
@@ -266,6 +275,26 @@ class LaptopRealInput : public Laptop {
     return a ? a->size() : 0;
   }
 
+  /// The newest state line of kicklab-scripted --print-state, by field (title, status, undo,
+  /// redo, progress, annotator); empty before the first.
+  std::map<QString, QString> state() {
+    output_ += QString::fromUtf8(app_.readAllStandardOutput());
+    const QStringList lines = output_.split('\n', Qt::SkipEmptyParts);
+    std::map<QString, QString> fields;
+    for (auto it = lines.rbegin(); it != lines.rend(); ++it) {
+      if (!it->startsWith(QStringLiteral("state\t"))) continue;
+      for (const QString& f : it->split('\t').mid(1))
+        fields[f.section('=', 0, 0)] = f.section('=', 1);
+      break;
+    }
+    return fields;
+  }
+  /// Waits until the state's `field` contains `text`.
+  bool stateHas(const QString& field, const QString& text, int ms = 10000) {
+    return waitFor([&] { return state()[field].contains(text); }, ms);
+  }
+
+  QString output_;
   std::vector<std::int64_t> ids_;
   std::vector<bool> turn_;
   int certainAt_ = -1;
@@ -382,6 +411,66 @@ TEST_F(LaptopRealInput, KeysAndTheWheelZoomTheVideoAndZeroFitsItAgain) {
   EXPECT_NE(grab(), fit) << "the wheel did not zoom the video";
   key("0");
   EXPECT_EQ(grab(), fit) << "0 did not fit the video again after the wheel";
+}
+
+// What the screen says, read from the same window (kicklab-scripted --print-state) under real
+// keys: the progress counts what was labeled, the Edit menu and the status line name the event
+// an undo changes, a message about an event is gone once another event is shown, and the
+// annotator's name always shows, with a warning when it is only the login name.
+class LaptopScreenText : public LaptopRealInput {
+ protected:
+  void SetUp() override {
+    Laptop::SetUp();
+    ASSERT_FALSE(HasFatalFailure());
+    auto session = Session::open(db_, "tester", "default15");
+    ASSERT_TRUE(session) << session.error();
+    for (const auto& e : (*session)->events()) {
+      ids_.push_back(e.event.id);
+      turn_.push_back(e.event.action == "turn");
+    }
+    kicks_ = static_cast<int>(std::count(turn_.begin(), turn_.end(), false));
+    config_ = std::make_unique<QTemporaryDir>();
+  }
+  int kicks_ = 0;
+};
+
+TEST_F(LaptopScreenText, ProgressUndoTextAndMessagesFollowTheKeys) {
+  startApp({"--event", "1"}, true);
+  ASSERT_FALSE(HasFatalFailure());
+  const QString none = QStringLiteral("0 of %1 kicks labeled by you").arg(kicks_);
+  ASSERT_TRUE(stateHas("progress", none)) << state()["progress"].toStdString();
+  EXPECT_EQ(state()["annotator"], "tester") << "a name given: no warning";
+  const int at = event();
+  key("f");  // fall toggled: stored as a draft of this event
+  ASSERT_TRUE(stateHas("undo", QStringLiteral("event %1").arg(at)))
+      << "the Edit menu's undo does not name event " << at << ": " << state()["undo"].toStdString();
+  EXPECT_TRUE(stateHas("progress", QStringLiteral("1 of %1 kicks labeled by you").arg(kicks_)))
+      << state()["progress"].toStdString();
+  key("Down");
+  ASSERT_TRUE(waitFor([&] { return event() != at; }, 10000));
+  key("ctrl+z");  // undo goes back to the event and says so
+  EXPECT_TRUE(waitFor([&] { return event() == at; }, 10000)) << titleText().toStdString();
+  EXPECT_TRUE(stateHas("status", QStringLiteral("undone:"))) << state()["status"].toStdString();
+  EXPECT_TRUE(stateHas("status", QStringLiteral("event %1").arg(at)))
+      << state()["status"].toStdString();
+  EXPECT_TRUE(stateHas("progress", none)) << state()["progress"].toStdString();
+  EXPECT_TRUE(stateHas("redo", QStringLiteral("event %1").arg(at)))
+      << state()["redo"].toStdString();
+  // The undo message belongs to that event: gone once another one is shown.
+  key("Down");
+  ASSERT_TRUE(waitFor([&] { return event() != at; }, 10000));
+  EXPECT_TRUE(waitFor([&] { return !state()["status"].contains("undone:"); }, 10000))
+      << "the message about event " << at << " stayed: " << state()["status"].toStdString();
+}
+
+TEST_F(LaptopScreenText, TheLoginNameShowsWithAWarning) {
+  auto env = QProcessEnvironment::systemEnvironment();
+  env.insert("USER", "labeler");
+  env.insert("LOGNAME", "labeler");
+  startApp({"--event", "1"}, true, QString(), env);
+  ASSERT_FALSE(HasFatalFailure());
+  EXPECT_TRUE(waitFor([&] { return state()["annotator"].startsWith("labeler · "); }, 10000))
+      << "no warning after a login name: " << state()["annotator"].toStdString();
 }
 
 TEST_F(LaptopRealInput, F1ShowsTheKeys) {
