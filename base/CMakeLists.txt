@@ -1,3 +1,8 @@
-# kicklab_base: header-only vocabulary shared by every library (the one Result/Error type).
-add_library(kicklab_base INTERFACE)
-target_include_directories(kicklab_base INTERFACE include)
+# kicklab_base: the vocabulary shared by every library: the one Result/Error type, parallelFor,
+# well-formed UTF-8, and the one way of reading an input file and of writing an output file.
+add_library(kicklab_base
+  src/input_file.cpp
+  src/output_file.cpp
+)
+target_include_directories(kicklab_base PUBLIC include)
+kicklab_configure_target(kicklab_base)

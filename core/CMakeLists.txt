@@ -5,8 +5,6 @@ add_library(kicklab_core
   src/collision.cpp
   src/decision.cpp
   src/field.cpp
-  src/input_file.cpp
-  src/output_file.cpp
   src/legacy.cpp
   src/potential.cpp
   src/rng.cpp

@@ -148,7 +148,8 @@ QString stateLine(MainWindow& window, Workspace& w) {
          field("status", window.statusText()) + field("undo", w.undoStack().undoText()) +
          field("redo", w.undoStack().redoText()) +
          field("progress", w.labelPanel()->progressText()) +
-         field("annotator", w.labelPanel()->annotatorText());
+         field("annotator", w.labelPanel()->annotatorText()) +
+         field("return", w.labelPanel()->returnText());
 }
 
 void printStates(MainWindow& window, Workspace& w) {

@@ -17,7 +17,8 @@ struct ScriptedRun {
   QString screenshot;      ///< grab the window into this PNG after a short settle, then quit
   /// Keep running and print one line whenever what the annotator sees changes: "state" then
   /// tab-separated `title=…`, `status=…` (the status bar), `undo=…` / `redo=…` (the Edit
-  /// menu's texts), `progress=…` and `annotator=…` (the label panel's header), for tests that
+  /// menu's texts), `progress=…`, `annotator=…` (the label panel's header) and `return=…`
+  /// (what the panel says Return will do), for tests that
   /// drive the window with real input and read what the screen says.
   bool printState = false;
 };

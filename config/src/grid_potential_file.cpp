@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "json_fields.h"
-#include "kicklab/core/input_file.h"
+#include "kicklab/base/input_file.h"
 
 namespace kicklab::config {
 using core::Error;
@@ -77,7 +77,7 @@ core::Status saveGrid(const GridData& grid, const std::filesystem::path& path) {
 }
 
 core::Result<GridData> loadGrid(const std::filesystem::path& path) {
-  auto text = core::readInputFile(path, core::kConfigFileLimit, "grid file");
+  auto text = base::readInputFile(path, base::kConfigFileLimit, "grid file");
   if (!text) return Error{text.error()};
   return parseGrid(*text, path.string());
 }

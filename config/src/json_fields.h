@@ -14,8 +14,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "kicklab/base/input_file.h"
 #include "kicklab/base/result.h"
-#include "kicklab/core/input_file.h"
 
 namespace kicklab::config::json_fields {
 
@@ -79,11 +79,11 @@ auto required(const nlohmann::json& obj, const char* key, const std::string& par
   return read(*it, keyPath(parent, key));
 }
 
-/// The whole file, a regular file of at most core::kConfigFileLimit bytes (core/input_file.h:
+/// The whole file, a regular file of at most base::kConfigFileLimit bytes (core/input_file.h:
 /// a named pipe or a device is refused without blocking); error "PATH: cannot open file", ...
 inline base::Result<std::string> readText(const std::filesystem::path& path,
                                           std::string_view what = "settings file") {
-  return core::readInputFile(path, core::kConfigFileLimit, what);
+  return base::readInputFile(path, base::kConfigFileLimit, what);
 }
 
 /// An editor on Windows may begin a file with a UTF-8 byte order mark; it is not content.

@@ -5,6 +5,7 @@
 
 #include "json_fields.h"
 #include "kicklab/config/data_dir.h"
+#include "kicklab/log/naoth_conventions.h"
 
 namespace kicklab::config {
 namespace {
@@ -12,6 +13,14 @@ namespace {
 namespace fs = std::filesystem;
 namespace jf = json_fields;
 using core::Error;
+
+// A motion id name of NaoTH's motion.type enumeration, in the 2015 or the 2019 numbering.
+bool knownMotion(const std::string& motion) {
+  for (const log::LogStyle style : {log::LogStyle::Naoth2015, log::LogStyle::Naoth2019})
+    for (const auto& e : log::motionTypeEnumeration(style).elements)
+      if (e.name == log::motionTypeElement(motion)) return true;
+  return false;
+}
 using nlohmann::json;
 
 // Member `key` of the section at `path`: a finite number in [lo, hi], `fallback` when absent.
@@ -95,9 +104,16 @@ core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
     const json& nk = section(j, "nokick", {"kick_motions"});
     if (const auto it = nk.find("kick_motions"); it != nk.end()) {
       if (!it->is_array()) jf::fail("nokick.kick_motions", "not an array (" + jf::shown(*it) + ")");
-      for (std::size_t i = 0; i < it->size(); ++i)
-        r.nokick.kickMotions.push_back(
-            jf::string((*it)[i], "nokick.kick_motions[" + std::to_string(i) + "]"));
+      for (std::size_t i = 0; i < it->size(); ++i) {
+        const std::string where = "nokick.kick_motions[" + std::to_string(i) + "]";
+        const std::string motion = jf::string((*it)[i], where);
+        // A misspelled motion would match no logged state and turn every nokick into yes.
+        if (!knownMotion(motion))
+          jf::fail(where, "unknown motion '" + motion +
+                              "' (NaoTH's motion.type names, e.g. stand, walk, kick, "
+                              "stand_up_from_front)");
+        r.nokick.kickMotions.push_back(motion);
+      }
     }
 
     const json& mv = section(

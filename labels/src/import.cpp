@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "internal.h"
-#include "kicklab/core/input_file.h"
+#include "kicklab/base/input_file.h"
 #include "kicklab/db/transaction.h"
 #include "kicklab/labels/io.h"
 #include "kicklab/labels/scheme.h"
@@ -502,7 +502,7 @@ core::Result<LabelImportSummary> importLabelsText(db::Database& db, const std::s
 
 core::Result<LabelImportSummary> importLabels(db::Database& db, const fs::path& file,
                                               const LabelImportOptions& options) {
-  auto text = core::readInputFile(file, core::kRecordFileLimit, "label file");
+  auto text = base::readInputFile(file, base::kRecordFileLimit, "label file");
   if (!text) return Error{text.error()};
   return importLabelsText(db, *text, file, options);
 }

@@ -6,8 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "kicklab/base/input_file.h"
 #include "kicklab/config/presets.h"
-#include "kicklab/core/input_file.h"
 
 namespace kicklab::labels {
 
@@ -75,7 +75,7 @@ bool storedAgrees(const db::LabelScheme& file, const db::LabelScheme& stored) {
 
 core::Result<db::LabelScheme> loadLabelScheme(const std::string& nameOrPath) {
   const std::filesystem::path path = schemePath(nameOrPath);
-  auto text = core::readInputFile(path, core::kConfigFileLimit, "label scheme");
+  auto text = base::readInputFile(path, base::kConfigFileLimit, "label scheme");
   if (!text) return Error{text.error()};
   return parseLabelScheme(*text, path.string());
 }

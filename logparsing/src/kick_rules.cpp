@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "kicklab/core/input_file.h"
+#include "kicklab/base/input_file.h"
 
 namespace kicklab::log {
 using core::Error;
@@ -53,7 +53,7 @@ core::Result<KickRules> KickRules::parse(const std::string& text, const std::str
 }
 
 core::Result<KickRules> KickRules::load(const std::filesystem::path& path) {
-  auto text = core::readInputFile(path, core::kConfigFileLimit, "kick rules file");
+  auto text = base::readInputFile(path, base::kConfigFileLimit, "kick rules file");
   if (!text) return Error{text.error()};
   return parse(*text, path.string());
 }

@@ -112,7 +112,9 @@ core::Result<GcLogChoice> chooseGcLog(
     db::Database& db, const db::Game& game, MediaLocator& media,
     const std::function<core::Result<std::vector<LogMoment>>(const db::RobotLog&)>& robotMoments,
     const std::function<void(const std::string&)>& report, const std::string& what) {
+  std::vector<std::string> problems;
   const auto say = [&](const std::string& line) {
+    problems.push_back(line);
     if (report) report(line);
   };
   auto files = db.gameFiles(game.id);
@@ -132,8 +134,9 @@ core::Result<GcLogChoice> chooseGcLog(
     }
     candidates.push_back({f.path, *local, std::move(*gc)});
   }
-  if (candidates.empty()) return GcLogChoice{};
-  if (candidates.size() == 1) return GcLogChoice{candidates[0].storedPath, candidates[0].path, ""};
+  if (candidates.empty()) return GcLogChoice{"", {}, "", problems};
+  if (candidates.size() == 1)
+    return GcLogChoice{candidates[0].storedPath, candidates[0].path, "", problems};
 
   auto logs = db.robotLogs(game.id);
   if (!logs) return core::Error{logs.error()};
@@ -160,9 +163,10 @@ core::Result<GcLogChoice> chooseGcLog(
     none.line = "game " + game.name + ": no GameController log fits the robot logs (best " +
                 candidates[best].storedPath + ": " + fitText(fits[best]) + others +
                 "): none used " + what;
+    none.problems = problems;
     return none;
   }
-  GcLogChoice chosen{candidates[best].storedPath, candidates[best].path, ""};
+  GcLogChoice chosen{candidates[best].storedPath, candidates[best].path, "", problems};
   chosen.line = "game " + game.name + ": " + chosen.storedPath + " fits the robot logs (" +
                 fitText(fits[best]) + ")" + others;
   return chosen;

@@ -7,9 +7,9 @@
 #include <sstream>
 #include <thread>
 
+#include "kicklab/base/output_file.h"
 #include "kicklab/config/kick_rules_file.h"
 #include "kicklab/config/presets.h"
-#include "kicklab/core/output_file.h"
 #include "kicklab/db/database.h"
 #include "kicklab/db/transaction.h"
 #include "kicklab/log/log_analysis.h"
@@ -226,7 +226,7 @@ core::Status writeRunOutput(const fs::path& out, const std::vector<ReplayedState
       f << "\n";
     }
   }
-  return core::writeOutputFile(out, f.str());
+  return base::writeOutputFile(out, f.str());
 }
 
 std::string formatRunSummary(const RunSummary& s) {

@@ -254,14 +254,19 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
       return it->second;
     };
     std::optional<GcPlacement> gcPlacement;
+    std::string gcProblem;  // the GameController log could not be used: an input problem
     auto choice =
         chooseGcLog(db, game, media, moments, options.report, "(no GameController anchors)");
     if (!choice) return core::Error{choice.error()};
     if (options.report && !choice->line.empty()) options.report(choice->line);
+    if (choice->storedPath.empty() && !choice->line.empty()) gcProblem = choice->line;
+    if (choice->storedPath.empty() && !choice->problems.empty())
+      gcProblem = choice->problems.front();
     if (!choice->storedPath.empty()) {
       auto gc = gameControllerMoments(choice->path, videoMoments, options.operatorDelay);
       if (!gc) {
-        if (options.report) options.report(gc.error());
+        gcProblem = gc.error() + " (synced without it)";
+        if (options.report) options.report(gcProblem);
       } else {
         if (options.report && !gc->problems.empty()) {
           // One line, not one per malformed entry: the first with its place, and the count.
@@ -281,7 +286,7 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
     }
 
     for (const auto& l : *logs) {
-      RobotSync rs{l.id, game.name, l.path, l.playerNumber, std::nullopt, "", ""};
+      RobotSync rs{l.id, game.name, l.path, l.playerNumber, std::nullopt, "", "", gcProblem};
       const auto& logMomentsOfL = moments(l);
       if (!logMomentsOfL) {
         rs.error = logMomentsOfL.error();

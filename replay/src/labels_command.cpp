@@ -6,8 +6,8 @@
 
 #include "commands.h"
 #include "created_files.h"
+#include "kicklab/base/output_file.h"
 #include "kicklab/config/defaults.h"
-#include "kicklab/core/output_file.h"
 #include "kicklab/db/database.h"
 #include "kicklab/labels/io.h"
 
@@ -125,7 +125,7 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
           exitCode = 1;
           return;
         }
-        if (auto s = core::writeOutputFile(path, text); !s) {
+        if (auto s = base::writeOutputFile(path, text); !s) {
           std::cerr << "replay labels export: " << s.error() << "\n";
           exitCode = 1;
           return;
@@ -145,7 +145,7 @@ void addLabelsCommand(CLI::App& app, int& exitCode) {
       std::cout << *text;
       return;
     }
-    if (auto s = core::writeOutputFile(ex->out, *text); !s) {
+    if (auto s = base::writeOutputFile(ex->out, *text); !s) {
       std::cerr << "replay labels export: " << s.error() << "\n";
       exitCode = 1;
     }

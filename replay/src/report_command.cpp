@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
-#include "kicklab/core/output_file.h"
+#include "kicklab/base/output_file.h"
 #include "kicklab/db/database.h"
 #include "kicklab/report/report.h"
 
@@ -85,7 +85,7 @@ void addReportCommand(CLI::App& app, int& exitCode) {
       std::cout << *text;
       return;
     }
-    if (auto s = core::writeOutputFile(opt->out, *text); !s) {
+    if (auto s = base::writeOutputFile(opt->out, *text); !s) {
       std::cerr << "replay report: " << s.error() << "\n";
       exitCode = 1;
     }

@@ -114,7 +114,7 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
     if (manual) {
       auto r = pipeline::syncManually(*db, opt->log, points);
       if (!r) return fail(r.error());
-      rows.push_back({opt->log, "", "", 0, *r, "", ""});
+      rows.push_back({opt->log, "", "", 0, *r, "", "", ""});
     } else {
       pipeline::SyncOptions o;
       o.game = opt->game;
@@ -136,9 +136,10 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
     } else {
       printTable(rows);
     }
-    // A log that failed, or whose new result was not stored: an input problem reported.
+    // A log that failed, whose new result was not stored, or whose game's GameController log
+    // could not be used: an input problem reported.
     for (const auto& r : rows)
-      if (!r.result || !r.kept.empty()) exitCode = 3;
+      if (!r.result || !r.kept.empty() || !r.gcProblem.empty()) exitCode = 3;
   });
 }
 

@@ -8,7 +8,10 @@
 //   toggled and the rest as suggested, Return on a confirmed event changes nothing, undo shows
 //   the event it changes, navigation visits kicks only, Shift+U goes back to an unlabeled kick,
 //   the game's position comes back after a restart, + / the wheel zoom the video and 0 fits it,
-//   F1 shows the keys.
+//   the wheel zooms the field view and a double click fits it, playback never widens the
+//   window, F1 shows the keys;
+// - what the screen says (kicklab-scripted --print-state) under real keys: progress, undo and
+//   redo texts, messages that go with their event, what Return will do, the annotator's name.
 #include <QApplication>
 #include <QCheckBox>
 #include <QDockWidget>
@@ -411,6 +414,41 @@ TEST_F(LaptopRealInput, KeysAndTheWheelZoomTheVideoAndZeroFitsItAgain) {
   EXPECT_NE(grab(), fit) << "the wheel did not zoom the video";
   key("0");
   EXPECT_EQ(grab(), fit) << "0 did not fit the video again after the wheel";
+
+  // The field view (the Field dock, left): the wheel zooms it, a double click fits it again.
+  const QPoint field(window.x() + window.width() * 15 / 100, window.y() + window.height() * 3 / 10);
+  const auto grabField = [&] {
+    QTest::qWait(500);
+    return QGuiApplication::primaryScreen()
+        ->grabWindow(0, field.x() - 60, field.y() - 40, 120, 80)
+        .toImage();
+  };
+  const QImage fieldFit = grabField();
+  xdotool({"mousemove", QString::number(field.x()), QString::number(field.y())});
+  xdotool({"click", "4"});
+  xdotool({"mousemove", QString::number(window.x() + 2), QString::number(window.bottom() - 2)});
+  EXPECT_NE(grabField(), fieldFit) << "the wheel did not zoom the field view";
+  xdotool({"mousemove", QString::number(field.x()), QString::number(field.y())});
+  xdotool({"click", "--repeat", "2", "--delay", "80", "1"});
+  xdotool({"mousemove", QString::number(window.x() + 2), QString::number(window.bottom() - 2)});
+  EXPECT_EQ(grabField(), fieldFit) << "a double click did not fit the field view again";
+}
+
+// Playing the video for a few seconds never widens the window (issue 24: it once did).
+TEST_F(LaptopRealInput, PlaybackNeverWidensTheWindow) {
+  const QRect before = windowRect();
+  key("space");
+  EXPECT_TRUE(waitFor([&] { return titleText().contains(" · playing · "); }, 10000))
+      << titleText().toStdString();
+  for (int i = 0; i < 6; ++i) {
+    QTest::qWait(500);
+    EXPECT_EQ(windowRect().width(), before.width())
+        << "after " << (i + 1) * 0.5 << " s of playback";
+  }
+  key("space");
+  EXPECT_TRUE(waitFor([&] { return titleText().contains(" · paused · "); }, 10000))
+      << titleText().toStdString();
+  EXPECT_EQ(windowRect(), before);
 }
 
 // What the screen says, read from the same window (kicklab-scripted --print-state) under real
@@ -441,9 +479,13 @@ TEST_F(LaptopScreenText, ProgressUndoTextAndMessagesFollowTheKeys) {
   ASSERT_TRUE(stateHas("progress", none)) << state()["progress"].toStdString();
   EXPECT_EQ(state()["annotator"], "tester") << "a name given: no warning";
   const int at = event();
+  EXPECT_TRUE(stateHas("return", "Return stores what is shown")) << state()["return"].toStdString();
   key("f");  // fall toggled: stored as a draft of this event
   ASSERT_TRUE(stateHas("undo", QStringLiteral("event %1").arg(at)))
       << "the Edit menu's undo does not name event " << at << ": " << state()["undo"].toStdString();
+  // It names the label, the robot and the time too: "fall on · event 1 (#5, 0:13.8)".
+  EXPECT_TRUE(stateHas("undo", "fall on")) << state()["undo"].toStdString();
+  EXPECT_TRUE(stateHas("undo", " (#")) << state()["undo"].toStdString();
   EXPECT_TRUE(stateHas("progress", QStringLiteral("1 of %1 kicks labeled by you").arg(kicks_)))
       << state()["progress"].toStdString();
   key("Down");
@@ -461,6 +503,16 @@ TEST_F(LaptopScreenText, ProgressUndoTextAndMessagesFollowTheKeys) {
   ASSERT_TRUE(waitFor([&] { return event() != at; }, 10000));
   EXPECT_TRUE(waitFor([&] { return !state()["status"].contains("undone:"); }, 10000))
       << "the message about event " << at << " stayed: " << state()["status"].toStdString();
+
+  // Confirmed with Return, the panel says Return changes nothing there any more.
+  key("Up");
+  ASSERT_TRUE(waitFor([&] { return event() == at; }, 10000)) << titleText().toStdString();
+  key("Return");
+  ASSERT_TRUE(waitFor([&] { return event() != at; }, 10000));
+  key("Up");
+  ASSERT_TRUE(waitFor([&] { return event() == at; }, 10000)) << titleText().toStdString();
+  EXPECT_TRUE(stateHas("return", "confirmed: Return moves on and changes nothing"))
+      << state()["return"].toStdString();
 }
 
 TEST_F(LaptopScreenText, TheLoginNameShowsWithAWarning) {

@@ -140,6 +140,15 @@ TEST(ReaderMessages, ByteOrderMarkIsAcceptedInAGameControllerLog) {
   EXPECT_EQ(r.err.find("gc.yaml: line"), std::string::npos) << r.err;
 }
 
+// Issue 26: a GameController log sync cannot use is an input problem (exit 3, named), not a
+// silent fallback that exits 0.
+TEST(ReaderMessages, AnUnusableGameControllerLogIsAnInputProblemOfSync) {
+  const auto r = syncWithGcLog(scratch("gc-unusable"), "gc.yaml", "just: [garbage\n");
+  EXPECT_EQ(r.exitCode, 3) << r.err;
+  EXPECT_NE(r.err.find("gc.yaml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(no GameController anchors)"), std::string::npos) << r.err;
+}
+
 TEST(ReaderMessages, YamlSyntaxErrorNamesLineAndColumn) {
   // The second entry's state opens a flow sequence that never closes (line 10).
   std::string gc = gcYaml();

@@ -51,6 +51,11 @@ TEST(SuggestionRulesFile, NonsenseIsRefusedNamingThePlace) {
             std::string::npos);
   EXPECT_NE(errorOf(head + R"("nokick": {"kick_motions": [1]}})").find("kick_motions[0]"),
             std::string::npos);
+  // Issue 26: a motion NaoTH does not have (a typo) would flip every nokick to yes.
+  EXPECT_NE(errorOf(head + R"("nokick": {"kick_motions": ["kick", "kikc"]}})")
+                .find("nokick.kick_motions[1]: unknown motion 'kikc'"),
+            std::string::npos);
+  EXPECT_EQ(errorOf(head + R"("nokick": {"kick_motions": ["kick", "kick_right"]}})"), "");
   // Issue 16's thresholds.
   EXPECT_NE(errorOf(head + R"("game_controller": {"rest_bin_s": 0}})").find("rest_bin_s"),
             std::string::npos);

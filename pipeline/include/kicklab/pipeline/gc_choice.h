@@ -31,6 +31,9 @@ struct GcLogChoice {
   /// One line for the report when there was a choice ("game G: X fits the robot logs (18 of 20
   /// state changes); Y left out (2 of 20)") or none fits; "" with one log or none.
   std::string line;
+  /// The logs left out because they are not found or cannot be read, one line each (as said
+  /// through `report`): an input problem of the command.
+  std::vector<std::string> problems;
 };
 
 /// The game's GameController log to use. Logs not found or unreadable are said through

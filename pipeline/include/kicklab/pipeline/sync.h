@@ -58,6 +58,9 @@ struct RobotSync {
   /// Not empty when the new result was not stored because the stored one is better: one line
   /// naming the log and both results' figures.
   std::string kept;
+  /// Not empty when the game's GameController log could not be used (unreadable, or none of
+  /// several fits): the one line said about it; the fit went on without it, an input problem.
+  std::string gcProblem;
 };
 
 /// Synchronises every robot log of the selected games and stores each result in the database.

@@ -1,4 +1,4 @@
-#include "kicklab/core/output_file.h"
+#include "kicklab/base/output_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -8,7 +8,7 @@
 #include <cstring>
 #include <string>
 
-namespace kicklab::core {
+namespace kicklab::base {
 namespace {
 
 Error failed(const std::filesystem::path& path, int error) {
@@ -67,4 +67,4 @@ Status writeOutputFile(const std::filesystem::path& path, std::string_view text)
   return Ok{};
 }
 
-}  // namespace kicklab::core
+}  // namespace kicklab::base

@@ -9,9 +9,9 @@
 #include <string>
 #include <string_view>
 
-#include "kicklab/core/result.h"
+#include "kicklab/base/result.h"
 
-namespace kicklab::core {
+namespace kicklab::base {
 
 /// Presets, parameter sets, fields, grids, kick and suggestion rules, label schemes.
 inline constexpr std::uint64_t kConfigFileLimit = std::uint64_t{64} << 20;
@@ -25,4 +25,4 @@ inline constexpr std::uint64_t kRecordFileLimit = std::uint64_t{1} << 30;
 Result<std::string> readInputFile(const std::filesystem::path& path, std::uint64_t limit,
                                   std::string_view what);
 
-}  // namespace kicklab::core
+}  // namespace kicklab::base

@@ -1,4 +1,4 @@
-#include "kicklab/core/input_file.h"
+#include "kicklab/base/input_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -7,7 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
-namespace kicklab::core {
+namespace kicklab::base {
 namespace {
 
 std::string kindOf(mode_t mode) {
@@ -65,4 +65,4 @@ Result<std::string> readInputFile(const std::filesystem::path& path, std::uint64
   return text;
 }
 
-}  // namespace kicklab::core
+}  // namespace kicklab::base

@@ -8,12 +8,12 @@
 #include <filesystem>
 #include <string_view>
 
-#include "kicklab/core/result.h"
+#include "kicklab/base/result.h"
 
-namespace kicklab::core {
+namespace kicklab::base {
 
 /// Errors, one line: "<path>: cannot write (<reason>)" and nothing left behind but what was
 /// there before.
 Status writeOutputFile(const std::filesystem::path& path, std::string_view text);
 
-}  // namespace kicklab::core
+}  // namespace kicklab::base
