@@ -68,10 +68,9 @@ namespace {
 
 // "POSTGRESQL://", "Postgres://": meant as a server, but libpq reads the scheme in lower case only.
 bool serverUriInOtherCase(const std::string& spec) {
-  std::string head = spec.substr(0, 13);
+  std::string head = spec.substr(0, 13);  // "postgresql://" is the longer scheme
   for (char& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return !isServerUri(spec) &&
-         isServerUri(head + spec.substr(std::min<std::size_t>(13, spec.size())));
+  return !isServerUri(spec) && isServerUri(head);
 }
 
 }  // namespace

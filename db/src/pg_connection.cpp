@@ -225,10 +225,6 @@ std::map<std::string, std::string> uriOptions(const std::string& uri, bool& vali
   return out;
 }
 
-}  // namespace
-
-namespace {
-
 // `text` with every password it may hold masked, by its form alone (for a URI libpq cannot
 // parse): the part after ':' in the user info of "scheme://user:password@host", and the value
 // of a "password=" option (URI query or key/value form), up to '&', a space or the end.

@@ -18,6 +18,7 @@
 #include "kicklab/labels/io.h"
 #include "kicklab/labels/scheme.h"
 #include "kicklab/pipeline/import.h"
+#include "kicklab/pipeline/label_archive.h"
 
 namespace kicklab::labels {
 
@@ -142,8 +143,7 @@ db::KickEvent eventFromSeconds(std::int64_t logId, const LabeledInterval& i) {
   return e;
 }
 
-// One frame of the robot clock at 30 frames/s, in ms.
-constexpr double kToleranceMs = 1000.0 / 30.0;
+using pipeline::kToolTimeToleranceMs;
 
 bool hasContent(const LabeledInterval& i) {
   return !i.basis.empty() || !i.situation.empty() || !i.result.empty() || !i.comment.empty();
@@ -162,7 +162,7 @@ core::Result<const db::KickEvent*> matchEvent(const std::vector<db::KickEvent>& 
   const db::KickEvent* best = nullptr;
   if (unit == IntervalUnit::kSeconds) {
     const double ms = i.begin * 1000.0;
-    double bestDistance = kToleranceMs;
+    double bestDistance = kToolTimeToleranceMs;
     for (const db::KickEvent& e : events) {
       const double d = std::abs(static_cast<double>(e.beginMs) - ms);
       if (d <= bestDistance) {

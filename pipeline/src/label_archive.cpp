@@ -11,10 +11,6 @@
 namespace kicklab::pipeline {
 namespace {
 
-// One frame of the robot clock at 30 frames/s, in ms: how far the labeling tool's time of an
-// event may be from the log's (labels/io.h uses the same rule).
-constexpr double kToleranceMs = 1000.0 / 30.0;
-
 bool isStandIn(const db::RobotLog& l) {
   return l.path.rfind(kLabelArchivePrefix, 0) == 0;
 }
@@ -27,7 +23,7 @@ bool byFrame(const db::KickEvent& e) {
 // The event of `events` that archive event `a` names, or nullptr.
 const db::KickEvent* counterpart(const db::KickEvent& a, const std::vector<db::KickEvent>& events) {
   const db::KickEvent* best = nullptr;
-  double bestDistance = kToleranceMs;
+  double bestDistance = kToolTimeToleranceMs;
   for (const db::KickEvent& e : events) {
     if (e.action != a.action) continue;
     if (byFrame(a)) {

@@ -182,14 +182,11 @@ class LaptopRealInput : public Laptop {
   void SetUp() override {
     Laptop::SetUp();
     ASSERT_FALSE(HasFatalFailure());
-    auto session = Session::open(db_, "tester", "default15");
-    ASSERT_TRUE(session) << session.error();
-    for (const auto& e : (*session)->events()) {
-      ids_.push_back(e.event.id);
-      turn_.push_back(e.event.action == "turn");
-    }
-    certainAt_ = (*session)->eventIndex(stored_.certain) + 1;
-    ASSERT_GE(certainAt_, 1);
+    readEvents();
+    ASSERT_FALSE(HasFatalFailure());
+    certainAt_ =
+        static_cast<int>(std::find(ids_.begin(), ids_.end(), stored_.certain) - ids_.begin()) + 1;
+    ASSERT_LE(certainAt_, static_cast<int>(ids_.size())) << "the suggested event is not listed";
     ASSERT_FALSE(turn_[certainAt_ - 1]) << "the suggested event is a turn";
     config_ = std::make_unique<QTemporaryDir>();
     startApp({"--event", QString::number(certainAt_)});
@@ -197,6 +194,15 @@ class LaptopRealInput : public Laptop {
     ASSERT_TRUE(waitFor([this] { return event() == certainAt_; }, 60000))
         << "--event " << certainAt_ << " did not open event " << certainAt_ << ": "
         << titleText().toStdString();
+  }
+  /// The game's events in the app's order: ids_ and turn_.
+  void readEvents() {
+    auto session = Session::open(db_, "tester", "default15");
+    ASSERT_TRUE(session) << session.error();
+    for (const auto& e : (*session)->events()) {
+      ids_.push_back(e.event.id);
+      turn_.push_back(e.event.action == "turn");
+    }
   }
   /// Starts the real binary on the test's database as annotator "tester" with `extra`
   /// arguments, its settings in the test's own folder; waits for its window and activates it.
@@ -460,12 +466,8 @@ class LaptopScreenText : public LaptopRealInput {
   void SetUp() override {
     Laptop::SetUp();
     ASSERT_FALSE(HasFatalFailure());
-    auto session = Session::open(db_, "tester", "default15");
-    ASSERT_TRUE(session) << session.error();
-    for (const auto& e : (*session)->events()) {
-      ids_.push_back(e.event.id);
-      turn_.push_back(e.event.action == "turn");
-    }
+    readEvents();
+    ASSERT_FALSE(HasFatalFailure());
     kicks_ = static_cast<int>(std::count(turn_.begin(), turn_.end(), false));
     config_ = std::make_unique<QTemporaryDir>();
   }

@@ -20,7 +20,7 @@ inline constexpr std::uint64_t kRecordFileLimit = std::uint64_t{1} << 30;
 
 /// The whole of `path`, a `what` ("preset", "label file", ...) of at most `limit` bytes. Errors,
 /// one line each: "<path>: cannot open file" (with the system's reason unless it does not
-/// exist), "<path>: not a regular file (a named pipe)" (or a device, a socket, a folder),
+/// exist), "<path>: not a regular file (a named pipe)" (or a device, a socket, a directory),
 /// "<path>: N bytes, more than a <what> may have (M)", "<path>: read failed (<reason>)".
 Result<std::string> readInputFile(const std::filesystem::path& path, std::uint64_t limit,
                                   std::string_view what);

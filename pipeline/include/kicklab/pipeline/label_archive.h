@@ -17,6 +17,10 @@ class Database;
 
 namespace kicklab::pipeline {
 
+/// How far (ms) the labeling tool's time of an event may be from the log's first-frame
+/// FrameInfo.time: one frame at 30 frames/s. Label import matches by the same rule.
+inline constexpr double kToolTimeToleranceMs = 1000.0 / 30.0;
+
 /// The path prefix of a label archive's stand-in robot logs.
 inline constexpr const char* kLabelArchivePrefix = "labels-archive/";
 
