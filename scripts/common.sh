@@ -6,10 +6,6 @@ export CCACHE_BASEDIR="$root"
 # Debug info then names paths relative to the build folder; needed for hits across folders.
 export CCACHE_NOHASHDIR=1
 
-# The flags of build/: scripts/demo and scripts/test build it alike, so neither rebuilds what the
-# other compiled.
-kicklab_flags=(-DKICKLAB_WERROR=ON)
-
 # The processes a test run or a demo may start and must stop again (sorted pids).
 kicklab_survivors() { pgrep -x 'Xvfb|kicklab|openbox|postgres' 2>/dev/null | sort; }
 

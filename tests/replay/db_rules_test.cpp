@@ -42,8 +42,7 @@ void expectNoDatabaseFiles(const fs::path& db) {
 // A short one-game demo (2015-style: its sync rests on 2 video whistles placing the
 // GameController log), imported into `db`. Returns the game folder.
 fs::path importDemo(const fs::path& dir, const fs::path& db) {
-  const auto demo = cli_test::replay(
-      "demo --out " + q(dir / "games") + " --minutes 0.3 --home rc15 --size 320x240", dir);
+  const auto demo = cli_test::demo("--minutes 0.3 --home rc15 --size 320x240", dir / "games", dir);
   EXPECT_EQ(demo.exitCode, 0) << demo.err;
   const fs::path game = dir / "games" / "rc15-demo-half1";
   const auto imported = cli_test::replay("import " + q(game) + " --db " + q(db) + " -q", dir);

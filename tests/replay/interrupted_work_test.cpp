@@ -140,8 +140,7 @@ class InterruptedWork : public ::testing::Test {
   static void SetUpTestSuite() {
     const fs::path dir = scratch("reference");
     game_ = dir / "game";
-    const auto demo = cli_test::replay(
-        "demo --out '" + game_.string() + "' --minutes 0.5 --size 320x180 --home rc15", dir);
+    const auto demo = cli_test::demo("--minutes 0.5 --size 320x180 --home rc15", game_, dir);
     ASSERT_EQ(demo.exitCode, 0) << demo.err;
     for (const auto& step : steps()) {
       const fs::path db = dir / (step.name + ".db");

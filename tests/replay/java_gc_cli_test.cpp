@@ -45,14 +45,11 @@ class JavaGcCli : public ::testing::Test {
     // generation well inside run_replay's 60 s on a slow machine.
     // The fixtures were driven from its GameController 3 log (`--gc-log gc3`); the same half
     // with the demo's own Java log (the default for 2015-style logs) is written beside it.
-    const auto demo = cli_test::replay(
-        "demo --out " + q(dir_ / "games") + " --minutes 1 --seed 3 --size 320x180 --gc-log gc3",
-        dir_);
+    const auto demo =
+        cli_test::demo("--minutes 1 --seed 3 --size 320x180 --gc-log gc3", dir_ / "games", dir_);
     ASSERT_EQ(demo.exitCode, 0) << demo.err;
-    const auto java = cli_test::replay("demo --out " + q(dir_ / "games-java") +
-                                           " --minutes 1 --seed 3 --size "
-                                           "320x180",
-                                       dir_);
+    const auto java =
+        cli_test::demo("--minutes 1 --seed 3 --size 320x180", dir_ / "games-java", dir_);
     ASSERT_EQ(java.exitCode, 0) << java.err;
   }
   static void TearDownTestSuite() {

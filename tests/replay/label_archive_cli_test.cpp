@@ -25,8 +25,7 @@ class LabelArchiveCli : public ::testing::Test {
            ("label-archive-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    const auto demo = cli_test::replay(
-        "demo --out " + q(dir_ / "games") + " --minutes 1 --seed 7 --size 320x180", dir_);
+    const auto demo = cli_test::demo("--minutes 1 --seed 7 --size 320x180", dir_ / "games", dir_);
     ASSERT_EQ(demo.exitCode, 0) << demo.err;
   }
   static void TearDownTestSuite() {

@@ -66,8 +66,7 @@ class ServerCli : public ::testing::Test {
 };
 
 TEST_F(ServerCli, ASessionOnTheServerEqualsOneOnAFileAndCopiesLosslessly) {
-  const auto demo =
-      run("demo --out " + q((dir_ / "games").string()) + " --minutes 1 --size 160x96");
+  const auto demo = cli_test::demo("--minutes 1 --size 160x96", dir_ / "games", dir_ / "run");
   ASSERT_EQ(demo.exitCode, 0) << demo.err;
   kicklab::test::TestServerDatabase server, back;
   const std::string file = (dir_ / "k.db").string();

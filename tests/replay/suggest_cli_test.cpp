@@ -28,8 +28,7 @@ class SuggestCli : public ::testing::Test {
     dir_ = fs::path(KICKLAB_BINARY_DIR) / "cli-tests" / ("suggest-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    const auto demo = cli_test::replay(
-        "demo --out " + q(dir_ / "games") + " --minutes 2 --home rc15 --size 160x96", dir_);
+    const auto demo = cli_test::demo("--minutes 2 --home rc15 --size 160x96", dir_ / "games", dir_);
     ASSERT_EQ(demo.exitCode, 0) << demo.err;
     game_ = dir_ / "games" / "rc15-demo-half1";
     db_ = dir_ / "k.db";
