@@ -1,8 +1,13 @@
 # kicklab_base: the vocabulary shared by every library: the one Result/Error type, parallelFor,
-# well-formed UTF-8, and the one way of reading an input file and of writing an output file.
+# well-formed UTF-8, whole-file content hashes, and the one way of reading an input file and of writing an output file.
 add_library(kicklab_base
+  src/content_hash.cpp
   src/input_file.cpp
   src/output_file.cpp
 )
 target_include_directories(kicklab_base PUBLIC include)
+# xxHash (Debian libxxhash-dev) for whole-file content hashes at memory speed.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+target_link_libraries(kicklab_base PRIVATE PkgConfig::XXHASH)
 kicklab_configure_target(kicklab_base)

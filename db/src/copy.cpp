@@ -2,8 +2,15 @@
 
 #include "kicklab/db/copy.h"
 
+#include <fcntl.h>
+#include <stdio.h>
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <vector>
 
 #include "database_impl.h"
@@ -53,7 +60,46 @@ std::string joined(const std::vector<std::string>& names) {
 
 }  // namespace
 
+namespace {
+
+Result<CopySummary> copyRows(const std::string& source, const std::string& destination);
+
+}  // namespace
+
 Result<CopySummary> copyDatabase(const std::string& source, const std::string& destination) {
+  if (isServerUri(destination) || destination == ":memory:") return copyRows(source, destination);
+  // A file is written beside the destination and renamed into place once complete, so a copy
+  // killed half way leaves no destination (a schema-only file read as an empty game list).
+  std::error_code ec;
+  if (std::filesystem::exists(std::filesystem::symlink_status(destination, ec)))
+    return Error{"db: " + destination +
+                 ": already exists; give a new file to copy into; left unchanged"};
+  const std::string partial = destination + ".partial-" + std::to_string(::getpid());
+  const auto removePartial = [&] {
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+      std::filesystem::remove(partial + suffix, ec);
+  };
+  removePartial();
+  auto summary = copyRows(source, partial);  // closes the partial file before it returns
+  if (!summary) {
+    removePartial();
+    std::string error = summary.error();
+    for (std::size_t at; (at = error.find(partial)) != std::string::npos;)
+      error.replace(at, partial.size(), destination);
+    return Error{error};
+  }
+  if (::renameat2(AT_FDCWD, partial.c_str(), AT_FDCWD, destination.c_str(), RENAME_NOREPLACE) !=
+      0) {
+    const std::string why = std::strerror(errno);
+    removePartial();
+    return Error{"db: " + destination + ": cannot put the copy in place: " + why};
+  }
+  return summary;
+}
+
+namespace {
+
+Result<CopySummary> copyRows(const std::string& source, const std::string& destination) {
   OpenOptions srcOptions;
   srcOptions.mode = OpenMode::kReadOnly;
   auto src = Database::open(source, srcOptions);
@@ -120,6 +166,8 @@ Result<CopySummary> copyDatabase(const std::string& source, const std::string& d
   if (auto c = tx->commit(); !c) return Error{c.error()};
   return summary;
 }
+
+}  // namespace
 
 Status dumpDatabase(Database& db, std::ostream& out) {
   Database::Impl& impl = db.impl();

@@ -3,6 +3,7 @@
 
 #include "database_impl.h"
 #include "pg_connection.h"
+#include "schema.h"
 
 namespace kicklab::db::detail {
 
@@ -70,3 +71,60 @@ Result<std::unique_ptr<Database::Impl>> openPostgres(const std::string& uri,
 }
 
 }  // namespace kicklab::db::detail
+
+namespace kicklab::db {
+
+Result<bool> serverDatabaseIsEmpty(const std::string& uri) {
+  auto conn = detail::PgConnection::connect(uri, true);
+  if (!conn) return Error{detail::displayUri(uri) + ": connect: " + conn.error()};
+  Database::Impl impl;
+  impl.path = detail::displayUri(uri);
+  impl.pg = conn->get();
+  impl.conn = std::move(*conn);
+  auto tables = detail::count(impl,
+                              "SELECT count(*) FROM pg_catalog.pg_tables WHERE schemaname = "
+                              "current_schema()",
+                              "read schema");
+  if (!tables) return Error{tables.error()};
+  return *tables == 0;
+}
+
+Status uninitialiseServer(const std::string& uri) {
+  auto conn = detail::PgConnection::connect(uri, false);
+  if (!conn) return Error{detail::displayUri(uri) + ": connect: " + conn.error()};
+  Database::Impl impl;
+  impl.path = detail::displayUri(uri);
+  impl.pg = conn->get();
+  impl.conn = std::move(*conn);
+  if (auto s = impl.run("BEGIN", "uninitialise"); !s) return s;
+  // Locks the tables first, so that no other client writes between the check and the drop.
+  if (auto s = impl.run("LOCK TABLE games, label_schemes, audit IN ACCESS EXCLUSIVE MODE",
+                        "uninitialise");
+      !s)
+    return s;
+  auto rows =
+      detail::count(impl,
+                    "SELECT (SELECT count(*) FROM games) + (SELECT count(*) FROM label_schemes) + "
+                    "(SELECT count(*) FROM audit WHERE action <> 'migrate')",
+                    "uninitialise");
+  if (!rows) return Error{rows.error()};
+  if (*rows > 0) {
+    (void)impl.run("ROLLBACK", "uninitialise");
+    return impl.error("uninitialise", "it holds data now; left initialised");
+  }
+  std::string tables = "kicklab_schema";
+  for (std::string_view t : detail::tablesInOrder()) tables += ", " + std::string(t);
+  for (const std::string& sql :
+       {"DROP TABLE " + tables + " CASCADE",
+        std::string("DROP FUNCTION IF EXISTS kicklab_audit_append_only() CASCADE"),
+        std::string("DROP FUNCTION IF EXISTS kicklab_notify_change() CASCADE"),
+        std::string("COMMIT")}) {
+    if (auto s = impl.run(sql, "uninitialise"); !s) {
+      (void)impl.run("ROLLBACK", "uninitialise");
+      return s;
+    }
+  }
+  return Ok{};
+}
+
+}  // namespace kicklab::db

@@ -1,6 +1,9 @@
 #include "pg_connection.h"
 
 #include <libpq-fe.h>
+#include <pwd.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cctype>
 #include <charconv>
@@ -46,6 +49,28 @@ std::string oneLine(const char* message) {
 }
 
 void ignoreNotice(void*, const char*) {}
+
+// The password file libpq would read ($PGPASSFILE, else ~/.pgpass) when libpq would refuse it
+// with a warning of its own: "<path> is not a plain file" or "<path> has group or world access
+// (chmod 0600 it)"; "" when it is usable or absent.
+std::string unusablePasswordFile() {
+  std::string path;
+  if (const char* env = std::getenv("PGPASSFILE"); env != nullptr && *env != '\0') {
+    path = env;
+  } else if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
+    path = std::string(home) + "/.pgpass";
+  } else if (const passwd* pw = ::getpwuid(::getuid()); pw != nullptr) {
+    path = std::string(pw->pw_dir) + "/.pgpass";
+  } else {
+    return "";
+  }
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return "";
+  if (!S_ISREG(st.st_mode)) return path + " is not a plain file";
+  if ((st.st_mode & (S_IRWXG | S_IRWXO)) != 0)
+    return path + " has group or world access (chmod 0600 it)";
+  return "";
+}
 
 }  // namespace
 
@@ -296,12 +321,25 @@ PgConnection::~PgConnection() {
 
 bool PgConnection::open() {
   // Keywords before "dbname" are defaults the URI may override (expand_dbname).
-  const char* keys[] = {"connect_timeout", "fallback_application_name", "dbname", nullptr};
-  const char* values[] = {"10", "kicklab", s_->uri.c_str(), nullptr};
+  std::vector<const char*> keys = {"connect_timeout", "fallback_application_name"};
+  std::vector<const char*> values = {"10", "kicklab"};
+  // libpq would print its own "WARNING: password file ..." to stderr and then ignore the
+  // file; KickLab passes a file that does not exist instead (libpq skips that silently) and
+  // names the unusable one when the connection fails.
+  const std::string unusable = unusablePasswordFile();
+  if (!unusable.empty()) {
+    keys.push_back("passfile");
+    values.push_back("/nonexistent/kicklab-unusable-password-file");
+  }
+  keys.push_back("dbname");
+  values.push_back(s_->uri.c_str());
+  keys.push_back(nullptr);
+  values.push_back(nullptr);
   PQfinish(s_->conn);
-  s_->conn = PQconnectdbParams(keys, values, 1);
+  s_->conn = PQconnectdbParams(keys.data(), values.data(), 1);
   if (s_->conn == nullptr || PQstatus(s_->conn) != CONNECTION_OK) {
     error_ = oneLine(s_->conn == nullptr ? "out of memory" : PQerrorMessage(s_->conn));
+    if (!unusable.empty()) error_ += " (" + unusable + ", so it was not used)";
     return false;
   }
   return configure();

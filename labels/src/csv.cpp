@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "internal.h"
 #include "kicklab/base/utf8.h"
@@ -232,7 +233,18 @@ core::Result<LabelImportSummary> importCsv(db::Database& db, const std::string& 
   }
   const std::vector<std::string> keys(header.begin() + static_cast<long>(kLeading.size()),
                                       header.end() - 1);
+  for (std::size_t a = 0; a < header.size(); ++a)
+    for (std::size_t b = a + 1; b < header.size(); ++b)
+      if (header[a] == header[b])
+        return Error{file + ":1: column '" + header[a] + "' appears twice (columns " +
+                     std::to_string(a + 1) + " and " + std::to_string(b + 1) + ")"};
   LabelImportSummary summary;
+  // The first line of each (game, half, robot log, begin frame, annotator), and of each game
+  // this import creates (its later rows must describe it alike).
+  std::map<std::tuple<std::string, int, std::string, std::int64_t, std::string>, std::size_t>
+      lineOfRow;
+  std::map<std::pair<std::string, int>, std::size_t> lineOfNewGame;
+  std::set<std::int64_t> createdLogs;
   auto tx = db.begin();
   if (!tx) return Error{tx.error()};
   std::map<std::string, db::LabelScheme> schemes;
@@ -261,12 +273,39 @@ core::Result<LabelImportSummary> importCsv(db::Database& db, const std::string& 
     const std::string annotator = options.annotator.empty() ? row[21] : options.annotator;
     const std::string schemeName = row[22];
 
+    if (log.path.empty()) return Error{at + ": robot_log is empty"};
+    const auto key = std::make_tuple(g.name, g.half, log.path, e.beginFrame, annotator);
+    if (const auto [it, first] = lineOfRow.emplace(key, n + 1); !first) {
+      return Error{at + ": the same event and annotator as line " + std::to_string(it->second) +
+                   " (robot_log " + log.path + ", begin_frame " + std::to_string(e.beginFrame) +
+                   ", annotator " + annotator + ")"};
+    }
+
     auto stored = db.findGame(g.name, g.half);
     if (!stored) return Error{stored.error()};
+    if (!stored->has_value() && g.half != 1 && g.half != 2) {
+      return Error{at + ": half '" + row[1] + "' is not 1 or 2"};
+    }
     if (!stored->has_value()) {
       ++summary.gamesCreated;
-    } else if (mapped.empty()) {
-      g.groupTag.clear();  // keep the stored tag unless a mapping says otherwise
+      lineOfNewGame[{g.name, g.half}] = n + 1;
+    } else {
+      // A label import does not change a game: its other columns must be what is stored.
+      const db::Game& was = **stored;
+      const auto newGame = lineOfNewGame.find({g.name, g.half});
+      const std::string where = newGame != lineOfNewGame.end()
+                                    ? "line " + std::to_string(newGame->second) + "'s"
+                                    : "the stored game's";
+      for (const auto& [column, value, storedValue] :
+           {std::tuple{"event", g.event, was.event}, std::tuple{"date", g.date, was.date},
+            std::tuple{"team_a", g.teamA, was.teamA}, std::tuple{"team_b", g.teamB, was.teamB}}) {
+        if (value != storedValue) {
+          return Error{at + ": " + column + " '" + value + "' differs from " + where + " '" +
+                       storedValue + "' (game " + g.name + " half " + std::to_string(g.half) +
+                       "; a label import does not change a game)"};
+        }
+      }
+      if (mapped.empty()) g.groupTag.clear();  // keep the stored tag unless a mapping says so
     }
     auto gameId = db.upsertGame(g);
     if (!gameId) return Error{gameId.error()};
@@ -274,12 +313,21 @@ core::Result<LabelImportSummary> importCsv(db::Database& db, const std::string& 
     auto storedLog = db.findRobotLog(*gameId, log.path);
     if (!storedLog) return Error{storedLog.error()};
     std::int64_t logId = 0;
+    // Strict about a log stored before this import; one this import created grows by row.
+    const bool logStored = storedLog->has_value() && createdLogs.count((*storedLog)->id) == 0;
     if (storedLog->has_value()) {
-      logId = (*storedLog)->id;
+      const db::RobotLog& was = **storedLog;
+      if (was.playerNumber != log.playerNumber || was.robotName != log.robotName) {
+        return Error{at + ": player " + row[8] + " robot '" + log.robotName + "', but the stored " +
+                     log.path + " is player " + std::to_string(was.playerNumber) + " robot '" +
+                     was.robotName + "'"};
+      }
+      logId = was.id;
     } else {
       auto id = db.upsertRobotLog(log);
       if (!id) return Error{id.error()};
       logId = *id;
+      createdLogs.insert(logId);
       ++summary.robotLogsCreated;
     }
     e.robotLogId = logId;
@@ -287,7 +335,19 @@ core::Result<LabelImportSummary> importCsv(db::Database& db, const std::string& 
     if (!storedEvent) return Error{storedEvent.error()};
     std::int64_t eventId = 0;
     if (storedEvent->has_value()) {
-      eventId = (*storedEvent)->id;
+      const db::KickEvent& was = **storedEvent;
+      if (was.action != e.action || was.endFrame != e.endFrame) {
+        return Error{at + ": " + e.action + " at frames " + std::to_string(e.beginFrame) + "-" +
+                     std::to_string(e.endFrame) + ", but the stored event of " + log.path +
+                     " there is a " + was.action + " at frames " + std::to_string(was.beginFrame) +
+                     "-" + std::to_string(was.endFrame)};
+      }
+      eventId = was.id;
+    } else if (logStored) {
+      // The log's events are what its import found (or an earlier label file created): a row
+      // naming another one is a mistake, as in a JSON file.
+      return Error{at + ": no kick event of " + log.path + " begins at frame " +
+                   std::to_string(e.beginFrame)};
     } else {
       auto id = db.upsertKickEvent(e);
       if (!id) return Error{id.error()};

@@ -142,6 +142,21 @@ class LogIndexBuilder {
       std::uint32_t size = 0;
       const Header h = parseHeader(w, n - pos, name, size);
       if (h == Header::Truncated) return truncated(start, frame);
+      if (h == Header::PastEnd) {
+        // The file was cut inside this entry, or its size is damaged and good entries follow.
+        if (haveFrame_ && frame != current_.number) closeFrame();  // that one ended cleanly
+        if (!nextGoodEntry(source, start, resyncFloor())) return truncated(start, frame);
+        if (const auto next =
+                resync(source, start, frame,
+                       "damaged size " + std::to_string(size) + " of '" + std::string(name) +
+                           "' (it reaches past the end of the file at byte " + std::to_string(n) +
+                           ", but good entries follow)")) {
+          pos = *next;
+          previousName = kNoName;
+          continue;
+        }
+        return finish();
+      }
       if (h != Header::Ok) {
         std::string cause = describe(h, name, size);
         if (haveFrame_ && frame != current_.number) closeFrame();  // that one ended cleanly
@@ -200,7 +215,8 @@ class LogIndexBuilder {
   // A later entry is taken for the next good one only within this many frames (an hour).
   static constexpr std::uint32_t kMaxResyncJump = 30 * 3600;
 
-  enum class Header { Ok, Truncated, NoTerminator, EmptyName, Unprintable, BadSize };
+  // PastEnd: a whole header whose size reaches past the end of the file.
+  enum class Header { Ok, Truncated, PastEnd, NoTerminator, EmptyName, Unprintable, BadSize };
 
   // The entry header at the start of `w` (`left` bytes remain in the file): its name and size.
   static Header parseHeader(std::string_view w, std::uint64_t left, std::string_view& name,
@@ -218,7 +234,7 @@ class LogIndexBuilder {
     if (w.size() - sizeAt < 4) return Header::Truncated;
     size = load32(base + sizeAt);
     if (size > kMaxPayloadSize) return Header::BadSize;
-    if (left - (sizeAt + 4) < size) return Header::Truncated;
+    if (left - (sizeAt + 4) < size) return Header::PastEnd;
     return Header::Ok;
   }
 
@@ -284,21 +300,36 @@ class LogIndexBuilder {
                                       std::optional<std::uint32_t> frame,
                                       const std::string& cause) {
     flushSuspect();
-    std::uint32_t floor = index_.frames_.empty() ? 0 : index_.frames_.back().number + 1;
+    const std::uint32_t floor = resyncFloor();
     std::string dropped;
     if (haveFrame_) {
-      floor = std::max(floor, current_.number + 1);
       dropped = ", frame " + std::to_string(current_.number) + " dropped";
       dropCurrentFrame();
     }
-    for (std::uint64_t at = start + 1; at < source.size(); ++at) {
-      if (!plausibleAt(source, at, floor, 1)) continue;
+    if (const auto at = nextGoodEntry(source, start, floor)) {
       report(start, frame,
-             cause + dropped + "; skipped " + std::to_string(at - start) +
-                 " bytes to the next good entry at byte " + std::to_string(at));
+             cause + dropped + "; skipped " + std::to_string(*at - start) +
+                 " bytes to the next good entry at byte " + std::to_string(*at));
       return at;
     }
     report(start, frame, cause + "; reading stopped (no good entry after it)" + dropped);
+    return std::nullopt;
+  }
+
+  // The lowest frame number a good entry after a damaged one may have: past every closed frame
+  // and past the frame being read (which the damage drops).
+  std::uint32_t resyncFloor() const {
+    std::uint32_t floor = index_.frames_.empty() ? 0 : index_.frames_.back().number + 1;
+    if (haveFrame_) floor = std::max(floor, current_.number + 1);
+    return floor;
+  }
+
+  // The offset of the first plausible entry after `start` of a frame from `floor` on, if any.
+  template <typename Source>
+  std::optional<std::uint64_t> nextGoodEntry(Source& source, std::uint64_t start,
+                                             std::uint32_t floor) {
+    for (std::uint64_t at = start + 1; at < source.size(); ++at)
+      if (plausibleAt(source, at, floor, 1)) return at;
     return std::nullopt;
   }
 

@@ -1,4 +1,6 @@
 #include "kicklab/pipeline/import.h"
+
+#include "kicklab/base/content_hash.h"
 #include "kicklab/pipeline/label_archive.h"
 
 #include <sys/stat.h>
@@ -167,12 +169,6 @@ void findGames(const fs::path& dir, int depthLeft, std::vector<DiscoveredGame>& 
   for (const auto& child : sortedFolders(dir)) findGames(child, depthLeft - 1, out);
 }
 
-std::string hex64(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
-
 }  // namespace
 
 core::Result<std::vector<DiscoveredGame>> discoverGames(const fs::path& dir) {
@@ -219,29 +215,9 @@ void parseRobotFolder(const std::string& folder, int& number, std::string& robot
 }
 
 core::Result<std::string> fileFingerprint(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return core::Error{path.string() + ": cannot open file"};
-  std::error_code ec;
-  const std::uint64_t size = fs::file_size(path, ec);
-  if (ec) return core::Error{path.string() + ": " + ec.message()};
-  std::uint64_t h = 1469598103934665603ULL;
-  const auto mix = [&h](const char* p, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i)
-      h = (h ^ static_cast<unsigned char>(p[i])) * 1099511628211ULL;
-  };
-  mix(reinterpret_cast<const char*>(&size), sizeof size);
-  constexpr std::uint64_t kChunk = 1 << 20;
-  std::string buf(kChunk, '\0');
-  in.read(buf.data(), static_cast<std::streamsize>(std::min(size, kChunk)));
-  mix(buf.data(), static_cast<std::size_t>(in.gcount()));
-  if (size > kChunk) {
-    in.clear();
-    in.seekg(static_cast<std::streamoff>(size - std::min(size - kChunk, kChunk)));
-    in.read(buf.data(), static_cast<std::streamsize>(std::min(size - kChunk, kChunk)));
-    mix(buf.data(), static_cast<std::size_t>(in.gcount()));
-  }
-  if (in.bad()) return core::Error{path.string() + ": read error"};
-  return hex64(h);
+  auto h = base::contentHash(path);
+  if (!h) return core::Error{h.error()};
+  return *h;
 }
 
 namespace {
@@ -355,7 +331,12 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
       }
       files.push_back(v.string());
     }
-    const auto recordings = video::findRecordings(files);
+    std::vector<std::string> chapterNotes;
+    const auto recordings = video::findRecordings(files, &chapterNotes);
+    for (const std::string& note : chapterNotes) {
+      summary.problems.push_back(note);
+      if (options.report) options.report(note);
+    }
     if (options.report) {
       std::string line = "game " + g.name + ": " + std::to_string(g.robotLogs.size()) +
                          " robot logs, " + std::to_string(recordings.size()) + " videos";

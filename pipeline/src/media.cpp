@@ -31,12 +31,13 @@ core::Result<MediaLocator> MediaLocator::open(const fs::path& dir) {
   return locator;
 }
 
-core::Result<std::string> MediaLocator::fingerprintOf(const fs::path& file) {
-  if (auto it = hashes_.find(file); it != hashes_.end()) return it->second;
-  auto hash = fileFingerprint(file);
-  if (!hash) return hash;
-  hashes_.emplace(file, *hash);
-  return hash;
+core::Result<bool> MediaLocator::holds(const fs::path& file, const std::string& hash) {
+  const auto key = std::make_pair(file, hash);
+  if (auto it = verdicts_.find(key); it != verdicts_.end()) return it->second;
+  auto same = base::sameContent(file, hash);
+  if (!same) return core::Error{same.error()};
+  verdicts_.emplace(key, *same);
+  return *same;
 }
 
 void MediaLocator::listFolder() {
@@ -77,10 +78,10 @@ core::Result<std::string> MediaLocator::locate(const MediaRef& ref) {
         storedProblem = ref.path + " has " + std::to_string(size) + " bytes";
       } else if (ref.hash.empty()) {
         return ref.path;
-      } else if (auto h = fingerprintOf(stored); h && *h == ref.hash) {
+      } else if (auto same = holds(stored, ref.hash); same && *same) {
         return ref.path;
       } else {
-        storedProblem = ref.path + (h ? " has other content" : ": " + h.error());
+        storedProblem = ref.path + (same ? " has other content" : ": " + same.error());
       }
     }
   }
@@ -111,8 +112,7 @@ core::Result<std::string> MediaLocator::locate(const MediaRef& ref) {
       if (candidate.filename() == name) return candidate.string();
       continue;
     }
-    auto h = fingerprintOf(candidate);
-    if (h && *h == ref.hash) return candidate.string();
+    if (auto same = holds(candidate, ref.hash); same && *same) return candidate.string();
   }
   const std::string looked =
       candidates.empty()

@@ -35,8 +35,8 @@ void addDbCommand(CLI::App& app, int& exitCode) {
       exitCode = kUsageExit;
       return;
     }
-    // A failed copy into a new file removes the file; a server database keeps its (empty)
-    // schema, which a later copy may fill.
+    // A failed copy into a new file removes the file; a server database that was empty gets
+    // its empty schema back.
     const CreatedFiles created(copy->destination);
     auto summary = db::copyDatabase(copy->source, copy->destination);
     if (!summary) {

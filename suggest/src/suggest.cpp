@@ -210,12 +210,22 @@ core::Result<SuggestSummary> suggestGames(db::Database& db, const SuggestOptions
     if (!input) return Error{input.error()};
     if (!input->gcChoice.empty() && options.report) options.report(input->gcChoice);
     input->evidence.ownSide = ownSideFromGoals(input->evidence, field);
-    // One transaction per game: all of its events' suggestions, or none.
+    // One transaction per game: all of its events' suggestions, or none (a game's write is
+    // short, so the app's label writes wait at most that long). A failure says what is stored.
+    const auto failed = [&](const std::string& error) {
+      return Error{error + " (the suggestions of game " + game.name + " half " +
+                   std::to_string(game.half) + " are unchanged; " +
+                   (summary.games == 0 ? std::string("nothing was replaced")
+                                       : std::to_string(summary.games) +
+                                             (summary.games == 1 ? " game" : " games") +
+                                             " before it have new ones") +
+                   ")"};
+    };
     auto tx = db.begin();
-    if (!tx) return Error{tx.error()};
+    if (!tx) return failed(tx.error());
     for (const KickOnClock& k : input->kicks) {
       const auto suggestions = suggestLabels(k, input->kicks, input->evidence, rules, field);
-      if (auto s = db.putSuggestions(k.eventId, suggestions); !s) return Error{s.error()};
+      if (auto s = db.putSuggestions(k.eventId, suggestions); !s) return failed(s.error());
       bool uncertain = false;
       for (const db::Suggestion& g : suggestions) {
         auto& c = summary.counts[g.key];
@@ -226,7 +236,7 @@ core::Result<SuggestSummary> suggestGames(db::Database& db, const SuggestOptions
       summary.uncertainEvents += uncertain;
       ++summary.events;
     }
-    if (auto s = tx->commit(); !s) return Error{s.error()};
+    if (auto s = tx->commit(); !s) return failed(s.error());
     ++summary.games;
   }
   if (!found) return Error{"no game named '" + options.game + "' in " + db.path()};

@@ -277,6 +277,79 @@ TEST(LabelsExport, FrameNumberArchiveGamesNeedTheirLogsForTheToolsFormat) {
   EXPECT_TRUE(labels::exportLabels(a, labels::LabelExportFormat::kCsv));
 }
 
+// Issue 26: a CSV row is checked against what is stored, as a JSON interval is; duplicates and
+// changes to a stored game or log are refused, with the line; nothing stored changes.
+TEST(LabelsImport, CsvRowsAreCheckedAgainstWhatIsStored) {
+  db::Database db = memoryDb();
+  importGame(db);
+  ASSERT_TRUE(labels::importLabelsText(db, kPerLog, kPerLogPath, {}));
+  auto csv = labels::exportLabels(db, labels::LabelExportFormat::kCsv);
+  ASSERT_TRUE(csv) << csv.error();
+  std::vector<std::string> lines;
+  for (std::size_t at = 0, next; at < csv->size(); at = next + 1) {
+    next = csv->find('\n', at);
+    lines.push_back(csv->substr(at, next - at));
+  }
+  ASSERT_EQ(lines.size(), 3u);  // the header and the two annotated events
+  // Column k of a line (no quoted fields in these lines) replaced by `value`.
+  const auto with = [](std::string line, std::size_t k, const std::string& value) {
+    std::size_t begin = 0;
+    for (std::size_t i = 0; i < k; ++i) begin = line.find(',', begin) + 1;
+    const std::size_t end = line.find(',', begin);
+    return line.replace(begin, end - begin, value);
+  };
+  const auto text = [](const std::vector<std::string>& rows) {
+    std::string out;
+    for (const auto& r : rows) out += r + "\n";
+    return out;
+  };
+  const std::string& header = lines[0];
+  const std::string& row = lines[1];
+  struct Case {
+    std::string file, error;
+  };
+  const std::vector<Case> cases = {
+      {text({header, row, lines[2], row}),
+       "x.csv:4: the same event and annotator as line 2 (robot_log "
+       "log/rc15_devils/half1/1_93_Nao0225/game.log, begin_frame 1000, annotator anna)"},
+      {text({header.substr(0, header.rfind(',')) + ",moved,comment",
+             row.substr(0, row.rfind(',')) + ",0" + row.substr(row.rfind(','))}),
+       "x.csv:1: column 'moved' appears twice"},
+      {text({header, with(row, 7, "")}), "x.csv:2: robot_log is empty"},
+      {text({header, with(with(row, 0, "other"), 1, "0")}), "x.csv:2: half '0' is not 1 or 2"},
+      {text({header, with(with(row, 0, "other"), 1, "99999")}),
+       "x.csv:2: half '99999' is not 1 or 2"},
+      {text({header, with(row, 3, "2019-07-04")}),
+       "x.csv:2: date '2019-07-04' differs from the stored game's '' (game rc15_devils half 1; "
+       "a label import does not change a game)"},
+      {text({header, with(row, 4, "HTWK")}), "x.csv:2: team_a 'HTWK' differs"},
+      {text({header, with(row, 8, "3")}),
+       "x.csv:2: player 3 robot '', but the stored log/rc15_devils/half1/1_93_Nao0225/game.log "
+       "is player 1 robot ''"},
+      {text({header, with(row, 14, "kick_long")}),
+       "x.csv:2: kick_long at frames 1000-1040, but the stored event of "
+       "log/rc15_devils/half1/1_93_Nao0225/game.log there is a kick_short at frames 1000-1040"},
+      {text({header, with(row, 11, "99999")}), "but the stored event of"},
+      {text({header, with(with(row, 10, "5000"), 11, "5040")}),
+       "x.csv:2: no kick event of log/rc15_devils/half1/1_93_Nao0225/game.log begins at frame "
+       "5000"},
+      // A game this import creates: its later rows must describe it alike.
+      {text({header, with(row, 0, "new"), with(with(lines[2], 0, "new"), 5, "B-Human")}),
+       "x.csv:3: team_b 'B-Human' differs from line 2's ''"},
+  };
+  const std::size_t before = auditSize(db);
+  for (const auto& c : cases) {
+    auto r = labels::importLabelsText(db, c.file, "x.csv", {});
+    ASSERT_FALSE(r) << c.error;
+    EXPECT_NE(r.error().find(c.error), std::string::npos) << r.error();
+    EXPECT_EQ(auditSize(db), before) << c.error;
+  }
+  // The file as exported still imports, and changes nothing.
+  auto same = labels::importLabelsText(db, *csv, "x.csv", {});
+  ASSERT_TRUE(same) << same.error();
+  EXPECT_EQ(auditSize(db), before);
+}
+
 TEST(LabelsRoundTrip, CsvExportImportIsLossless) {
   db::Database a = memoryDb();
   ASSERT_TRUE(labels::test::addThesisGroup(a, labels::test::kThesisNew, "thesis"));

@@ -146,6 +146,43 @@ TEST(Corruption, FlippedFrameNumberBitLosesAtMostTwoFrames) {
   }
 }
 
+// Issue 26: a flipped bit that makes one entry's size reach past the end of a long log loses
+// that entry's frame only (it lost the rest of the log, reported as a cut-off file).
+TEST(Corruption, SizeFlippedPastTheEndLosesOneFrame) {
+  std::string bytes;
+  LogWriter out(bytes);
+  auto writer = BehaviorLogWriter::create(out, testing::kickBehavior());
+  for (std::uint32_t n = 1; n <= 200; ++n) {
+    FrameRecord r;
+    r.frameNumber = 1000 + n;
+    r.timeMs = 33 * n;
+    r.activeOptions = {{"play_soccer", "playing", {}, 0, 0}};
+    r.symbols["robot_pose.x"] = 10.0 * n;
+    r.ball = BallModel{true, true, {10, 20}, {}, {}};
+    ASSERT_TRUE(writer->writeFrame(r).ok());
+  }
+  const auto whole = LogReader::fromBuffer("full.log", bytes);
+  ASSERT_EQ(whole.index().frames().size(), 200u);
+  std::vector<std::uint64_t> sizeFields;  // offsets of every entry's size, but the last frame's
+  for (std::size_t i = 0; i + 1 < whole.index().frames().size(); ++i)
+    for (const auto& e : whole.index().entries(whole.index().frames()[i]))
+      sizeFields.push_back(e.payloadOffset - 4);
+  std::mt19937 rng(5);
+  for (int round = 0; round < 200; ++round) {
+    std::string flipped = bytes;
+    // Bits 20..27: the size grows by 1 to 128 MiB, past this log's end and under the limit.
+    const std::uint64_t byte = 2 + rng() % 2;  // the size is little-endian
+    const std::uint64_t at = sizeFields[rng() % sizeFields.size()] + byte;
+    const int bit = (byte == 2 ? 4 : 0) + static_cast<int>(rng() % 4);
+    flipped[at] = static_cast<char>(flipped[at] ^ (1 << bit));
+    const auto r = LogReader::fromBuffer("flip.log", flipped);
+    EXPECT_GE(r.index().frames().size(), 199u) << "byte " << at;
+    ASSERT_EQ(r.index().problems().size(), 1u) << "byte " << at;
+    EXPECT_NE(r.index().problems()[0].message.find("damaged size"), std::string::npos)
+        << r.index().problems()[0].message;
+  }
+}
+
 TEST(Corruption, GarbageInputsNeverCrash) {
   std::mt19937 rng(7);
   for (int round = 0; round < 200; ++round) {

@@ -146,6 +146,37 @@ TEST(LogReader, ReportsStructuralProblemsAndResynchronises) {
   }
 }
 
+// Issue 26: a size damaged so that it reaches past the end of the file no longer reads as a
+// cut-off file when good entries follow: reading goes on at the next good entry.
+TEST(LogReader, SizePastTheEndWithGoodEntriesAfterItIsADamagedSize) {
+  using namespace wire;
+  const std::string good =
+      entry(1, "FrameInfo", frameInfo(1, 10)) + entry(2, "FrameInfo", frameInfo(2, 20));
+  const std::string damaged = u32(3) + "FrameInfo" + '\0' + u32(1u << 20) + "abcd";
+  const std::string after = entry(4, "BallModel", "") + entry(4, "FrameInfo", frameInfo(4, 40));
+  const std::string bytes = good + damaged + after;
+  const auto r = LogReader::fromBuffer("d.log", bytes);
+  ASSERT_EQ(r.index().frames().size(), 3u);
+  EXPECT_EQ(r.index().frames()[2].number, 4u);
+  EXPECT_EQ(r.index().frames()[2].entryCount, 2u);
+  ASSERT_EQ(messages(r.index()).size(), 1u);
+  EXPECT_EQ(messages(r.index())[0],
+            "d.log: byte " + std::to_string(good.size()) +
+                ", frame 3: damaged size 1048576 of 'FrameInfo' (it reaches past the end of the "
+                "file at byte " +
+                std::to_string(bytes.size()) + ", but good entries follow); skipped " +
+                std::to_string(damaged.size()) + " bytes to the next good entry at byte " +
+                std::to_string(good.size() + damaged.size()));
+  // The same entry at the end, with nothing good after it, is a cut-off file.
+  const auto cut = LogReader::fromBuffer("d.log", good + damaged);
+  ASSERT_EQ(cut.index().frames().size(), 2u);
+  ASSERT_EQ(messages(cut.index()).size(), 1u);
+  EXPECT_NE(messages(cut.index())[0].find("truncated at byte " + std::to_string(good.size()) +
+                                          ": cut-off entry"),
+            std::string::npos)
+      << messages(cut.index())[0];
+}
+
 // A flipped bit that raises one frame's number drops that frame only.
 TEST(LogReader, OutOfSequenceFrameIsDroppedAlone) {
   using namespace wire;

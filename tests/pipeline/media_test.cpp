@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "kicklab/base/content_hash.h"
 #include "kicklab/pipeline/import.h"
 #include "kicklab/pipeline/media.h"
 
@@ -117,6 +118,53 @@ TEST_F(Media, StoredPathWithOtherContentFallsBackToTheMediaFolder) {
   auto found = media->locate(ref);
   ASSERT_TRUE(found) << found.error();
   EXPECT_EQ(fs::path(*found), root_ / "media/game.log");
+}
+
+// Issue 26: the content hash is XXH3-128 of every byte (vectors from Debian's `xxhsum -H2`).
+TEST_F(Media, ContentHashIsXxh3OfEveryByte) {
+  const struct {
+    std::string bytes, hash;
+  } vectors[] = {{"", "99aa06d3014798d86001c324468d497f"},
+                 {"abc", "06b05ab6733a618578af5f94892f3950"},
+                 {std::string(5000000, '\0'), "214fa6825d280334c3ff1a69423dc19c"}};
+  for (const auto& v : vectors) {
+    auto h = fileFingerprint(write("v.bin", v.bytes));
+    ASSERT_TRUE(h) << h.error();
+    EXPECT_EQ(*h, v.hash) << v.bytes.size() << " bytes";
+  }
+  auto dir = fileFingerprint(root_);
+  ASSERT_FALSE(dir);
+  EXPECT_NE(dir.error().find("not a regular file"), std::string::npos) << dir.error();
+}
+
+// Issue 26: a file of the stored size whose middle differs (outside the first and last MiB the
+// old fingerprint read) is not the stored file, at the stored path or in the media folder.
+TEST_F(Media, ASameSizeFileWhoseMiddleDiffersIsNotTaken) {
+  std::string bytes(3 << 20, 'v');
+  const fs::path video = write("old/half1.mp4", bytes);
+  const MediaRef ref = refOf(video);
+  bytes[bytes.size() / 2] = 'x';
+  write("old/half1.mp4", bytes);                          // edited in place
+  write("media/a/half1.mp4", bytes);                      // a same-named decoy, listed first
+  write("media/b/half1.mp4", std::string(3 << 20, 'v'));  // the real one
+  auto media = MediaLocator::open(root_ / "media");
+  ASSERT_TRUE(media);
+  auto found = media->locate(ref);
+  ASSERT_TRUE(found) << found.error();
+  EXPECT_EQ(fs::path(*found), root_ / "media/b/half1.mp4");
+}
+
+// Rows hashed before issue 26 hold the sampled 16-digit fingerprint; they still resolve.
+TEST_F(Media, RowsWithTheOlderSampledFingerprintStillResolve) {
+  const fs::path log = write("game/game.log", std::string(3 << 20, 'r'));
+  auto sampled = base::sampledFingerprint(log);
+  ASSERT_TRUE(sampled) << sampled.error();
+  ASSERT_EQ(sampled->size(), 16u);
+  const MediaRef ref{log.string(), static_cast<std::int64_t>(fs::file_size(log)), *sampled};
+  MediaLocator stored;
+  auto found = stored.locate(ref);
+  ASSERT_TRUE(found) << found.error();
+  EXPECT_EQ(*found, log.string());
 }
 
 TEST_F(Media, RowsWithoutSizeResolveByStoredPathOnly) {

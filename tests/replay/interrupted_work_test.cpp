@@ -280,5 +280,61 @@ TEST_F(InterruptedWork, FullDiskDuringALabelImportLosesNothingStoredBefore) {
   EXPECT_EQ(r.out, before);
 }
 
+// Issue 26: a `db copy` killed at any moment leaves no destination file or a complete one (it
+// could leave a schema-only file that `report` read as an empty game list).
+TEST_F(InterruptedWork, KilledCopyLeavesNoDestinationOrAWholeOne) {
+  const fs::path source = root() / "reference" / "run.db";
+  const fs::path dir = scratch("copy");
+  const auto t0 = Clock::now();
+  const auto whole = cli_test::replay(
+      "db copy '" + source.string() + "' '" + (dir / "whole.db").string() + "'", dir);
+  ASSERT_EQ(whole.exitCode, 0) << whole.err;
+  const auto span = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - t0);
+  const std::string expected = dump(dir / "whole.db");
+  std::mt19937 random(26);
+  std::uniform_int_distribution<long> at(0, span.count() * 11 / 10);
+  int landed = 0, absent = 0;
+  for (int i = 0; i < 12; ++i) {
+    const fs::path copy = dir / ("copy-" + std::to_string(i) + ".db");
+    if (runAndKill({"db", "copy", source.string(), copy.string()},
+                   std::chrono::microseconds(at(random))))
+      ++landed;
+    if (fs::exists(copy)) {
+      EXPECT_EQ(dump(copy), expected) << "trial " << i;
+      continue;
+    }
+    ++absent;
+    const auto rerun =
+        cli_test::replay("db copy '" + source.string() + "' '" + copy.string() + "'", dir);
+    ASSERT_EQ(rerun.exitCode, 0) << "trial " << i << ": " << rerun.err;
+    EXPECT_EQ(dump(copy), expected) << "trial " << i;
+  }
+  std::printf("db copy: %d of 12 kills landed while it ran, %d left no destination\n", landed,
+              absent);
+  EXPECT_GT(landed, 0);
+}
+
+// Issue 26: a suggest the disk stops half way leaves each game's suggestions all old or all
+// new, and its one line says which (it left 15 of 26 events replaced, without a word).
+TEST_F(InterruptedWork, FullDiskDuringSuggestReplacesWholeGamesAndSaysWhich) {
+  const fs::path dir = scratch("full-disk-suggest");
+  const fs::path db = dir / "k.db";
+  fs::copy_file(root() / "reference" / "sync.db", db);
+  // Files may not grow past 16 KiB: the write-ahead log fills after a few pages.
+  const std::string cmd = "trap '' XFSZ; ulimit -f 32; '" + std::string(KICKLAB_REPLAY) +
+                          "' suggest --db '" + db.string() + "' > /dev/null 2> '" +
+                          (dir / "err.txt").string() + "'";
+  const int status = std::system(("bash -c \"" + cmd + "\"").c_str());
+  const std::string err = cli_test::slurp(dir / "err.txt");
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find("are unchanged; nothing was replaced"), std::string::npos) << err;
+  EXPECT_EQ(integrity(db), "ok");
+  EXPECT_EQ(dump(db), reference_["sync"]);
+  const auto rerun = cli_test::replay("suggest --db '" + db.string() + "'", dir);
+  EXPECT_EQ(rerun.exitCode, 0) << rerun.err;
+}
+
 }  // namespace
 }  // namespace kicklab

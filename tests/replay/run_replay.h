@@ -33,13 +33,16 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-/// `args` is appended to the binary's path as shell words (quote them yourself). The run is
-/// killed after 60 s (exit 128 + 9): a hang fails the test instead of stalling the suite.
-inline Run replay(const std::string& args, const std::filesystem::path& scratch) {
+/// `args` is appended to the binary's path as shell words (quote them yourself); `env` (shell
+/// words VAR=value) is added to its environment. The run is killed after 60 s (exit 128 + 9): a
+/// hang fails the test instead of stalling the suite.
+inline Run replay(const std::string& args, const std::filesystem::path& scratch,
+                  const std::string& env = "") {
   std::filesystem::create_directories(scratch);
   const auto outPath = scratch / "stdout.txt", errPath = scratch / "stderr.txt";
-  const std::string cmd = std::string("timeout -s KILL 60 '") + KICKLAB_REPLAY + "' " + args +
-                          " > '" + outPath.string() + "' 2> '" + errPath.string() + "' < /dev/null";
+  const std::string cmd = (env.empty() ? std::string() : "env " + env + " ") +
+                          "timeout -s KILL 60 '" + KICKLAB_REPLAY + "' " + args + " > '" +
+                          outPath.string() + "' 2> '" + errPath.string() + "' < /dev/null";
   const int status = std::system(cmd.c_str());
   Run r;
   if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);

@@ -8,6 +8,8 @@
 
 #include <unistd.h>
 
+#include <fstream>
+
 #include "expect_one_line.h"
 #include "run_replay.h"
 #include "test_server_database.h"
@@ -121,6 +123,41 @@ TEST_F(ServerCli, BadServerInputIsOneLineAndChangesNothing) {
   const auto failed = run("db copy " + q(empty.uri()) + " " + q((dir_ / "new.db").string()));
   expectOneLine(failed, 1, "not a KickLab database");
   EXPECT_FALSE(fs::exists(dir_ / "new.db"));
+
+  // Issue 26: libpq's own "WARNING: password file ..." never shows; KickLab names the file
+  // when the connection fails.
+  const fs::path home = dir_ / "home";
+  fs::create_directories(home);
+  std::ofstream(home / ".pgpass") << "*:*:*:*:secret\n";
+  fs::permissions(home / ".pgpass", fs::perms::owner_read | fs::perms::owner_write |
+                                        fs::perms::group_read | fs::perms::others_read);
+  const std::string env = "HOME=" + q(home) + " PGPASSFILE=";
+  const auto reached = cli_test::replay("report --db " + q(empty.uri()), dir_ / "run", env);
+  expectOneLine(reached, 1, "not a KickLab database");
+  EXPECT_EQ(reached.err.find("WARNING"), std::string::npos) << reached.err;
+  const auto missed = cli_test::replay(
+      "report --db 'postgresql:///kicklab?host=/nonexistent-kicklab&user=x'", dir_ / "run", env);
+  expectOneLine(missed, 1,
+                (home / ".pgpass").string() +
+                    " has group or world access (chmod 0600 it), so it "
+                    "was not used)");
+  EXPECT_EQ(missed.err.find("WARNING"), std::string::npos) << missed.err;
+
+  // Issue 26: a failed label import into an empty server database leaves it empty (it stayed
+  // initialised, and a later copy into it was refused).
+  std::ofstream(dir_ / "bad.csv") << "game\n";
+  expectOneLine(run("labels import " + q(dir_ / "bad.csv") + " --db " + q(empty.uri())), 1,
+                "bad.csv");
+  EXPECT_NE(empty.exec("SELECT 1 FROM games"), "");  // no tables again
+  EXPECT_NE(empty.exec("SELECT 1 FROM kicklab_schema"), "");
+  std::ofstream(dir_ / "labels.json") << R"({"g-half1": [{"anna": {"intervals": [
+      {"type": "kick_short", "begin": 10, "end": 20, "labels": {"basisLabels": ["noBall"]}}]}}]})";
+  const std::string file = (dir_ / "k.db").string();
+  const auto made = run("labels import " + q(dir_ / "labels.json") + " --db " + q(file));
+  ASSERT_EQ(made.exitCode, 0) << made.err;
+  const auto copied = run("db copy " + q(file) + " " + q(empty.uri()));
+  EXPECT_EQ(copied.exitCode, 0) << copied.err;
+  EXPECT_EQ(dump(empty.uri()), dump(file));
 }
 
 }  // namespace

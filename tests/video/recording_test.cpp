@@ -143,6 +143,31 @@ TEST(Chapters, GoProChaptersFormOneRecordingInChapterOrder) {
   EXPECT_EQ(paths(files).size(), 8u);
 }
 
+// Issue 26: a foreign file named like a chapter of the take, and one chapter under a second
+// name, are videos of their own, and each says why (they were joined without a word).
+TEST(Chapters, AFileNamedLikeAChapterJoinsOnlyWhenItIsOne) {
+  const std::vector<ChapterCandidate> files = {
+      {"v/GH010042.MP4", std::nullopt, 600.0, "h264", 1920, 1080, 29.97},
+      {"v/GH020042.MP4", std::nullopt, 300.0, "h264", 1280, 720, 25.0},  // another camera's
+      {"v/GH030042.MP4", std::nullopt, 200.0, "h264", 1920, 1080, 29.97},
+      {"v/gh030042.mp4", std::nullopt, 200.0, "h264", 1920, 1080, 29.97},  // a second name
+      {"v/GH040042.MP4", std::nullopt, 0.0, "", 0, 0, 0.0},  // unreadable: the name decides
+  };
+  std::vector<std::string> notes;
+  const auto groups = groupChapters(files, &notes);
+  const std::vector<std::vector<std::string>> expected = {
+      {"v/GH010042.MP4", "v/GH030042.MP4", "v/GH040042.MP4"},
+      {"v/GH020042.MP4"},
+      {"v/gh030042.mp4"}};
+  EXPECT_EQ(groups, expected);
+  const std::vector<std::string> why = {
+      "v/GH020042.MP4: named as GoPro chapter 2 of take GH0042, but h264 1280x720 at 25 fps, not "
+      "h264 1920x1080 at 29.97 fps as v/GH010042.MP4; kept as a video of its own",
+      "v/gh030042.mp4: GoPro chapter 3 of take GH0042 again (as v/GH030042.MP4); kept as a video "
+      "of its own"};
+  EXPECT_EQ(notes, why);
+}
+
 TEST(Chapters, OtherCamerasJoinByStartTimeAndDuration) {
   const double t0 = 1437400800.0;  // 2015-07-20T14:00:00Z
   std::vector<ChapterCandidate> files = {

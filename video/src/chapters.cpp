@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -29,6 +30,20 @@ bool continues(const ChapterCandidate& a, const ChapterCandidate& b) {
   return std::abs(gap) <= 1.0 + frame;
 }
 
+// Both probed (a codec) and in the same picture format.
+bool sameFormat(const ChapterCandidate& a, const ChapterCandidate& b) {
+  if (a.codec.empty() || b.codec.empty()) return true;
+  return a.codec == b.codec && a.width == b.width && a.height == b.height &&
+         std::abs(a.frameRate - b.frameRate) <= 1e-3 * std::max(a.frameRate, 1.0);
+}
+
+std::string format(const ChapterCandidate& c) {
+  char fps[32];
+  std::snprintf(fps, sizeof fps, "%.5g", c.frameRate);
+  return c.codec + " " + std::to_string(c.width) + "x" + std::to_string(c.height) + " at " + fps +
+         " fps";
+}
+
 }  // namespace
 
 std::optional<GoProName> goproName(const std::string& fileName) {
@@ -48,7 +63,8 @@ std::optional<GoProName> goproName(const std::string& fileName) {
   return std::nullopt;
 }
 
-std::vector<std::vector<std::string>> groupChapters(const std::vector<ChapterCandidate>& files) {
+std::vector<std::vector<std::string>> groupChapters(const std::vector<ChapterCandidate>& files,
+                                                    std::vector<std::string>* notes) {
   // Each recording as the input positions of its chapters, in chapter order.
   std::vector<std::vector<size_t>> recordings;
   std::map<std::string, std::vector<std::pair<int, size_t>>> takes;
@@ -59,10 +75,33 @@ std::vector<std::vector<std::string>> groupChapters(const std::vector<ChapterCan
     else
       others.push_back(i);
   }
+  const auto note = [&](const std::string& line) {
+    if (notes != nullptr) notes->push_back(line);
+  };
   for (auto& [take, chapters] : takes) {
     std::sort(chapters.begin(), chapters.end());
     std::vector<size_t> r;
-    for (const auto& [chapter, i] : chapters) r.push_back(i);
+    int last = -1;
+    for (const auto& [chapter, i] : chapters) {
+      const ChapterCandidate& file = files[i];
+      // A file named like a chapter of the take joins it only when it is one: not the same
+      // chapter again (under a second name), and in the take's format where both were probed.
+      if (chapter == last) {
+        note(file.path + ": GoPro chapter " + std::to_string(chapter) + " of take " + take +
+             " again (as " + files[r.back()].path + "); kept as a video of its own");
+        recordings.push_back({i});
+        continue;
+      }
+      if (!r.empty() && !sameFormat(files[r.front()], file)) {
+        note(file.path + ": named as GoPro chapter " + std::to_string(chapter) + " of take " +
+             take + ", but " + format(file) + ", not " + format(files[r.front()]) + " as " +
+             files[r.front()].path + "; kept as a video of its own");
+        recordings.push_back({i});
+        continue;
+      }
+      r.push_back(i);
+      last = chapter;
+    }
     recordings.push_back(std::move(r));
   }
   std::vector<size_t> timed, untimed;
@@ -95,24 +134,23 @@ std::vector<std::vector<std::string>> groupChapters(const std::vector<ChapterCan
   return out;
 }
 
-std::vector<std::vector<std::string>> findRecordings(const std::vector<std::string>& paths) {
+std::vector<std::vector<std::string>> findRecordings(const std::vector<std::string>& paths,
+                                                     std::vector<std::string>* notes) {
   std::vector<ChapterCandidate> files;
   for (const std::string& p : paths) {
     ChapterCandidate c;
     c.path = p;
-    if (!goproName(p)) {
-      if (auto info = probeVideo(p)) {
-        c.creationTime = info->creationTime;
-        c.durationSeconds = info->durationSeconds;
-        c.width = info->width;
-        c.height = info->height;
-        c.frameRate = info->frameRate;
-        if (info->videoStream >= 0) c.codec = info->streams[info->videoStream].codec;
-      }
+    if (auto info = probeVideo(p)) {
+      c.creationTime = info->creationTime;
+      c.durationSeconds = info->durationSeconds;
+      c.width = info->width;
+      c.height = info->height;
+      c.frameRate = info->frameRate;
+      if (info->videoStream >= 0) c.codec = info->streams[info->videoStream].codec;
     }
     files.push_back(std::move(c));
   }
-  return groupChapters(files);
+  return groupChapters(files, notes);
 }
 
 }  // namespace kicklab::video

@@ -19,7 +19,9 @@ struct CopySummary {
 /// Copies every row of every table of `source` (opened read-only) into `destination`, which
 /// must be new (OpenMode::kNew), in one transaction: ids, times, annotations, suggestions and
 /// the audit trail exactly as stored (the destination writes no audit rows of its own). Either
-/// backend on either side. On an error nothing of the copy is committed.
+/// backend on either side. On an error nothing of the copy is committed. A file destination is
+/// written as <destination>.partial-<pid> and renamed into place when complete (never over a
+/// file that appeared meanwhile), so a killed copy leaves no destination file.
 Result<CopySummary> copyDatabase(const std::string& source, const std::string& destination);
 
 /// Writes every row of every table, one JSON object per line ({"table": ..., "row": {...}}),

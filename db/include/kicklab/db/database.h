@@ -83,6 +83,16 @@ struct OpenOptions {
 /// `spec` names a PostgreSQL database (starts with postgresql:// or postgres://), not a file.
 bool isServerUri(const std::string& spec);
 
+/// Whether the server database `uri` has no table at all in its schema (a command that then
+/// initialises it and fails can give it back as it was: uninitialiseServer).
+Result<bool> serverDatabaseIsEmpty(const std::string& uri);
+
+/// Drops KickLab's tables and functions from the server database `uri` again, in one
+/// transaction, when it holds nothing but what initialising wrote (no game, no label scheme, no
+/// audit row but "migrate"); otherwise leaves it and says why. For a command that initialised
+/// an empty server database and then failed (issue 26: it stayed initialised).
+Status uninitialiseServer(const std::string& uri);
+
 class Database {
  public:
   /// Opens or creates `path` (":memory:" for an in-memory database).

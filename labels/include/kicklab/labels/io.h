@@ -28,7 +28,12 @@
 //   error); otherwise (integers only, types turn/kick_short/kick_long) frames if every labeled
 //   interval begins at a stored event's first frame, else seconds.
 // - CSV: one row per event × annotator with the game, robot log and event columns, one 0/1
-//   column per label key and the comment; creates what is missing.
+//   column per label key and the comment. A row of a game, robot log or event that is not
+//   stored creates it (a CSV moves labels between databases); a row of a stored one must
+//   agree with it: the game's event, date and teams, the log's player and robot, the event's
+//   action and end frame; and a stored robot log's events are the only ones a row may name (as
+//   in a JSON file). Half is 1 or 2 for a new game; a column twice in the header, or one
+//   (game, half, robot log, begin frame, annotator) on two lines, fails with both places.
 //
 // Matching (seconds): an interval names the stored event of its robot log whose first frame's
 // FrameInfo.time lies within one frame (1/30 s) of begin, and whose action is its type.

@@ -54,8 +54,8 @@ core::Result<ImportSummary> importGames(const std::filesystem::path& dir, db::Da
 /// (or any folder name containing "_<number>_" and "Nao<digits>"); 0 / "" when absent.
 void parseRobotFolder(const std::string& folder, int& number, std::string& robotName);
 
-/// A content hash of a file: FNV-1a over its size and its first and last MiB (hex). Cheap for
-/// multi-GB logs; changes whenever the file is rewritten or appended to.
+/// The content hash stored for a file: base::contentHash, every byte (32 hex digits; rows from
+/// before issue 26 hold base::sampledFingerprint, 16 digits, and are still recognised).
 core::Result<std::string> fileFingerprint(const std::filesystem::path& path);
 
 }  // namespace kicklab::pipeline

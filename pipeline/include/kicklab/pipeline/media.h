@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kicklab/core/result.h"
@@ -60,16 +62,21 @@ class MediaLocator {
   const std::filesystem::path& folder() const { return dir_; }
 
   /// Files hashed so far, stored paths included (to show that only size candidates are).
-  int hashedFiles() const { return static_cast<int>(hashes_.size()); }
+  int hashedFiles() const {
+    std::set<std::filesystem::path> files;
+    for (const auto& [key, same] : verdicts_) files.insert(key.first);
+    return static_cast<int>(files.size());
+  }
 
  private:
-  core::Result<std::string> fingerprintOf(const std::filesystem::path& file);
+  /// Whether `file` holds what the stored `hash` says (base::sameContent), each pair read once.
+  core::Result<bool> holds(const std::filesystem::path& file, const std::string& hash);
   void listFolder();
 
   std::filesystem::path dir_;
   bool listed_ = false;
   std::multimap<std::int64_t, std::filesystem::path> bySize_;  ///< files below dir_, by size
-  std::map<std::filesystem::path, std::string> hashes_;        ///< fingerprints computed
+  std::map<std::pair<std::filesystem::path, std::string>, bool> verdicts_;  ///< holds() so far
 };
 
 }  // namespace kicklab::pipeline

@@ -40,11 +40,17 @@ struct ChapterCandidate {
 };
 
 /// Groups files into recordings by the rules above; each recording lists its chapters in order.
-/// Recordings come in the order of their first file in `files`; no file is dropped.
-std::vector<std::vector<std::string>> groupChapters(const std::vector<ChapterCandidate>& files);
+/// Recordings come in the order of their first file in `files`; no file is dropped. A file with
+/// a GoPro name joins its take only when it is another chapter of it: the same chapter number
+/// a second time (one chapter under two names), or another codec, size or frame rate than the
+/// take's first chapter (where both were probed), makes it a recording of its own, with one
+/// line in `notes` (if given) saying why.
+std::vector<std::vector<std::string>> groupChapters(const std::vector<ChapterCandidate>& files,
+                                                    std::vector<std::string>* notes = nullptr);
 
-/// Probes the files that no GoPro name joins (probeVideo; an unreadable one stays on its own)
-/// and groups all of them with groupChapters().
-std::vector<std::vector<std::string>> findRecordings(const std::vector<std::string>& paths);
+/// Probes every file (probeVideo; an unreadable one stays on its own unless a GoPro name joins
+/// it) and groups them with groupChapters().
+std::vector<std::vector<std::string>> findRecordings(const std::vector<std::string>& paths,
+                                                     std::vector<std::string>* notes = nullptr);
 
 }  // namespace kicklab::video
