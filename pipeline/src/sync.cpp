@@ -232,7 +232,7 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
         videoMoments = *whistles;
         if (options.report)
           options.report("game " + game.name + ": " + std::to_string(whistles->size()) +
-                         " whistles in " + videos->front().path +
+                         " whistles in " + chapters.front().string() +
                          (chapters.size() > 1 ? " (" + std::to_string(chapters.size()) +
                                                     " chapter files, one clock)"
                                               : ""));
@@ -278,7 +278,7 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
         }
         if (options.report)
           options.report("game " + game.name + ": " + std::to_string(gc->moments.size()) +
-                         " GameController events on the video clock from " + choice->storedPath +
+                         " GameController events on the video clock from " + choice->path.string() +
                          " (" + gc->basis + ")");
         videoMoments.insert(videoMoments.end(), gc->moments.begin(), gc->moments.end());
         gcPlacement = std::move(*gc);

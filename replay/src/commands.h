@@ -4,7 +4,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <string>
 
@@ -34,12 +36,17 @@ inline CLI::Validator finiteRange(double min, double max) {
 }
 
 /// An unsigned option's check (a seed): digits only, so "-1" is refused instead of wrapping to
-/// 2^64 - 1. No description: the option's --help line stays as documented.
+/// 2^64 - 1, and at most 2^64 - 1 (2^64 is refused instead of wrapping to 0). No description: the
+/// option's --help line stays as documented.
 inline CLI::Validator noMinusSign() {
   return CLI::Validator(
       [](std::string& value) -> std::string {
         if (value.find('-') != std::string::npos)
           return "'" + value + "' is not a number from 0 up (no minus sign)";
+        std::uint64_t v = 0;
+        const auto r = std::from_chars(value.data(), value.data() + value.size(), v);
+        if (r.ec == std::errc::result_out_of_range)
+          return "'" + value + "' is more than 18446744073709551615";
         return {};
       },
       "");

@@ -56,9 +56,12 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
       ->check(CLI::Range(1, 99));
   cmd->callback([opt, &exitCode] {
     demo::DemoVideoSettings video;
-    if (std::sscanf(opt->size.c_str(), "%dx%d", &video.width, &video.height) != 2 ||
-        video.width < 64 || video.height < 64 || video.width % 2 || video.height % 2) {
-      std::cerr << "replay demo: --size " << opt->size << ": expected even WxH, at least 64x64\n";
+    char tail = 0;
+    if (std::sscanf(opt->size.c_str(), "%dx%d%c", &video.width, &video.height, &tail) != 2 ||
+        video.width < 64 || video.height < 64 || video.width > 7680 || video.height > 4320 ||
+        video.width % 2 || video.height % 2) {
+      std::cerr << "replay demo: --size " << opt->size
+                << ": expected even WxH from 64x64 to 7680x4320\n";
       exitCode = 2;
       return;
     }

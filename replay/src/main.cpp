@@ -35,6 +35,13 @@ int main(int argc, char** argv) {
     std::cerr << "replay: unknown subcommand '" << argv[1] << "' (replay --help lists them)\n";
     return kicklab::cli::kUsageExit;
   }
+  // A usage error is one line, ending in a newline, naming the subcommand (CLI11's own message
+  // adds a second line without one).
+  const std::string command =
+      std::string("replay") + (argc > 1 && argv[1][0] != '-' ? std::string(" ") + argv[1] : "");
+  app.failure_message([command](const CLI::App*, const CLI::Error& e) {
+    return command + ": " + e.what() + " (" + command + " --help lists the options)\n";
+  });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

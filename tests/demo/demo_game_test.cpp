@@ -251,6 +251,24 @@ TEST_F(DemoGame, WhistlesAreAudibleWhereTruthSaysAndNowhereElse) {
     EXPECT_NEAR((*onsets)[i].time, truth[i].get<double>(), 0.05);
 }
 
+// Issue 27: the refined onset is the whistle's start (docs/formats.md: where its amplitude,
+// extrapolated back from its rise, is zero), not a point on its rise: within 2 ms of truth.
+TEST_F(DemoGame, RefinedWhistleOnsetsAreTheWhistlesStart) {
+  ASSERT_EQ(status_, "");
+  auto audio = video::decodeAudioMono((game() / "videos" / "RC15-test-half1.mp4").string(), 16000);
+  ASSERT_TRUE(audio) << audio.error();
+  auto coarse = video::detectWhistles(*audio);
+  ASSERT_TRUE(coarse) << coarse.error();
+  const auto onsets = video::refineWhistleOnsets(*audio, *coarse);
+  const auto truth = truth_["whistles_video_s"];
+  ASSERT_EQ(onsets.size(), truth.size());
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const double error = onsets[i].time - truth[i].get<double>();
+    std::printf("whistle %zu: onset error %+.2f ms\n", i, error * 1000.0);
+    EXPECT_NEAR(error, 0.0, 0.002) << "whistle " << i;
+  }
+}
+
 }  // namespace kicklab::demo
 
 namespace kicklab::demo {

@@ -159,6 +159,21 @@ TEST(BadInput, NonsensicalNumbersAndOptionsAreUsageErrors) {
   expectOneLine(cli_test::replay("report --db x.db --compare new,new", dir), 2,
                 "--compare new,new: compare two different groups");
   EXPECT_FALSE(fs::exists(dir / "x.db"));
+  // Found by bench/probe-bad-input: 2^64 wrapped to seed 0, and a video size libx264 cannot
+  // open failed late with exit 1; a usage error ends in a newline and names the subcommand.
+  expectOneLine(cli_test::replay("decide --pose 0,0,0 --ball 1,0 --seed 18446744073709551616", dir),
+                2,
+                "replay decide: --seed: '18446744073709551616' is more than 18446744073709551615");
+  for (const char* size : {"100000x100000", "64x64junk", "8000x100"}) {
+    expectOneLine(
+        cli_test::replay("demo --out '" + (dir / "big").string() + "' --size " + size, dir), 2,
+        "expected even WxH from 64x64 to 7680x4320");
+    EXPECT_FALSE(fs::exists(dir / "big"));
+  }
+  const auto usage = cli_test::replay("decide --pose nan,0,0 --ball 1,0", dir);
+  EXPECT_EQ(usage.err,
+            "replay decide: --pose: 'nan' is not a number (replay decide --help lists the "
+            "options)\n");
 }
 
 // Issue 26: a password in a database URI never shows, whatever the URI's form: one libpq

@@ -118,6 +118,13 @@ TEST_F(MediaCli, WithMediaTheNewPlaceGivesTheSameResults) {
   ASSERT_EQ(before.size(), 5u);
   EXPECT_EQ(after, before);
   for (const auto& [robot, text] : after) EXPECT_NE(text, "error") << robot;
+  // The messages name the files used, not the stored paths (issue 26).
+  const auto again =
+      cli_test::replay("sync --replace-better --db " + q(db_) + " --media " + q(media_), dir_);
+  EXPECT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_NE(again.err.find("whistles in " + media_.string()), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("on the video clock from " + media_.string()), std::string::npos)
+      << again.err;
 
   const auto suggest = cli_test::replay("suggest --db " + q(db_) + " --media " + q(media_), dir_);
   ASSERT_EQ(suggest.exitCode, 0) << suggest.err;

@@ -23,7 +23,11 @@ struct BandPass {
     b2 = -alpha / a0;
     a1 = -2 * std::cos(w0) / a0;
     a2 = (1 - alpha) / a0;
+    groupDelay = 1.0 / (std::numbers::pi * (highHz - lowHz));
   }
+  // Group delay at the centre frequency of this band-pass: 2Q / w0 = 1 / (pi * bandwidth).
+  double groupDelaySeconds() const { return groupDelay; }
+  double groupDelay = 0.0;
   double operator()(double x) {
     const double y = b0 * x + b2 * x2 - a1 * y1 - a2 * y2;
     x2 = x1;
@@ -42,42 +46,65 @@ std::vector<WhistleOnset> refineWhistleOnsets(const AudioTrack& audio,
   const int rate = audio.sampleRate;
   if (rate <= 0 || params.bandHighHz >= rate / 2.0) return onsets;
   const auto total = static_cast<long>(audio.samples.size());
+  // The band's power, smoothed over tau: short enough that the whistle's rise stays a rise, long
+  // enough to flatten the carrier's ripple (a 3 kHz tone's power ripples at 6 kHz).
+  constexpr double kTau = 0.001;
+  // The rise is measured between these fractions of the whistle's amplitude: above the noise,
+  // below the top of the attack.
+  constexpr double kLow = 0.3, kHigh = 0.7;
+  const BandPass reference(params.bandLowHz, params.bandHighHz, rate);
+  // The band-pass delays the envelope by its group delay at the band's centre, 2Q/w0.
+  const double groupDelay = reference.groupDelaySeconds();
   for (WhistleOnset& o : onsets) {
     const double t0 = o.time - audio.startTime;
     const long first = std::max(0L, static_cast<long>((t0 - searchSeconds - 0.05) * rate));
     const long last = std::min(total, static_cast<long>((t0 + searchSeconds + 0.15) * rate));
     if (last - first < rate / 20) continue;
-    BandPass filter(params.bandLowHz, params.bandHighHz, rate);
-    const double smooth = 1.0 - std::exp(-1.0 / (0.002 * rate));
-    std::vector<double> envelope(static_cast<size_t>(last - first));
+    BandPass filter = reference;
+    const double smooth = 1.0 - std::exp(-1.0 / (kTau * rate));
+    std::vector<double> power(static_cast<size_t>(last - first));
     double e = 0.0;
     for (long i = first; i < last; ++i) {
       const double y = filter(audio.samples[static_cast<size_t>(i)]);
       e += smooth * (y * y - e);
-      envelope[static_cast<size_t>(i - first)] = e;
+      power[static_cast<size_t>(i - first)] = e;
     }
-    // Whistle level: the median envelope shortly after the coarse onset; background: before.
+    // Whistle level: the median power shortly after the coarse onset; background: before.
     const auto at = [&](double t) {
       return std::clamp(static_cast<long>((t - audio.startTime) * rate) - first, 0L,
-                        static_cast<long>(envelope.size()) - 1);
+                        static_cast<long>(power.size()) - 1);
     };
-    std::vector<double> plateau(envelope.begin() + at(o.time + 0.04),
-                                envelope.begin() + at(o.time + 0.14));
-    std::vector<double> before(envelope.begin() + at(o.time - searchSeconds - 0.04),
-                               envelope.begin() + at(o.time - searchSeconds));
+    std::vector<double> plateau(power.begin() + at(o.time + 0.04),
+                                power.begin() + at(o.time + 0.14));
+    std::vector<double> before(power.begin() + at(o.time - searchSeconds - 0.04),
+                               power.begin() + at(o.time - searchSeconds));
     if (plateau.empty() || before.empty()) continue;
     std::nth_element(plateau.begin(), plateau.begin() + plateau.size() / 2, plateau.end());
     std::nth_element(before.begin(), before.begin() + before.size() / 2, before.end());
     const double level = plateau[plateau.size() / 2], floor = before[before.size() / 2];
     if (level < 4.0 * floor) continue;  // no clear rise: keep the coarse onset
-    // A low threshold sits early on the whistle's attack ramp.
-    const double half = floor + 0.15 * (level - floor);
-    for (long k = at(o.time - searchSeconds); k <= at(o.time + searchSeconds); ++k)
-      if (envelope[static_cast<size_t>(k)] >= half) {
-        // The 2 ms smoother delays the crossing by ln(1/0.85) time constants.
-        o.time = audio.startTime + double(first + k) / rate - 0.002 * std::log(1.0 / 0.85);
-        break;
-      }
+    // The whistle's own amplitude (the background's power taken off), relative to its level.
+    const double full = std::sqrt(level - floor);
+    const auto amplitude = [&](long k) {
+      return std::sqrt(std::max(0.0, power[static_cast<size_t>(k)] - floor)) / full;
+    };
+    // The first crossing of `fraction` from `from` on, between samples; -1 when there is none.
+    const long end = at(o.time + searchSeconds + 0.05);
+    const auto crossing = [&](double fraction, long from) -> double {
+      for (long k = std::max(from, 1L); k <= end; ++k)
+        if (amplitude(k) >= fraction) {
+          const double a0 = amplitude(k - 1), a1 = amplitude(k);
+          return double(k - 1) + (a1 > a0 ? (fraction - a0) / (a1 - a0) : 1.0);
+        }
+      return -1.0;
+    };
+    const double low = crossing(kLow, at(o.time - searchSeconds));
+    const double high = low < 0 ? -1.0 : crossing(kHigh, static_cast<long>(low));
+    if (low < 0 || high < low) continue;
+    // The rise extrapolated back to zero amplitude is the onset; the smoother's lag on a rise is
+    // its time constant, the filter's its group delay.
+    const double zero = low - kLow * (high - low) / (kHigh - kLow);
+    o.time = audio.startTime + (double(first) + zero) / rate - kTau - groupDelay;
   }
   return onsets;
 }

@@ -31,10 +31,14 @@ struct WhistleOnset {
 Result<std::vector<WhistleOnset>> detectWhistles(const AudioTrack& audio,
                                                  const WhistleParams& params = {});
 
-/// Sharpens onset times to a few milliseconds (the detector's windows hop by ~16 ms): the band
-/// is isolated with a band-pass filter, its envelope smoothed over 2 ms, and the onset moved to
-/// where the envelope first rises 15 % of the way to the whistle's level, searched within
-/// ±`searchSeconds` of the coarse onset. Onsets without a clear rise keep their coarse time.
+/// Sharpens onset times to about a millisecond (the detector's windows hop by ~16 ms). The onset
+/// is where the whistle starts: the band is isolated with a band-pass filter, its power
+/// smoothed over 1 ms, the background's power taken off, and the whistle's amplitude (the root
+/// of the rest, relative to its level 40–140 ms later) followed up its rise: the line through
+/// its crossings of 30 % and 70 %, searched within ±`searchSeconds` of the coarse onset, meets
+/// zero at the onset (less the smoother's lag and the filter's group delay). A whistle whose
+/// amplitude rises linearly is placed at its first sound; an abrupt one about 1 ms early.
+/// Onsets without a clear rise (level below 4× the background) keep their coarse time.
 std::vector<WhistleOnset> refineWhistleOnsets(const AudioTrack& audio,
                                               std::vector<WhistleOnset> onsets,
                                               const WhistleParams& params = {},
