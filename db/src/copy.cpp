@@ -88,8 +88,16 @@ Result<CopySummary> copyDatabase(const std::string& source, const std::string& d
       error.replace(at, partial.size(), destination);
     return Error{error};
   }
-  if (::renameat2(AT_FDCWD, partial.c_str(), AT_FDCWD, destination.c_str(), RENAME_NOREPLACE) !=
-      0) {
+  // Never over a file that appeared meanwhile; where the file system has no RENAME_NOREPLACE,
+  // a hard link does the same (it fails when the name exists).
+  bool placed =
+      ::renameat2(AT_FDCWD, partial.c_str(), AT_FDCWD, destination.c_str(), RENAME_NOREPLACE) == 0;
+  if (!placed && (errno == EINVAL || errno == ENOSYS) &&
+      ::link(partial.c_str(), destination.c_str()) == 0) {
+    ::unlink(partial.c_str());
+    placed = true;
+  }
+  if (!placed) {
     const std::string why = std::strerror(errno);
     removePartial();
     return Error{"db: " + destination + ": cannot put the copy in place: " + why};
