@@ -74,13 +74,25 @@ Result<std::unique_ptr<Database::Impl>> openPostgres(const std::string& uri,
 
 namespace kicklab::db {
 
-Result<bool> serverDatabaseIsEmpty(const std::string& uri) {
-  auto conn = detail::PgConnection::connect(uri, true);
+namespace {
+
+// A connection to `uri` wrapped for detail::count and Impl::run, outside any Database.
+Result<std::unique_ptr<Database::Impl>> connectTo(const std::string& uri, bool readOnly) {
+  auto conn = detail::PgConnection::connect(uri, readOnly);
   if (!conn) return Error{detail::displayUri(uri) + ": connect: " + conn.error()};
-  Database::Impl impl;
-  impl.path = detail::displayUri(uri);
-  impl.pg = conn->get();
-  impl.conn = std::move(*conn);
+  auto impl = std::make_unique<Database::Impl>();
+  impl->path = detail::displayUri(uri);
+  impl->pg = conn->get();
+  impl->conn = std::move(*conn);
+  return impl;
+}
+
+}  // namespace
+
+Result<bool> serverDatabaseIsEmpty(const std::string& uri) {
+  auto connected = connectTo(uri, true);
+  if (!connected) return Error{connected.error()};
+  Database::Impl& impl = **connected;
   auto tables = detail::count(impl,
                               "SELECT count(*) FROM pg_catalog.pg_tables WHERE schemaname = "
                               "current_schema()",
@@ -90,12 +102,9 @@ Result<bool> serverDatabaseIsEmpty(const std::string& uri) {
 }
 
 Status uninitialiseServer(const std::string& uri) {
-  auto conn = detail::PgConnection::connect(uri, false);
-  if (!conn) return Error{detail::displayUri(uri) + ": connect: " + conn.error()};
-  Database::Impl impl;
-  impl.path = detail::displayUri(uri);
-  impl.pg = conn->get();
-  impl.conn = std::move(*conn);
+  auto connected = connectTo(uri, false);
+  if (!connected) return Error{connected.error()};
+  Database::Impl& impl = **connected;
   if (auto s = impl.run("BEGIN", "uninitialise"); !s) return s;
   // Locks the tables first, so that no other client writes between the check and the drop.
   if (auto s = impl.run("LOCK TABLE games, label_schemes, audit IN ACCESS EXCLUSIVE MODE",

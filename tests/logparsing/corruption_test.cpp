@@ -29,6 +29,23 @@ std::string smallLog() {
   return bytes;
 }
 
+// 200 frames numbered 1001..1200, each with its behavior, a pose symbol and a ball.
+std::string longLog() {
+  std::string bytes;
+  LogWriter out(bytes);
+  auto writer = BehaviorLogWriter::create(out, testing::kickBehavior());
+  for (std::uint32_t n = 1; n <= 200; ++n) {
+    FrameRecord r;
+    r.frameNumber = 1000 + n;
+    r.timeMs = 33 * n;
+    r.activeOptions = {{"play_soccer", "playing", {}, 0, 0}};
+    r.symbols["robot_pose.x"] = 10.0 * n;
+    r.ball = BallModel{true, true, {10, 20}, {}, {}};
+    if (!writer->writeFrame(r).ok()) return {};
+  }
+  return bytes;
+}
+
 TEST(Corruption, CutAtEveryByteOffset) {
   const std::string full = smallLog();
   ASSERT_FALSE(full.empty());
@@ -115,18 +132,8 @@ TEST(Corruption, RandomByteFlipsNeverCrashAndKeepWhatCameBefore) {
 // Issue 14: one flipped bit in any frame-number field of a long log loses at most two frames
 // (it lost the rest of the log: 6 of 6842 frames kept).
 TEST(Corruption, FlippedFrameNumberBitLosesAtMostTwoFrames) {
-  std::string bytes;
-  LogWriter out(bytes);
-  auto writer = BehaviorLogWriter::create(out, testing::kickBehavior());
-  for (std::uint32_t n = 1; n <= 200; ++n) {
-    FrameRecord r;
-    r.frameNumber = 1000 + n;
-    r.timeMs = 33 * n;
-    r.activeOptions = {{"play_soccer", "playing", {}, 0, 0}};
-    r.symbols["robot_pose.x"] = 10.0 * n;
-    r.ball = BallModel{true, true, {10, 20}, {}, {}};
-    ASSERT_TRUE(writer->writeFrame(r).ok());
-  }
+  const std::string bytes = longLog();
+  ASSERT_FALSE(bytes.empty());
   const auto whole = LogReader::fromBuffer("full.log", bytes);
   ASSERT_EQ(whole.index().frames().size(), 200u);
   std::vector<std::uint64_t> frameFields;  // offsets of every entry's frame number
@@ -149,18 +156,8 @@ TEST(Corruption, FlippedFrameNumberBitLosesAtMostTwoFrames) {
 // Issue 26: a flipped bit that makes one entry's size reach past the end of a long log loses
 // that entry's frame only (it lost the rest of the log, reported as a cut-off file).
 TEST(Corruption, SizeFlippedPastTheEndLosesOneFrame) {
-  std::string bytes;
-  LogWriter out(bytes);
-  auto writer = BehaviorLogWriter::create(out, testing::kickBehavior());
-  for (std::uint32_t n = 1; n <= 200; ++n) {
-    FrameRecord r;
-    r.frameNumber = 1000 + n;
-    r.timeMs = 33 * n;
-    r.activeOptions = {{"play_soccer", "playing", {}, 0, 0}};
-    r.symbols["robot_pose.x"] = 10.0 * n;
-    r.ball = BallModel{true, true, {10, 20}, {}, {}};
-    ASSERT_TRUE(writer->writeFrame(r).ok());
-  }
+  const std::string bytes = longLog();
+  ASSERT_FALSE(bytes.empty());
   const auto whole = LogReader::fromBuffer("full.log", bytes);
   ASSERT_EQ(whole.index().frames().size(), 200u);
   std::vector<std::uint64_t> sizeFields;  // offsets of every entry's size, but the last frame's

@@ -128,6 +128,22 @@ bool runAndKill(const std::vector<std::string>& args, std::chrono::microseconds 
   return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
 }
 
+// `replay ARGS` with no file allowed to grow past `blocks` × 512 bytes (SIGXFSZ ignored, so a
+// write fails with EFBIG as it fails with ENOSPC on a full disk); stderr in the run, stdout
+// discarded; killed after 60 s.
+cli_test::Run replayWithFileLimit(std::uintmax_t blocks, const std::string& args,
+                                  const fs::path& dir) {
+  const fs::path errPath = dir / "err.txt";
+  const std::string cmd = "trap '' XFSZ; ulimit -f " + std::to_string(blocks) +
+                          "; timeout -s KILL 60 '" + KICKLAB_REPLAY + "' " + args +
+                          " > /dev/null 2> '" + errPath.string() + "'";
+  const int status = std::system(("bash -c \"" + cmd + "\"").c_str());
+  cli_test::Run r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.err = cli_test::slurp(errPath);
+  return r;
+}
+
 std::string shellArgs(const std::vector<std::string>& args) {
   std::string s;
   for (const auto& a : args) s += " '" + a + "'";
@@ -261,14 +277,11 @@ TEST_F(InterruptedWork, FullDiskDuringALabelImportLosesNothingStoredBefore) {
   std::ofstream(bigCsv) << big;
 
   // Room for the database as it is (a checkpoint writes inside it) and little more.
-  const auto limitBlocks = fs::file_size(db) / 512 + 64;
-  const std::string cmd = "trap '' XFSZ; ulimit -f " + std::to_string(limitBlocks) + "; '" +
-                          KICKLAB_REPLAY + "' labels import '" + bigCsv.string() + "' --db '" +
-                          db.string() + "' > /dev/null 2> '" + (dir / "err.txt").string() + "'";
-  const int status = std::system(("bash -c \"" + cmd + "\"").c_str());
-  const std::string err = cli_test::slurp(dir / "err.txt");
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 1) << err;
+  const auto limited = replayWithFileLimit(
+      fs::file_size(db) / 512 + 64,
+      "labels import '" + bigCsv.string() + "' --db '" + db.string() + "'", dir);
+  const std::string& err = limited.err;
+  EXPECT_EQ(limited.exitCode, 1) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_NE(err.find("big.csv"), std::string::npos) << err;
   EXPECT_NE(err.find("File too large"), std::string::npos) << err;
@@ -321,13 +334,9 @@ TEST_F(InterruptedWork, FullDiskDuringSuggestReplacesWholeGamesAndSaysWhich) {
   const fs::path db = dir / "k.db";
   fs::copy_file(root() / "reference" / "sync.db", db);
   // Files may not grow past 16 KiB: the write-ahead log fills after a few pages.
-  const std::string cmd = "trap '' XFSZ; ulimit -f 32; '" + std::string(KICKLAB_REPLAY) +
-                          "' suggest --db '" + db.string() + "' > /dev/null 2> '" +
-                          (dir / "err.txt").string() + "'";
-  const int status = std::system(("bash -c \"" + cmd + "\"").c_str());
-  const std::string err = cli_test::slurp(dir / "err.txt");
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 1) << err;
+  const auto limited = replayWithFileLimit(32, "suggest --db '" + db.string() + "'", dir);
+  const std::string& err = limited.err;
+  EXPECT_EQ(limited.exitCode, 1) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_NE(err.find("are unchanged; nothing was replaced"), std::string::npos) << err;
   EXPECT_EQ(integrity(db), "ok");
