@@ -37,7 +37,8 @@ Result<std::vector<WhistleOnset>> detectWhistles(const AudioTrack& audio,
 /// of the rest, relative to its level 40–140 ms later) followed up its rise: the line through
 /// its crossings of 30 % and 70 %, searched within ±`searchSeconds` of the coarse onset, meets
 /// zero at the onset (less the smoother's lag and the filter's group delay). A whistle whose
-/// amplitude rises linearly is placed at its first sound; an abrupt one about 1 ms early.
+/// amplitude rises linearly is placed at its first sound (the demo's: within 1 ms, tested); for
+/// an abrupt one the smoother's arithmetic puts it about 1 ms early (not measured).
 /// Onsets without a clear rise (level below 4× the background) keep their coarse time.
 std::vector<WhistleOnset> refineWhistleOnsets(const AudioTrack& audio,
                                               std::vector<WhistleOnset> onsets,
