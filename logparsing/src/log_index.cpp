@@ -111,7 +111,14 @@ class LogIndexBuilder {
         return stop(start, std::nullopt, "read error: " + source.error());
       }
       const char* base = w.data();
-      if (w.size() < 4) return truncated(start, std::nullopt);
+      if (w.size() < 4) {
+        if (const auto next = repairLastSize(source, start)) {
+          pos = *next;
+          previousName = kNoName;
+          continue;
+        }
+        return truncated(start, std::nullopt);
+      }
       const std::uint32_t frame = load32(base);
       if (haveFrame_ && frame < current_.number) {
         const std::uint32_t previous = current_.number;
@@ -126,6 +133,11 @@ class LogIndexBuilder {
           dropCurrentFrame();
           if (index_.frames_.back().number == frame) reopenLastFrame();
         } else {
+          if (const auto next = repairLastSize(source, start)) {
+            pos = *next;
+            previousName = kNoName;
+            continue;
+          }
           closeFrame();  // the previous frame ended cleanly; the bad entry is not part of it
           if (const auto next =
                   resync(source, start, frame,
@@ -142,6 +154,13 @@ class LogIndexBuilder {
       std::uint32_t size = 0;
       const Header h = parseHeader(w, n - pos, name, size);
       if (h == Header::Truncated) return truncated(start, frame);
+      if (h != Header::Ok) {
+        if (const auto next = repairLastSize(source, start)) {
+          pos = *next;
+          previousName = kNoName;
+          continue;
+        }
+      }
       if (h == Header::PastEnd) {
         // The file was cut inside this entry, or its size is damaged and good entries follow.
         if (haveFrame_ && frame != current_.number) closeFrame();  // that one ended cleanly
@@ -166,6 +185,14 @@ class LogIndexBuilder {
           continue;
         }
         return finish();
+      }
+      if (unexpectedAt(source, start, frame, name, previousName)) {
+        // Where a grown size landed, maybe.
+        if (const auto next = repairLastSize(source, start)) {
+          pos = *next;
+          previousName = kNoName;
+          continue;
+        }
       }
       pos += 4 + name.size() + 1 + 4;
       if (n - pos < size) return truncated(start, frame);
@@ -313,6 +340,44 @@ class LogIndexBuilder {
       return at;
     }
     report(start, frame, cause + "; reading stopped (no good entry after it)" + dropped);
+    return std::nullopt;
+  }
+
+  // Whether the good header at `start` (of `frame` and `name`, after the entry named `previous`)
+  // breaks the pattern of this log: a new frame that is implausible, or that leaves the frame
+  // being read without FrameInfo, or a name not in its usual place.
+  template <typename Source>
+  bool unexpectedAt(Source& source, std::uint64_t start, std::uint32_t frame, std::string_view name,
+                    std::uint16_t previous) {
+    if (!haveFrame_) return false;
+    if (frame != current_.number)
+      return (sawFrameInfo_ && !currentHasFrameInfo_) ||
+             !plausibleAt(source, start, current_.number + 1, 1);
+    return previous != kNoName && next_[previous] != kNoName &&
+           index_.names_[next_[previous]] != name;
+  }
+
+  // No good entry begins at `start`, where the last entry read ends: when a good entry of its
+  // frame or a later one begins inside that entry's payload, the entry's size was damaged
+  // (grown) and it ends there instead. Then its size is mended (reported) and the offset of the
+  // good entry returned; the frame being read goes on. Nullopt otherwise (nothing changed).
+  // A size damaged to less than the payload cannot be told from a damaged header after it.
+  template <typename Source>
+  std::optional<std::uint64_t> repairLastSize(Source& source, std::uint64_t start) {
+    if (!haveFrame_ || index_.entries_.empty()) return std::nullopt;
+    EntryRef& last = index_.entries_.back();
+    if (last.payloadOffset + last.size != start) return std::nullopt;
+    for (std::uint64_t at = last.payloadOffset; at < start; ++at) {
+      if (!plausibleAt(source, at, current_.number, 1)) continue;
+      const std::uint32_t damaged = last.size;
+      last.size = static_cast<std::uint32_t>(at - last.payloadOffset);
+      current_.end = at;
+      report(last.offset(), current_.number,
+             "damaged size " + std::to_string(damaged) + " of '" + index_.names_[last.name] +
+                 "' (the next entry begins inside it, at byte " + std::to_string(at) +
+                 "); size taken as " + std::to_string(last.size));
+      return at;
+    }
     return std::nullopt;
   }
 

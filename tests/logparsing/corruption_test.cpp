@@ -180,6 +180,64 @@ TEST(Corruption, SizeFlippedPastTheEndLosesOneFrame) {
   }
 }
 
+// Issue 26: a flipped bit that makes one entry's size grow but stay inside the log mends that
+// size from where the next entry begins, and keeps every frame (it lost every entry up to where
+// the grown size landed); a size that shrinks loses that entry's frame only.
+TEST(Corruption, SizeFlippedInsideTheLogIsMended) {
+  const std::string bytes = longLog();
+  ASSERT_FALSE(bytes.empty());
+  const auto whole = LogReader::fromBuffer("full.log", bytes);
+  ASSERT_EQ(whole.index().frames().size(), 200u);
+  std::vector<const EntryRef*> entries;  // every entry but the last frame's
+  for (std::size_t i = 0; i + 1 < whole.index().frames().size(); ++i)
+    for (const auto& e : whole.index().entries(whole.index().frames()[i])) entries.push_back(&e);
+  std::mt19937 rng(11);
+  int grown = 0;
+  for (int round = 0; round < 300; ++round) {
+    std::string flipped = bytes;
+    const EntryRef& e = *entries[rng() % entries.size()];
+    const int bit = 4 + static_cast<int>(rng() % 12);  // by 16 B to 32 KiB
+    const std::uint64_t at = e.payloadOffset - 4 + static_cast<std::uint64_t>(bit / 8);
+    flipped[at] = static_cast<char>(flipped[at] ^ (1 << (bit % 8)));
+    const std::uint64_t size = e.size ^ (1u << bit);
+    if (size < e.size || e.payloadOffset + size > bytes.size()) continue;  // shrunk, past the end
+    ++grown;
+    const auto r = LogReader::fromBuffer("flip.log", flipped);
+    ASSERT_EQ(r.index().problems().size(), 1u) << "bit " << bit << " at byte " << at;
+    EXPECT_NE(r.index().problems()[0].message.find("damaged size " + std::to_string(size) +
+                                                   " of '" + whole.index().names()[e.name] +
+                                                   "' (the next entry begins inside it, at byte " +
+                                                   std::to_string(e.payloadOffset + e.size) +
+                                                   "); size taken as " + std::to_string(e.size)),
+              std::string::npos)
+        << r.index().problems()[0].message;
+    ASSERT_EQ(r.index().frames().size(), 200u) << "bit " << bit << " at byte " << at;
+    for (std::size_t i = 0; i < 200; ++i) {
+      const auto a = r.index().entries(r.index().frames()[i]);
+      const auto b = whole.index().entries(whole.index().frames()[i]);
+      ASSERT_EQ(a.size(), b.size());
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        EXPECT_EQ(a[k].payloadOffset, b[k].payloadOffset);
+        EXPECT_EQ(a[k].size, b[k].size);
+      }
+    }
+  }
+  EXPECT_GT(grown, 100);
+  // Shrunk: the entry's frame is lost, the rest kept.
+  for (int round = 0; round < 100; ++round) {
+    std::string flipped = bytes;
+    const EntryRef& e = *entries[rng() % entries.size()];
+    if (e.size < 2) continue;
+    int bit = 0;
+    while (((e.size >> bit) & 1u) == 0) ++bit;
+    const std::uint64_t at = e.payloadOffset - 4 + static_cast<std::uint64_t>(bit / 8);
+    flipped[at] = static_cast<char>(flipped[at] ^ (1 << (bit % 8)));
+    const auto r = LogReader::fromBuffer("flip.log", flipped);
+    EXPECT_GE(r.index().frames().size(), 199u) << "bit " << bit << " at byte " << at;
+    EXPECT_FALSE(r.index().problems().empty());
+  }
+}
+
 TEST(Corruption, GarbageInputsNeverCrash) {
   std::mt19937 rng(7);
   for (int round = 0; round < 200; ++round) {

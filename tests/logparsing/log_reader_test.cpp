@@ -177,6 +177,30 @@ TEST(LogReader, SizePastTheEndWithGoodEntriesAfterItIsADamagedSize) {
       << messages(cut.index())[0];
 }
 
+// A size grown by a flipped bit that lands on an entry boundary further on (no bad header at
+// all) is mended from where the next entry begins: every frame is kept.
+TEST(LogReader, GrownSizeInsideTheFileIsMended) {
+  using namespace wire;
+  const std::string first = entry(1, "FrameInfo", frameInfo(1, 10));
+  const std::string ball = u32(2) + "BallModel" + '\0';
+  const std::string rest = entry(2, "FrameInfo", frameInfo(2, 20)) + entry(3, "BallModel", "") +
+                           entry(3, "FrameInfo", frameInfo(3, 30));
+  // BallModel's 4 payload bytes "abcd" claim FrameInfo 2 and BallModel 3 as well.
+  const std::uint32_t grown = static_cast<std::uint32_t>(
+      4 + entry(2, "FrameInfo", frameInfo(2, 20)).size() + entry(3, "BallModel", "").size());
+  const std::string bytes = first + ball + u32(grown) + "abcd" + rest;
+  const auto r = LogReader::fromBuffer("g.log", bytes);
+  ASSERT_EQ(r.index().frames().size(), 3u);
+  EXPECT_EQ(r.index().frames()[1].entryCount, 2u);
+  EXPECT_EQ(r.index().frames()[2].entryCount, 2u);
+  EXPECT_EQ(r.index().entries(r.index().frames()[1])[0].size, 4u);
+  ASSERT_EQ(messages(r.index()).size(), 1u);
+  EXPECT_EQ(messages(r.index())[0],
+            "g.log: byte " + std::to_string(first.size()) + ", frame 2: damaged size " +
+                std::to_string(grown) + " of 'BallModel' (the next entry begins inside it, at " +
+                "byte " + std::to_string(first.size() + ball.size() + 8) + "); size taken as 4");
+}
+
 // A flipped bit that raises one frame's number drops that frame only.
 TEST(LogReader, OutOfSequenceFrameIsDroppedAlone) {
   using namespace wire;
