@@ -11,6 +11,7 @@ add_library(kicklab_pipeline
   src/media.cpp
   src/replay_run.cpp
   src/sync.cpp
+  src/sync_check.cpp
   src/sync_model.cpp
 )
 target_include_directories(kicklab_pipeline PUBLIC include)

@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(replay
   src/main.cpp
+  src/calibrate_command.cpp
   src/db_command.cpp
   src/decide_command.cpp
   src/demo_command.cpp

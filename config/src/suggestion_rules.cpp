@@ -1,5 +1,7 @@
 #include "kicklab/config/suggestion_rules.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -45,7 +47,93 @@ const json& section(const json& root, const char* key, std::initializer_list<con
   return *it;
 }
 
+// Section "calibration" (written by `replay calibrate`).
+SuggestionCalibration parseCalibration(const json& c) {
+  SuggestionCalibration out;
+  if (!c.is_object()) jf::fail("calibration", "not an object (" + jf::shown(c) + ")");
+  if (auto e =
+          jf::unknownKey(c, {"source", "unknown_below", "min_events", "entries"}, "calibration");
+      !e.empty())
+    throw jf::JsonFieldError(e);
+  out.unknownBelow = bounded(c, "unknown_below", "calibration", out.unknownBelow, 0, 1);
+  out.minEvents = static_cast<int>(bounded(c, "min_events", "calibration", out.minEvents, 1, 1e6));
+  if (const auto it = c.find("source"); it != c.end()) {
+    if (!it->is_array()) jf::fail("calibration.source", "not an array (" + jf::shown(*it) + ")");
+    for (std::size_t i = 0; i < it->size(); ++i)
+      out.source.push_back(jf::string((*it)[i], "calibration.source[" + std::to_string(i) + "]"));
+  }
+  const auto entries = c.find("entries");
+  if (entries == c.end()) jf::fail("calibration.entries", "missing");
+  if (!entries->is_array())
+    jf::fail("calibration.entries", "not an array (" + jf::shown(*entries) + ")");
+  const auto& labels = suggestionLabels();
+  for (std::size_t i = 0; i < entries->size(); ++i) {
+    const std::string where = "calibration.entries[" + std::to_string(i) + "]";
+    const json& e = (*entries)[i];
+    if (!e.is_object()) jf::fail(where, "not an object (" + jf::shown(e) + ")");
+    if (auto u = jf::unknownKey(
+            e, {"label", "value", "raw", "events", "agreed", "confidence", "pooled"}, where);
+        !u.empty())
+      throw jf::JsonFieldError(u);
+    SuggestionCalibration::Entry x;
+    x.label = jf::required(e, "label", where, jf::string);
+    if (std::find(labels.begin(), labels.end(), x.label) == labels.end())
+      jf::fail(where + ".label", "unknown label '" + x.label + "'");
+    const std::string value = jf::required(e, "value", where, jf::string);
+    if (value != "yes" && value != "no")
+      jf::fail(where + ".value", "must be yes or no, not '" + value + "'");
+    x.yes = value == "yes";
+    const auto raw = e.find("raw");
+    if (raw == e.end()) jf::fail(where + ".raw", "missing");
+    if (raw->is_string()) {
+      if (raw->get<std::string>() != "other")
+        jf::fail(where + ".raw", "must be a confidence or \"other\" (" + jf::shown(*raw) + ")");
+      x.raw = -1.0;
+    } else {
+      x.raw = bounded(e, "raw", where, 0, 0, 1);
+    }
+    x.events = jf::required(e, "events", where, jf::integer);
+    x.agreed = jf::required(e, "agreed", where, jf::integer);
+    if (x.events < 1) jf::fail(where + ".events", "must be at least 1");
+    if (x.agreed < 0 || x.agreed > x.events) jf::fail(where + ".agreed", "must be in [0, events]");
+    x.confidence = bounded(e, "confidence", where, 0, 0, 1);
+    if (!e.contains("confidence")) jf::fail(where + ".confidence", "missing");
+    if (const auto p = e.find("pooled"); p != e.end()) {
+      if (!p->is_boolean())
+        jf::fail(where + ".pooled", "not true or false (" + jf::shown(*p) + ")");
+      x.pooled = p->get<bool>();
+    }
+    for (const auto& y : out.entries)
+      if (y.label == x.label && y.yes == x.yes && std::abs(y.raw - x.raw) < 5e-5)
+        jf::fail(where,
+                 "a second entry for " + x.label + " " + value + " at raw " + jf::shown(*raw));
+    out.entries.push_back(std::move(x));
+  }
+  return out;
+}
+
 }  // namespace
+
+const std::vector<std::string>& suggestionLabels() {
+  static const std::vector<std::string> keys = {
+      "badView", "nokick", "delocalized", "noBall",        "moved",
+      "touch",   "pushed", "fall",        "balldirection", "oppgoal",
+      "sideOut", "ownOut", "oppOut",      "ballToOwnGoal", "ballToOppGoal"};
+  return keys;
+}
+
+const SuggestionCalibration::Entry* SuggestionCalibration::find(const std::string& label, bool yes,
+                                                                double raw) const {
+  const Entry* other = nullptr;
+  for (const Entry& e : entries) {
+    if (e.label != label || e.yes != yes) continue;
+    if (e.raw < 0)
+      other = &e;
+    else if (std::abs(e.raw - raw) < 5e-5)
+      return &e;
+  }
+  return other;
+}
 
 core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
                                                    const std::string& source) {
@@ -56,7 +144,7 @@ core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
             j,
             {"format", "version", "name", "description", "confident_from", "fresh_ball_age_s",
              "before_kick_s", "noBall", "delocalized", "fall", "nokick", "moved", "touch",
-             "balldirection", "toward_goal", "game_controller"},
+             "balldirection", "toward_goal", "game_controller", "calibration"},
             source);
         !e.empty())
       return Error{e};
@@ -164,6 +252,7 @@ core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
     if (r.gameController.restM > r.gameController.movedAgainM)
       return Error{source +
                    ": game_controller.rest_m must not exceed game_controller.moved_again_m"};
+    if (const auto it = j.find("calibration"); it != j.end()) r.calibration = parseCalibration(*it);
     return r;
   } catch (const jf::JsonFieldError& e) {
     return Error{source + ": " + e.what()};
@@ -172,10 +261,15 @@ core::Result<SuggestionRules> parseSuggestionRules(const std::string& text,
   }
 }
 
+std::string suggestionRulesPath(const std::string& nameOrPath) {
+  return (nameOrPath.find('/') != std::string::npos || nameOrPath.ends_with(".json")
+              ? fs::path(nameOrPath)
+              : dataDir() / (nameOrPath + ".json"))
+      .string();
+}
+
 core::Result<SuggestionRules> loadSuggestionRules(const std::string& nameOrPath) {
-  const fs::path path = nameOrPath.find('/') != std::string::npos || nameOrPath.ends_with(".json")
-                            ? fs::path(nameOrPath)
-                            : dataDir() / (nameOrPath + ".json");
+  const fs::path path = suggestionRulesPath(nameOrPath);
   auto text = jf::readText(path, "rules file");
   if (!text) return Error{text.error()};
   return parseSuggestionRules(*text, path.string());

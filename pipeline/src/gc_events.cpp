@@ -83,7 +83,10 @@ core::Result<GcPlacement> mapGcEvents(const std::vector<GcEvent>& events,
     const double spread = std::max(std::sqrt(s2 / std::max(1.0, n - 1.0)), 0.2);
     bestOffset = mean + operatorDelay - entryToLogged;
     placement.whistlesPaired = static_cast<int>(diffs.size());
-    placement.uncertainty = spread / std::sqrt(n);
+    // A 95 % bound, as every ± of the sync: 1.96 standard errors of the mean reaction (the
+    // spread's floor stands for what is known of reactions, so the normal quantile, not
+    // Student's, applies even to few pairs).
+    placement.uncertainty = 1.96 * spread / std::sqrt(n);
     placement.basis =
         std::to_string(diffs.size()) + " whistles paired with PLAYING/goal/FINISHED entries";
   }

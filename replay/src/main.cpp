@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   kicklab::cli::addExperimentCommand(app, exitCode);
   kicklab::cli::addInspectCommand(app, exitCode);
   kicklab::cli::addSuggestCommand(app, exitCode);
+  kicklab::cli::addCalibrateCommand(app, exitCode);
   kicklab::cli::addDbCommand(app, exitCode);
   if (argc > 1 && argv[1][0] != '-' &&
       app.get_subcommands([&](const CLI::App* sub) { return sub->get_name() == argv[1]; })

@@ -1,10 +1,13 @@
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "kicklab/db/database.h"
 #include "kicklab/pipeline/sync.h"
+#include "kicklab/pipeline/sync_check.h"
 
 namespace kicklab::cli {
 namespace {
@@ -63,6 +66,7 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
     double operatorDelay = 0.65;
     std::int64_t log = 0;
     std::vector<std::string> points;
+    std::vector<std::string> truths;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("sync", "Synchronise every robot log with its game's video");
@@ -86,6 +90,9 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
                   "Manual sync point LOG_SECONDS=VIDEO_SECONDS (repeat: 1 fixes the offset, 2+ "
                   "also the drift)")
       ->needs(log);
+  cmd->add_option("--check-against", opt->truths,
+                  "A truth file (the demo's truth.json shape): print each log's true error "
+                  "beside its ± (repeatable, one per game)");
   cmd->add_flag("--replace-better", opt->replaceBetter,
                 "Store every new automatic result, even where the stored one is better or manual");
   cmd->callback([opt, log, &exitCode] {
@@ -108,8 +115,27 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
       return fail("--point: " + bad + "; nothing stored", kUsageExit);
     auto media = mediaLocator(opt->media);
     if (!media) return fail(media.error(), kUsageExit);
+    std::vector<pipeline::SyncTruth> truths;
+    for (const auto& path : opt->truths) {
+      auto t = pipeline::loadSyncTruth(path);
+      if (!t) return fail(t.error() + "; nothing synchronised");
+      truths.push_back(std::move(*t));
+    }
     auto db = db::Database::open(opt->db, openMode(db::OpenMode::kExisting));
     if (!db) return fail(db.error());
+    if (!truths.empty()) {
+      auto games = db->games();
+      if (!games) return fail(games.error());
+      for (const auto& t : truths) {
+        const bool known = std::any_of(games->begin(), games->end(), [&](const db::Game& g) {
+          return g.name == t.game && (opt->game.empty() || g.name == opt->game);
+        });
+        if (!known)
+          return fail(t.file + ": game '" + t.game + "' is not " +
+                      (opt->game.empty() ? "in " + db->path() : "the --game synchronised") +
+                      "; nothing synchronised");
+      }
+    }
     std::vector<pipeline::RobotSync> rows;
     if (manual) {
       auto r = pipeline::syncManually(*db, opt->log, points);
@@ -129,12 +155,39 @@ void addSyncCommand(CLI::App& app, int& exitCode) {
     }
     for (const auto& r : rows)
       if (!r.kept.empty()) std::cerr << "replay sync: " << r.kept << "\n";
+    std::vector<pipeline::SyncCheck> checks;
+    if (!truths.empty()) {
+      std::map<std::int64_t, std::pair<double, double>> spans;
+      for (const auto& r : rows) {
+        auto l = db->robotLog(r.robotLogId);
+        if (!l) return fail(l.error());
+        if (*l) spans[r.robotLogId] = {(*l)->beginMs / 1000.0, (*l)->endMs / 1000.0};
+      }
+      checks = pipeline::checkSync(rows, truths, spans);
+      for (const auto& t : truths) {
+        const bool any =
+            std::any_of(checks.begin(), checks.end(),
+                        [&](const pipeline::SyncCheck& c) { return c.game == t.game; });
+        if (!any)
+          return fail(t.file + ": no synchronised robot log of game '" + t.game +
+                      "' is one of its robots (the new sync results are stored)");
+      }
+    }
     if (opt->json) {
       nlohmann::json all = nlohmann::json::array();
-      for (const auto& r : rows) all.push_back(toJson(r));
+      for (const auto& r : rows) {
+        auto j = toJson(r);
+        for (const auto& c : checks)
+          if (c.log == r.logPath && c.game == r.gameName) {
+            j["true_error_ms"] = c.errorMs;
+            j["covered"] = c.covered();
+          }
+        all.push_back(std::move(j));
+      }
       std::cout << all.dump(2) << "\n";
     } else {
       printTable(rows);
+      if (!truths.empty()) std::cout << "\n" << pipeline::formatSyncChecks(checks);
     }
     // A log that failed, whose new result was not stored, or whose game's GameController log
     // could not be used: an input problem reported.

@@ -46,6 +46,18 @@ std::string optionalPercent(const std::optional<double>& v) {
   return v ? formatPercent(100 * *v) : "n/a";
 }
 
+std::string eceText(const std::optional<double>& v) {
+  if (!v) return "n/a";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", *v);
+  return buf;
+}
+
+// "0.90-1.00"
+std::string binText(const ReliabilityBin& b) {
+  return formatFixed2(b.from) + "-" + formatFixed2(b.to);
+}
+
 std::string suggestionsMarkdown(const SuggestionComparison& c) {
   std::string out = "\n## Suggestions (auto) against " + c.annotator + "\n\n" +
                     std::to_string(c.events) + " events; labels " + c.annotator +
@@ -54,13 +66,29 @@ std::string suggestionsMarkdown(const SuggestionComparison& c) {
                     "suggestions: " +
                     std::to_string(c.changesAfterAccept) +
                     ".\n\n"
-                    "| Label | Events | Unknown | Agreement % | Precision % | Recall % | Kappa |\n"
-                    "|---|---:|---:|---:|---:|---:|---:|\n";
+                    "| Label | Events | Unknown | Agreement % | Precision % | Recall % | Kappa | "
+                    "ECE |\n"
+                    "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const SuggestionAgreement& a : c.labels) {
     out += "| " + a.key + " | " + std::to_string(a.events) + " | " + std::to_string(a.unknown) +
            " | " + optionalPercent(a.agreement()) + " | " + optionalPercent(a.precision()) + " | " +
-           optionalPercent(a.recall()) + " | " + kappaText(a.kappa) + " |\n";
+           optionalPercent(a.recall()) + " | " + kappaText(a.kappa) + " | " +
+           eceText(calibrationError(a.reliability)) + " |\n";
   }
+  out += "\nReliability: do suggestions of confidence c agree with " + c.annotator +
+         " c of the time? Expected calibration error (ECE) over all labels: " +
+         eceText(calibrationError(c.reliability)) +
+         ".\n\n| Label | Confidence | Suggestions | Mean confidence | Agreeing % |\n"
+         "|---|---|---:|---:|---:|\n";
+  const auto rows = [&](const std::string& label, const std::vector<ReliabilityBin>& bins) {
+    for (const ReliabilityBin& b : bins) {
+      if (b.suggestions == 0) continue;
+      out += "| " + label + " | " + binText(b) + " | " + std::to_string(b.suggestions) + " | " +
+             formatFixed2(*b.meanConfidence()) + " | " + optionalPercent(b.share()) + " |\n";
+    }
+  };
+  for (const SuggestionAgreement& a : c.labels) rows(a.key, a.reliability);
+  rows("all", c.reliability);
   if (!c.disagreements.empty()) {
     out += "\nDisagreements:\n\n| Game | Robot | Begin frame | Label | Suggested | " + c.annotator +
            " | Evidence |\n|---|---|---:|---|---|---|---|\n";
@@ -166,6 +194,18 @@ std::string formatReportCsv(const Report& r) {
              std::to_string(a.truePositive + a.trueNegative) + "," + std::to_string(a.decided()) +
              "," + optionalPercent(a.agreement()) + ",,," + kappaText(a.kappa) + "\n";
     }
+    const auto rows = [&](const std::string& label, const std::vector<ReliabilityBin>& bins) {
+      for (const ReliabilityBin& b : bins) {
+        if (b.suggestions == 0) continue;
+        out += "reliability," + csvQuote(label) + "," + binText(b) + "," +
+               csvQuote(r.suggestions->annotator) + "," + std::to_string(b.agreed) + "," +
+               std::to_string(b.suggestions) + "," + optionalPercent(b.share()) + ",,,\n";
+      }
+      out += "calibration_error," + csvQuote(label) + ",," + csvQuote(r.suggestions->annotator) +
+             ",,,," + eceText(calibrationError(bins)) + ",,\n";
+    };
+    for (const SuggestionAgreement& a : r.suggestions->labels) rows(a.key, a.reliability);
+    rows("all", r.suggestions->reliability);
   }
   for (const auto& a : r.actions) {
     out += "actions," + csvQuote(a.parameterSet) + ",," + csvQuote(a.group) + "," +
@@ -224,6 +264,17 @@ std::string formatReportJson(const Report& r) {
   if (!r.compareA.empty()) j["compared"] = {r.compareA, r.compareB};
   if (r.suggestions) {
     const auto opt = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+    const auto reliability = [&](const std::vector<ReliabilityBin>& bins) {
+      json out = json::array();
+      for (const ReliabilityBin& b : bins)
+        out.push_back({{"from", b.from},
+                       {"to", b.to},
+                       {"suggestions", b.suggestions},
+                       {"agreed", b.agreed},
+                       {"mean_confidence", opt(b.meanConfidence())},
+                       {"share_agreeing", opt(b.share())}});
+      return out;
+    };
     json labels = json::array();
     for (const SuggestionAgreement& a : r.suggestions->labels) {
       labels.push_back({{"label", a.key},
@@ -236,7 +287,9 @@ std::string formatReportJson(const Report& r) {
                         {"agreement", opt(a.agreement())},
                         {"precision", opt(a.precision())},
                         {"recall", opt(a.recall())},
-                        {"kappa", opt(a.kappa)}});
+                        {"kappa", opt(a.kappa)},
+                        {"calibration_error", opt(calibrationError(a.reliability))},
+                        {"reliability", reliability(a.reliability)}});
     }
     json disagreeing = json::array();
     for (const SuggestionDisagreement& d : r.suggestions->disagreements) {
@@ -253,6 +306,8 @@ std::string formatReportJson(const Report& r) {
                         {"labels_set", r.suggestions->labelsSet},
                         {"changes_after_accept", r.suggestions->changesAfterAccept},
                         {"labels", labels},
+                        {"calibration_error", opt(calibrationError(r.suggestions->reliability))},
+                        {"reliability", reliability(r.suggestions->reliability)},
                         {"disagreements", disagreeing}};
   }
   return j.dump(2) + "\n";

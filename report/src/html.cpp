@@ -97,16 +97,36 @@ std::string suggestionsHtml(const SuggestionComparison& c) {
                      "; label changes left after accepting the suggestions: " +
                      std::to_string(c.changesAfterAccept) +
                      ".</p>\n<table><tr><th>Label</th><th>Events</th><th>Unknown</th><th>"
-                     "Agreement %</th><th>Precision %</th><th>Recall %</th><th>Kappa</th></tr>\n";
+                     "Agreement %</th><th>Precision %</th><th>Recall %</th><th>Kappa</th>"
+                     "<th>ECE</th></tr>\n";
+  const auto three = [](const std::optional<double>& v) {
+    char t[32] = "n/a";
+    if (v) std::snprintf(t, sizeof t, "%.3f", *v);
+    return std::string(t);
+  };
   for (const SuggestionAgreement& a : c.labels) {
-    char k[32] = "n/a";
-    if (a.kappa) std::snprintf(k, sizeof k, "%.3f", *a.kappa);
     html += "<tr><td>" + escape(a.key) + "</td><td class=\"n\">" + std::to_string(a.events) +
             "</td><td class=\"n\">" + std::to_string(a.unknown) + "</td><td class=\"n\">" +
             share(a.agreement()) + "</td><td class=\"n\">" + share(a.precision()) +
-            "</td><td class=\"n\">" + share(a.recall()) + "</td><td class=\"n\">" + k +
-            "</td></tr>\n";
+            "</td><td class=\"n\">" + share(a.recall()) + "</td><td class=\"n\">" + three(a.kappa) +
+            "</td><td class=\"n\">" + three(calibrationError(a.reliability)) + "</td></tr>\n";
   }
+  html += "</table>\n<p>Reliability: do suggestions of confidence c agree with " +
+          escape(c.annotator) + " c of the time? Expected calibration error over all labels: " +
+          three(calibrationError(c.reliability)) +
+          ".</p>\n<table><tr><th>Label</th><th>Confidence</th><th>Suggestions</th><th>Mean "
+          "confidence</th><th>Agreeing %</th></tr>\n";
+  const auto rows = [&](const std::string& label, const std::vector<ReliabilityBin>& bins) {
+    for (const ReliabilityBin& b : bins) {
+      if (b.suggestions == 0) continue;
+      html += "<tr><td>" + escape(label) + "</td><td>" + formatFixed2(b.from) + "-" +
+              formatFixed2(b.to) + "</td><td class=\"n\">" + std::to_string(b.suggestions) +
+              "</td><td class=\"n\">" + formatFixed2(*b.meanConfidence()) +
+              "</td><td class=\"n\">" + share(b.share()) + "</td></tr>\n";
+    }
+  };
+  for (const SuggestionAgreement& a : c.labels) rows(a.key, a.reliability);
+  rows("all", c.reliability);
   html += "</table>\n";
   if (c.disagreements.empty()) return html;
   html +=

@@ -3,6 +3,7 @@
 // accepting the suggestions.
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "kicklab/db/database.h"
@@ -18,7 +19,46 @@ std::optional<double> ratio(int num, int den) {
   return static_cast<double>(num) / den;
 }
 
+void addTo(std::vector<ReliabilityBin>& bins, double confidence, bool agreed) {
+  for (std::size_t i = 0; i < bins.size(); ++i) {
+    ReliabilityBin& b = bins[i];
+    if (confidence < b.to || i + 1 == bins.size()) {
+      ++b.suggestions;
+      b.agreed += agreed;
+      b.confidenceSum += confidence;
+      return;
+    }
+  }
+}
+
 }  // namespace
+
+std::optional<double> ReliabilityBin::meanConfidence() const {
+  if (suggestions == 0) return std::nullopt;
+  return confidenceSum / suggestions;
+}
+std::optional<double> ReliabilityBin::share() const {
+  return ratio(agreed, suggestions);
+}
+
+std::vector<ReliabilityBin> reliabilityBins() {
+  std::vector<ReliabilityBin> bins;
+  bins.push_back({0.0, 0.5});
+  for (int i = 5; i < 10; ++i) bins.push_back({i / 10.0, (i + 1) / 10.0});
+  return bins;
+}
+
+std::optional<double> calibrationError(const std::vector<ReliabilityBin>& bins) {
+  int n = 0;
+  double sum = 0.0;
+  for (const ReliabilityBin& b : bins) {
+    if (b.suggestions == 0) continue;
+    n += b.suggestions;
+    sum += b.suggestions * std::abs(*b.share() - *b.meanConfidence());
+  }
+  if (n == 0) return std::nullopt;
+  return sum / n;
+}
 
 std::optional<double> SuggestionAgreement::agreement() const {
   return ratio(truePositive + trueNegative, decided());
@@ -82,6 +122,8 @@ core::Result<SuggestionComparison> compareSuggestions(db::Database& db,
       }
       const bool suggested = g.value == db::SuggestedValue::kYes;
       pairs[l.key].emplace_back(suggested, person);
+      addTo(s.reliability, g.confidence, suggested == person);
+      addTo(out.reliability, g.confidence, suggested == person);
       if (suggested && person) ++s.truePositive;
       if (suggested && !person) ++s.falsePositive;
       if (!suggested && person) ++s.falseNegative;

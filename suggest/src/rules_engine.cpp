@@ -534,12 +534,26 @@ Out touch(const Context& c) {
 
 }  // namespace
 
+void calibrate(db::Suggestion& g, const config::SuggestionCalibration& calibration) {
+  if (calibration.empty() || g.value == db::SuggestedValue::kUnknown) return;
+  const bool yes = g.value == db::SuggestedValue::kYes;
+  const auto* e = calibration.find(g.key, yes, g.confidence);
+  if (e == nullptr) return;  // never seen in the calibration data: the rule's own number
+  if (e->confidence >= calibration.unknownBelow) {
+    g.confidence = e->confidence;
+    return;
+  }
+  char share[160];
+  std::snprintf(share, sizeof share,
+                "calibrated: '%s' here agreed %d of %d times (%.2f, below %.2f), so unknown; ",
+                yes ? "yes" : "no", e->agreed, e->events, e->confidence, calibration.unknownBelow);
+  g.value = db::SuggestedValue::kUnknown;
+  g.confidence = 0.0;
+  g.evidence = share + g.evidence;
+}
+
 const std::vector<std::string>& suggestedLabels() {
-  static const std::vector<std::string> keys = {
-      "badView", "nokick", "delocalized", "noBall",        "moved",
-      "touch",   "pushed", "fall",        "balldirection", "oppgoal",
-      "sideOut", "ownOut", "oppOut",      "ballToOwnGoal", "ballToOppGoal"};
-  return keys;
+  return config::suggestionLabels();
 }
 
 std::vector<db::Suggestion> suggestLabels(const KickOnClock& kick,
@@ -577,8 +591,12 @@ std::vector<db::Suggestion> suggestLabels(const KickOnClock& kick,
   };
   const std::string by = rules.name + " v" + std::to_string(rules.version);
   std::vector<db::Suggestion> out;
-  for (const auto& [key, o] : all)
-    out.push_back({kick.eventId, key, o.value, std::clamp(o.confidence, 0.0, 1.0), o.evidence, by});
+  for (const auto& [key, o] : all) {
+    db::Suggestion g{kick.eventId, key, o.value, std::clamp(o.confidence, 0.0, 1.0),
+                     o.evidence,   by};
+    calibrate(g, rules.calibration);
+    out.push_back(std::move(g));
+  }
   return out;
 }
 

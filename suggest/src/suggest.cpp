@@ -47,8 +47,8 @@ std::vector<detail::StateChange> stateChanges(const std::vector<log::LoggedState
   return out;
 }
 
-/// Our side from where the goals fell: before a goal the robots saw the ball near the goal it
-/// went into; near the opponent goal (x > 0) the goal is ours.
+}  // namespace
+
 std::string ownSideFromGoals(const GameEvidence& ev, const core::FieldGeometry& field) {
   int home = 0, away = 0;
   for (const GcMoment& m : ev.gameController) {
@@ -70,8 +70,6 @@ std::string ownSideFromGoals(const GameEvidence& ev, const core::FieldGeometry& 
   if (away > home) return "away";
   return "";
 }
-
-}  // namespace
 
 core::Result<GameInput> gatherEvidence(db::Database& db, const db::Game& game,
                                        const std::function<void(const std::string&)>& report,

@@ -6,6 +6,8 @@
 
 #include <unistd.h>
 
+#include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "expect_one_line.h"
@@ -184,6 +186,134 @@ TEST_F(SuggestCli, BadInputGetsOneLineAndChangesNothing) {
   auto r =
       db.setLabel({before.front().eventId, db::kSuggestionAnnotator, "default15"}, "moved", true);
   EXPECT_FALSE(r);
+}
+
+// The rules without their calibration: each suggestion at the rule's own confidence.
+fs::path rawRules(const fs::path& dir) {
+  auto j = nlohmann::ordered_json::parse(
+      cli_test::slurp(fs::path(KICKLAB_SOURCE_DIR) / "data" / "suggestion_rules.json"));
+  j.erase("calibration");
+  const fs::path path = dir / "raw-rules.json";
+  std::ofstream(path) << j.dump(2);
+  return path;
+}
+
+std::map<std::string, nlohmann::json> labelsOf(const cli_test::Run& report) {
+  std::map<std::string, nlohmann::json> out;
+  const auto j = nlohmann::json::parse(report.out);
+  for (const auto& l : j.at("suggestions").at("labels")) out[l.at("label")] = l;
+  return out;
+}
+
+// Issue 27: `replay calibrate` counts each kind of suggestion against a person's labels exactly
+// as the report does, writes the shares as confidences with where they came from, and the
+// suggestions made with that file are calibrated (on the same labels) and say which kinds are
+// too unreliable to suggest; the report's reliability table shows it.
+TEST_F(SuggestCli, CalibrateMeasuresEachKindAndTheCalibratedSuggestionsAgreeAsOftenAsTheySay) {
+  const fs::path raw = rawRules(dir_);
+  const std::string before = cli_test::slurp(db_);
+  const fs::path cal = dir_ / "calibrated.json";
+  const auto made = cli_test::replay("calibrate --db " + q(db_) + " --annotator truth --rules " +
+                                         q(raw) + " --out " + q(cal) + " --note 'a test note'",
+                                     dir_);
+  ASSERT_EQ(made.exitCode, 0) << made.err;
+  EXPECT_NE(made.out.find(" labeled by truth; wrote " + cal.string()), std::string::npos)
+      << made.out;
+  EXPECT_EQ(cli_test::slurp(db_), before);  // read only
+  const auto file = nlohmann::json::parse(cli_test::slurp(cal));
+  const auto& c = file.at("calibration");
+  ASSERT_GE(c.at("source").size(), 3u);
+  EXPECT_NE(c.at("source")[0].get<std::string>().find("against the labels of 'truth' in "),
+            std::string::npos);
+  EXPECT_NE(c.at("source")[1].get<std::string>().find("rc15-demo-half1 half 1"), std::string::npos);
+  EXPECT_EQ(c.at("source").back(), "a test note");
+  // Every kind's counts add up to the report's counts of the same suggestions.
+  ASSERT_EQ(cli_test::replay("suggest --db " + q(db_) + " --rules " + q(raw), dir_).exitCode, 0);
+  const auto rawReport = labelsOf(
+      cli_test::replay("report --db " + q(db_) + " --compare auto,truth --format json", dir_));
+  std::map<std::string, std::pair<int, int>> summed;  // label -> (events, agreed), own kinds
+  std::map<std::string, int> unreliable;              // label -> events of kinds below 0.6
+  for (const auto& e : c.at("entries")) {
+    const int events = e.at("events"), agreed = e.at("agreed");
+    if (e.at("raw").is_string()) continue;
+    summed[e.at("label")].first += events;
+    summed[e.at("label")].second += agreed;
+    if (!e.contains("pooled")) {
+      EXPECT_NEAR(e.at("confidence").get<double>(), (agreed + 0.5) / (events + 1), 1e-4);
+    }
+    if (e.at("confidence").get<double>() < 0.6) unreliable[e.at("label")] += events;
+  }
+  ASSERT_FALSE(summed.empty());
+  for (const auto& [label, n] : summed) {
+    const auto& l = rawReport.at(label);
+    const int decided = l.at("true_positive").get<int>() + l.at("false_positive").get<int>() +
+                        l.at("false_negative").get<int>() + l.at("true_negative").get<int>();
+    EXPECT_EQ(n.first, decided) << label;
+    EXPECT_EQ(n.second, l.at("true_positive").get<int>() + l.at("true_negative").get<int>())
+        << label;
+  }
+  // With the calibrated file: every label's suggestions agree as often as they say (on the
+  // labels they were calibrated on), and the unreliable kinds are left unknown.
+  ASSERT_EQ(cli_test::replay("suggest --db " + q(db_) + " --rules " + q(cal), dir_).exitCode, 0);
+  const auto report =
+      cli_test::replay("report --db " + q(db_) + " --compare auto,truth --format json", dir_);
+  const auto after = labelsOf(report);
+  EXPECT_LE(nlohmann::json::parse(report.out).at("suggestions").at("calibration_error"), 0.03);
+  for (const auto& [label, n] : summed) {
+    const auto& l = after.at(label);
+    EXPECT_EQ(l.at("unknown").get<int>(), rawReport.at(label).at("unknown").get<int>() +
+                                              (unreliable.count(label) ? unreliable[label] : 0))
+        << label;
+    int binned = 0;
+    for (const auto& b : l.at("reliability")) binned += b.at("suggestions").get<int>();
+    EXPECT_EQ(binned, n.first - (unreliable.count(label) ? unreliable[label] : 0)) << label;
+  }
+  const auto md = cli_test::replay("report --db " + q(db_) + " --compare auto,truth", dir_);
+  EXPECT_NE(md.out.find("| Label | Confidence | Suggestions | Mean confidence | Agreeing % |"),
+            std::string::npos);
+  EXPECT_NE(md.out.find("Expected calibration error (ECE) over all labels: "), std::string::npos);
+  const auto csv =
+      cli_test::replay("report --db " + q(db_) + " --compare auto,truth --format csv", dir_);
+  EXPECT_NE(csv.out.find("\ncalibration_error,all,,truth,"), std::string::npos);
+  EXPECT_NE(csv.out.find("\nreliability,fall,0.90-1.00,truth,"), std::string::npos);
+}
+
+TEST_F(SuggestCli, CalibrateRefusesBadInputWithOneLineAndWritesNothing) {
+  const fs::path out = dir_ / "never.json";
+  const std::string db = " --db " + q(db_);
+  expectOneLine(cli_test::replay("calibrate" + db + " --annotator auto --out " + q(out), dir_), 2,
+                "are the suggestions themselves");
+  expectOneLine(cli_test::replay("calibrate" + db + " --annotator nobody --out " + q(out), dir_), 1,
+                "no kick event labeled by 'nobody'");
+  expectOneLine(
+      cli_test::replay("calibrate" + db + " --annotator truth --game nosuch --out " + q(out), dir_),
+      1, "no game named 'nosuch'");
+  expectOneLine(
+      cli_test::replay("calibrate" + db + " --annotator truth --unknown-below 2 --out " + q(out),
+                       dir_),
+      2, "--unknown-below");
+  expectOneLine(cli_test::replay(
+                    "calibrate" + db + " --annotator truth --min-events 0 --out " + q(out), dir_),
+                2, "--min-events");
+  expectOneLine(
+      cli_test::replay(
+          "calibrate --db " + q(dir_ / "missing.db") + " --annotator truth --out " + q(out), dir_),
+      1, "no such database");
+  EXPECT_FALSE(fs::exists(dir_ / "missing.db"));
+  std::ofstream(dir_ / "bad-cal.json") << R"({"format": "kicklab-suggestion-rules", "version": 1,
+      "calibration": {"entries": [{"label": "pushd", "value": "yes", "raw": 0.9, "events": 1,
+      "agreed": 1, "confidence": 0.75}]}})";
+  expectOneLine(cli_test::replay("calibrate" + db + " --annotator truth --rules " +
+                                     q(dir_ / "bad-cal.json") + " --out " + q(out),
+                                 dir_),
+                1, "calibration.entries[0].label: unknown label 'pushd'");
+  expectOneLine(cli_test::replay("suggest" + db + " --rules " + q(dir_ / "bad-cal.json"), dir_), 1,
+                "calibration.entries[0].label: unknown label 'pushd'");
+  EXPECT_FALSE(fs::exists(out));
+  expectOneLine(cli_test::replay("calibrate" + db + " --annotator truth --out " +
+                                     q(dir_ / "no-such-dir" / "x.json"),
+                                 dir_),
+                1, "no-such-dir");
 }
 
 }  // namespace

@@ -225,3 +225,26 @@ TEST(Report, CsvJsonAndHtml) {
 
 }  // namespace
 }  // namespace kicklab::report
+
+namespace kicklab::report {
+namespace {
+
+// Issue 27: the reliability table's bins and the expected calibration error, by hand.
+TEST(Report, ReliabilityBinsAndCalibrationError) {
+  auto bins = reliabilityBins();
+  ASSERT_EQ(bins.size(), 6u);
+  EXPECT_DOUBLE_EQ(bins[0].from, 0.0);
+  EXPECT_DOUBLE_EQ(bins[0].to, 0.5);
+  EXPECT_DOUBLE_EQ(bins[5].from, 0.9);
+  EXPECT_DOUBLE_EQ(bins[5].to, 1.0);
+  EXPECT_FALSE(calibrationError(bins));
+  // 10 suggestions at 0.95, 8 agreeing: |0.8 - 0.95| = 0.15; 30 at 0.7, 21 agreeing: 0.
+  bins[5] = {0.9, 1.0, 10, 8, 9.5};
+  bins[3] = {0.7, 0.8, 30, 21, 21.0};
+  EXPECT_DOUBLE_EQ(*bins[5].meanConfidence(), 0.95);
+  EXPECT_DOUBLE_EQ(*bins[5].share(), 0.8);
+  EXPECT_NEAR(*calibrationError(bins), (10 * 0.15 + 30 * 0.0) / 40, 1e-12);
+}
+
+}  // namespace
+}  // namespace kicklab::report

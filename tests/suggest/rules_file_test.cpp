@@ -23,6 +23,16 @@ TEST(SuggestionRulesFile, TheShippedRulesLoad) {
   EXPECT_LT(r->moved.stillM, r->moved.movedM);
   EXPECT_LE(r->noBall.teammatesOnM, r->noBall.teammatesOffM);
   EXPECT_DOUBLE_EQ(r->beforeKickS, 0.3);
+  // Issue 27: calibrated, and it says from what.
+  EXPECT_FALSE(r->calibration.empty());
+  ASSERT_FALSE(r->calibration.source.empty());
+  EXPECT_NE(r->calibration.source.back().find("bench/suggest/calibration.sh"), std::string::npos);
+  for (const auto& e : r->calibration.entries) {
+    EXPECT_LE(e.agreed, e.events) << e.label;
+    if (!e.pooled) {
+      EXPECT_NEAR(e.confidence, (e.agreed + 0.5) / (e.events + 1), 1e-4) << e.label;
+    }
+  }
 }
 
 TEST(SuggestionRulesFile, AMinimalFileTakesTheDefaultsAndABomIsNoContent) {

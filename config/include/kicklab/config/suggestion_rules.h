@@ -11,6 +11,35 @@
 
 namespace kicklab::config {
 
+/// How often each kind of suggestion agreed with a person's labels, measured by `replay
+/// calibrate` (section "calibration" of the rules file): the confidence a suggestion is stored
+/// with. A suggestion is one rule's answer, known by its label, its value and the confidence the
+/// rule gives it (`raw`); every such kind seen in the calibration data has an entry.
+struct SuggestionCalibration {
+  struct Entry {
+    std::string label;        ///< a label of suggestionLabels()
+    bool yes = false;         ///< the suggested value (yes or no)
+    double raw = -1.0;        ///< the rule's own confidence; < 0: any raw not listed for this value
+    int events = 0;           ///< suggestions of this kind in the calibration data
+    int agreed = 0;           ///< of them, how many the person's label agreed with
+    double confidence = 0.0;  ///< the calibrated confidence: (agreed + 0.5) / (events + 1)
+    bool pooled = false;      ///< too few events of its own: the share of the label and value
+  };
+  std::vector<Entry> entries;
+  /// A suggestion whose calibrated confidence is below this is stored as unknown: its evidence
+  /// cannot tell yes from no reliably enough.
+  double unknownBelow = 0.6;
+  /// Kinds with fewer events take their label's and value's pooled share.
+  int minEvents = 20;
+  /// Where the numbers came from, one line each (annotator, database, games, events, when).
+  std::vector<std::string> source;
+
+  bool empty() const { return entries.empty(); }
+  /// The entry for a `yes` (or no) of `label` at raw confidence `raw` (within 5e-5): its own,
+  /// else the value's catch-all (raw < 0); nullptr when the label and value were never seen.
+  const Entry* find(const std::string& label, bool yes, double raw) const;
+};
+
 struct SuggestionRules {
   std::string name = "default";
   int version = 1;
@@ -77,11 +106,17 @@ struct SuggestionRules {
     /// set going by someone else: the out is not this kick's.
     double restBinS = 0.5, restM = 0.05, movedAgainM = 0.25;
   } gameController;
+  SuggestionCalibration calibration;  ///< empty: the rules' own confidences are stored
 };
+
+/// The labels the suggestion rules decide, in the default scheme's order.
+const std::vector<std::string>& suggestionLabels();
 
 /// Loads rules by name (dataDir()/NAME.json) or path; errors name the file and the key path.
 core::Result<SuggestionRules> loadSuggestionRules(const std::string& nameOrPath);
 core::Result<SuggestionRules> parseSuggestionRules(const std::string& json,
                                                    const std::string& source);
+/// The path `nameOrPath` names (as loadSuggestionRules resolves it).
+std::string suggestionRulesPath(const std::string& nameOrPath);
 
 }  // namespace kicklab::config

@@ -24,8 +24,9 @@ struct GcPlacement {
   /// Every event as "gc:<kind>" at the video time the operator entered it.
   std::vector<VideoMoment> moments;
   int whistlesPaired = 0;  ///< whistled events (PLAYING, goal, FINISHED) paired with a whistle
-  /// s, 1-sigma uncertainty of the GameController → video offset: the spread of the operator's
-  /// reaction over the paired whistles / sqrt(n); 0 when the placement rests on READY only.
+  /// s, 95 % bound of the GameController → video offset: 1.96 × the spread of the operator's
+  /// reaction over the paired whistles (at least 0.2 s) / sqrt(n); 0.3 s for one whistle; 0
+  /// when the placement rests on READY only.
   double uncertainty = 0.0;
   std::string basis;  ///< one line: what the placement rests on
   /// s: the log's time resolution. The Java GameController writes whole seconds, truncated

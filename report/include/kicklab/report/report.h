@@ -82,6 +82,24 @@ struct KickPoint {
   KickOutcome outcome = KickOutcome::kZero;
 };
 
+/// The decided suggestions of one label whose confidence lies in [from, to) (the last bin
+/// takes 1.0 too), and how many of them the person's label agreed with.
+struct ReliabilityBin {
+  double from = 0.0, to = 0.0;
+  int suggestions = 0;
+  int agreed = 0;
+  double confidenceSum = 0.0;
+  std::optional<double> meanConfidence() const;
+  std::optional<double> share() const;  ///< agreed / suggestions
+};
+
+/// The bins of a reliability table: [0, 0.5), [0.5, 0.6), ..., [0.9, 1.0].
+std::vector<ReliabilityBin> reliabilityBins();
+
+/// Expected calibration error of `bins`: the suggestions' weighted mean of |share agreeing −
+/// mean confidence| per bin; nullopt without suggestions.
+std::optional<double> calibrationError(const std::vector<ReliabilityBin>& bins);
+
 /// How far the suggestions agree with one person on one label, over the events the person
 /// labeled. Counts compare decided suggestions (yes/no) with the person's label; `unknown`
 /// counts the events the suggestion left to the person.
@@ -95,6 +113,8 @@ struct SuggestionAgreement {
   std::optional<double> precision() const;  ///< TP / (TP + FP)
   std::optional<double> recall() const;     ///< TP / (TP + FN)
   std::optional<double> kappa;              ///< Cohen's, over the decided events
+  /// The decided suggestions by confidence: does a confidence c agree c of the time?
+  std::vector<ReliabilityBin> reliability = reliabilityBins();
 };
 
 /// One label where the suggestion and the person differ.
@@ -117,6 +137,8 @@ struct SuggestionComparison {
   int labelsSet = 0, changesAfterAccept = 0;
   std::vector<SuggestionAgreement> labels;
   std::vector<SuggestionDisagreement> disagreements;
+  /// Every label's decided suggestions together, by confidence.
+  std::vector<ReliabilityBin> reliability = reliabilityBins();
 };
 
 struct Report {

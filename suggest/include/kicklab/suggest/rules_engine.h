@@ -47,6 +47,11 @@ struct KickOnClock {
 /// The labels the rules know, in the default scheme's order.
 const std::vector<std::string>& suggestedLabels();
 
+/// `g` with its confidence taken from `calibration` (config::SuggestionCalibration): the
+/// share of its kind that agreed with a person's labels; a kind below unknownBelow becomes
+/// unknown, its evidence saying why. Unchanged when the kind was never calibrated.
+void calibrate(db::Suggestion& g, const config::SuggestionCalibration& calibration);
+
 /// Suggestions for `kick`; `kicks` are all kick events of the game (to find the next kick).
 /// `rulesName` is stored with each suggestion ("NAME vVERSION").
 std::vector<db::Suggestion> suggestLabels(const KickOnClock& kick,

@@ -43,6 +43,10 @@ core::Result<GameInput> gatherEvidence(db::Database& db, const db::Game& game,
                                        const std::function<void(const std::string&)>& report,
                                        pipeline::MediaLocator* media = nullptr);
 
+/// Our side ("home" / "away", "" unknown) from where the goals fell: before a goal the robots
+/// saw the ball near the goal it went into; near the opponent goal (x > 0) the goal is ours.
+std::string ownSideFromGoals(const GameEvidence& ev, const core::FieldGeometry& field);
+
 struct SuggestOptions {
   std::string game;                                ///< only this game (name); "" = all games
   std::function<void(const std::string&)> report;  ///< problems, one line each
