@@ -1,6 +1,7 @@
 #include "kicklab/pipeline/import.h"
 
 #include "kicklab/base/content_hash.h"
+#include "kicklab/base/parallel_for.h"
 #include "kicklab/pipeline/label_archive.h"
 
 #include <sys/stat.h>
@@ -10,6 +11,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <mutex>
+#include <optional>
 
 #include "kicklab/config/kick_rules_file.h"
 #include "kicklab/config/presets.h"
@@ -222,43 +226,68 @@ core::Result<std::string> fileFingerprint(const fs::path& path) {
 
 namespace {
 
-// Imports one robot log in one savepoint of the import; problems go to `summary`, nothing
-// half-done stays.
-core::Status importRobotLog(const fs::path& path, std::int64_t gameId, db::Database& db,
-                            const log::KickRules& rules, const ImportOptions& options,
-                            ImportSummary& summary) {
-  std::vector<std::string> problems;
-  auto reader =
-      log::LogReader::open(path, [&](const log::LogProblem& p) { problems.push_back(p.message); });
-  if (!reader) return core::Error{reader.error()};
-  const log::LogAnalysis analysis = log::analyzeLog(
-      *reader, rules, [&](const log::LogProblem& p) { problems.push_back(p.message); });
-  for (auto& p : problems) {
-    if (options.report) options.report(p);
-    summary.problems.push_back(p);
-  }
-  if (analysis.states.empty()) return core::Error{path.string() + ": no readable behavior frame"};
+// What reading one robot log found, before anything is stored.
+struct ReadLog {
+  std::string error;                  ///< not empty: the log is skipped for this reason
+  std::vector<std::string> problems;  ///< damaged places, one line each
+  db::RobotLog record;                ///< all but gameId
+  std::vector<log::KickEvent> events;
+  std::size_t frames = 0;
+};
 
+ReadLog readRobotLog(const fs::path& path, const log::KickRules& rules) {
+  ReadLog out;
+  auto reader = log::LogReader::open(
+      path, [&](const log::LogProblem& p) { out.problems.push_back(p.message); });
+  if (!reader) {
+    out.error = reader.error();
+    return out;
+  }
+  const log::LogAnalysis analysis = log::analyzeLog(
+      *reader, rules, [&](const log::LogProblem& p) { out.problems.push_back(p.message); });
+  if (analysis.states.empty()) {
+    out.error = path.string() + ": no readable behavior frame";
+    return out;
+  }
   auto hash = fileFingerprint(path);
-  if (!hash) return core::Error{hash.error()};
-  db::RobotLog record;
-  record.gameId = gameId;
+  if (!hash) {
+    out.error = hash.error();
+    return out;
+  }
+  db::RobotLog& record = out.record;
   record.path = fs::absolute(path).lexically_normal().string();
   record.contentHash = *hash;
   std::error_code sizeError;
   record.sizeBytes = static_cast<std::int64_t>(fs::file_size(path, sizeError));
-  if (sizeError) return core::Error{path.string() + ": " + sizeError.message()};
+  if (sizeError) {
+    out.error = path.string() + ": " + sizeError.message();
+    return out;
+  }
   parseRobotFolder(path.parent_path().filename().string(), record.playerNumber, record.robotName);
   record.firstFrame = analysis.states.front().frame;
   record.lastFrame = analysis.states.back().frame;
   record.beginMs = analysis.states.front().timeMs;
   record.endMs = analysis.states.back().timeMs;
+  out.events = analysis.events;
+  out.frames = analysis.states.size();
+  return out;
+}
 
+// Stores one robot log read before in one savepoint of the import; problems go to `summary`,
+// nothing half-done stays.
+core::Status storeRobotLog(const fs::path& path, ReadLog read, std::int64_t gameId,
+                           db::Database& db, const ImportOptions& options, ImportSummary& summary) {
+  for (auto& p : read.problems) {
+    if (options.report) options.report(p);
+    summary.problems.push_back(p);
+  }
+  if (!read.error.empty()) return core::Error{read.error};
+  read.record.gameId = gameId;
   auto tx = db.begin();
   if (!tx) return core::Error{tx.error()};
-  auto logId = db.upsertRobotLog(record);
+  auto logId = db.upsertRobotLog(read.record);
   if (!logId) return core::Error{logId.error()};
-  for (const log::KickEvent& e : analysis.events) {
+  for (const log::KickEvent& e : read.events) {
     db::KickEvent k;
     k.robotLogId = *logId;
     k.beginFrame = e.beginFrame;
@@ -280,9 +309,125 @@ core::Status importRobotLog(const fs::path& path, std::int64_t gameId, db::Datab
   if (auto s = tx->commit(); !s) return core::Error{s.error()};
   ++summary.robotLogs;
   if (options.report)
-    options.report(path.string() + ": " + std::to_string(analysis.states.size()) + " frames, " +
-                   std::to_string(analysis.events.size()) + " events");
+    options.report(path.string() + ": " + std::to_string(read.frames) + " frames, " +
+                   std::to_string(read.events.size()) + " events");
   return core::Ok{};
+}
+
+// What reading one video file found: its check, and what identifies it on another machine.
+struct ReadVideo {
+  std::optional<core::Result<video::VideoCheck>> check;
+  std::string error;  ///< size, mtime or hash could not be read
+  std::int64_t sizeBytes = 0, mtimeNs = 0;
+  std::string hash;
+};
+
+ReadVideo readVideo(const fs::path& file) {
+  ReadVideo out;
+  out.check = video::checkVideo(file.string());
+  if (!*out.check) return out;
+  std::error_code ec;
+  out.sizeBytes = static_cast<std::int64_t>(fs::file_size(file, ec));
+  const auto mtime = unixMtimeNs(file.string(), ec);
+  if (ec) {
+    out.error = file.string() + ": " + ec.message();
+    return out;
+  }
+  out.mtimeNs = mtime;
+  auto hash = fileFingerprint(file);
+  if (!hash)
+    out.error = hash.error();
+  else
+    out.hash = *hash;
+  return out;
+}
+
+// What reading one GameController log found.
+struct ReadGcLog {
+  std::string error;
+  std::int64_t sizeBytes = 0;
+  std::string hash;
+};
+
+ReadGcLog readGcLog(const fs::path& gc) {
+  ReadGcLog out;
+  if (std::error_code ec; !fs::is_regular_file(gc, ec)) {
+    out.error = gc.string() + ": " +
+                (fs::exists(fs::symlink_status(gc, ec)) && !fs::exists(gc, ec)
+                     ? std::string("dangling symbolic link")
+                     : std::string("not a regular file"));
+    return out;
+  }
+  std::error_code ec;
+  const auto size = fs::file_size(gc, ec);
+  auto hash = fileFingerprint(gc);
+  if (ec || !hash) {
+    out.error = ec ? gc.string() + ": " + ec.message() : hash.error();
+    return out;
+  }
+  out.sizeBytes = static_cast<std::int64_t>(size);
+  out.hash = *hash;
+  return out;
+}
+
+// Every file of the folder read before anything is stored, on `options.threads` threads; each
+// result in its own slot, so the database is written in the folder's order whatever ran first.
+struct ReadFolder {
+  std::vector<std::vector<ReadLog>> logs;   // [game][log]
+  std::map<std::string, ReadVideo> videos;  // by path
+  std::vector<std::vector<ReadGcLog>> gcLogs;
+};
+
+ReadFolder readFolder(const std::vector<DiscoveredGame>& games, const log::KickRules& rules,
+                      const ImportOptions& options) {
+  struct Item {
+    int kind;  // 0 log, 1 video, 2 GameController log
+    std::size_t game, index;
+    fs::path path;
+    std::uint64_t bytes;
+  };
+  std::vector<Item> items;
+  ReadFolder out;
+  out.logs.resize(games.size());
+  out.gcLogs.resize(games.size());
+  ImportProgress progress;
+  const auto sizeOf = [](const fs::path& p) {
+    std::error_code ec;
+    const auto n = fs::file_size(p, ec);
+    return ec ? std::uint64_t{0} : static_cast<std::uint64_t>(n);
+  };
+  for (std::size_t g = 0; g < games.size(); ++g) {
+    out.logs[g].resize(games[g].robotLogs.size());
+    out.gcLogs[g].resize(games[g].gcLogs.size());
+    for (std::size_t i = 0; i < games[g].robotLogs.size(); ++i)
+      items.push_back({0, g, i, games[g].robotLogs[i], sizeOf(games[g].robotLogs[i])});
+    for (std::size_t i = 0; i < games[g].videos.size(); ++i)
+      items.push_back({1, g, i, games[g].videos[i], sizeOf(games[g].videos[i])});
+    for (std::size_t i = 0; i < games[g].gcLogs.size(); ++i)
+      items.push_back({2, g, i, games[g].gcLogs[i], sizeOf(games[g].gcLogs[i])});
+  }
+  // The largest first: the last file to finish is then a small one.
+  std::stable_sort(items.begin(), items.end(),
+                   [](const Item& a, const Item& b) { return a.bytes > b.bytes; });
+  progress.totalFiles = static_cast<int>(items.size());
+  for (const Item& i : items) progress.totalBytes += i.bytes;
+  std::vector<std::optional<ReadVideo>> videos(items.size());
+  std::mutex mutex;
+  base::parallelFor(items.size(), options.threads, [&](std::size_t k) {
+    const Item& item = items[k];
+    if (item.kind == 0) out.logs[item.game][item.index] = readRobotLog(item.path, rules);
+    if (item.kind == 1) videos[k] = readVideo(item.path);
+    if (item.kind == 2) out.gcLogs[item.game][item.index] = readGcLog(item.path);
+    if (options.progress) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      ++progress.files;
+      progress.bytes += item.bytes;
+      options.progress(progress);
+    }
+  });
+  for (std::size_t k = 0; k < items.size(); ++k)
+    if (videos[k]) out.videos.emplace(items[k].path.string(), std::move(*videos[k]));
+  return out;
 }
 
 }  // namespace
@@ -293,6 +438,7 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
   if (!games) return core::Error{games.error()};
   auto rules = config::loadKickRules();
   if (!rules) return core::Error{rules.error()};
+  ReadFolder read = readFolder(*games, *rules, options);
 
   // The whole import is one transaction (each robot log a savepoint of it, so a skipped log
   // leaves nothing behind): an interrupted or failed import stores nothing.
@@ -304,7 +450,8 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
     summary.problems.push_back(problem);
     if (options.report) options.report(problem + " (skipped)");
   };
-  for (const DiscoveredGame& g : *games) {
+  for (std::size_t gi = 0; gi < games->size(); ++gi) {
+    const DiscoveredGame& g = (*games)[gi];
     db::Game game;
     game.name = g.name;
     game.half = g.half;
@@ -320,7 +467,7 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
     // in part is stored with a problem naming how much of it is usable.
     std::vector<std::string> files;
     for (const fs::path& v : g.videos) {
-      auto check = video::checkVideo(v.string());
+      const auto& check = *read.videos.at(v.string()).check;
       if (!check) {
         skip(check.error());
         continue;
@@ -366,24 +513,17 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
       video.gameId = *gameId;
       bool readable = true;
       for (const std::string& file : chapters) {
-        std::error_code ec;
+        const ReadVideo& r = read.videos.at(file);
+        if (!r.error.empty()) {
+          skip(r.error);
+          readable = false;
+          break;
+        }
         db::VideoChapter c;
         c.path = fs::absolute(file).lexically_normal().string();
-        c.sizeBytes = static_cast<std::int64_t>(fs::file_size(file, ec));
-        const auto mtime = unixMtimeNs(file, ec);
-        if (ec) {
-          skip(file + ": " + ec.message());
-          readable = false;
-          break;
-        }
-        c.mtimeNs = mtime;
-        auto hash = fileFingerprint(file);
-        if (!hash) {
-          skip(hash.error());
-          readable = false;
-          break;
-        }
-        c.hash = *hash;
+        c.sizeBytes = r.sizeBytes;
+        c.mtimeNs = r.mtimeNs;
+        c.hash = r.hash;
         video.chapters.push_back(std::move(c));
       }
       if (!readable) continue;
@@ -394,31 +534,26 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
       if (auto id = db.upsertVideo(video); !id) return core::Error{id.error()};
       ++summary.videos;
     }
-    for (const fs::path& gc : g.gcLogs) {
-      if (std::error_code ec; !fs::is_regular_file(gc, ec)) {
-        skip(gc.string() + ": " +
-             (fs::exists(fs::symlink_status(gc, ec)) && !fs::exists(gc, ec)
-                  ? std::string("dangling symbolic link")
-                  : std::string("not a regular file")));
+    for (std::size_t i = 0; i < g.gcLogs.size(); ++i) {
+      const fs::path& gc = g.gcLogs[i];
+      const ReadGcLog& r = read.gcLogs[gi][i];
+      if (!r.error.empty()) {
+        skip(r.error);
         continue;
       }
       // Size and hash (schema v7) let another machine find its own copy (media.h).
-      std::error_code ec;
-      const auto size = fs::file_size(gc, ec);
-      auto hash = fileFingerprint(gc);
-      if (ec || !hash) {
-        skip(ec ? gc.string() + ": " + ec.message() : hash.error());
-        continue;
-      }
       if (auto id =
               db.upsertGameFile({0, *gameId, "gc_log", fs::absolute(gc).lexically_normal().string(),
-                                 static_cast<std::int64_t>(size), *hash});
+                                 r.sizeBytes, r.hash});
           !id)
         return core::Error{id.error()};
       ++summary.gcLogs;
     }
-    for (const fs::path& l : g.robotLogs)
-      if (auto s = importRobotLog(l, *gameId, db, *rules, options, summary); !s) skip(s.error());
+    for (std::size_t i = 0; i < g.robotLogs.size(); ++i)
+      if (auto s = storeRobotLog(g.robotLogs[i], std::move(read.logs[gi][i]), *gameId, db, options,
+                                 summary);
+          !s)
+        skip(s.error());
     // Labels of this half imported from the labeling tool's archive before its logs: onto the
     // logs' own events now (label_archive.h).
     auto joined = joinLabelArchive(db, *gameId);

@@ -228,6 +228,16 @@ core::Result<SyncResult> autoSync(const std::vector<LogMoment>& log,
   for (const auto& a : fit->anchors) used += a.used;
   fit->basis = std::to_string(used) + " whistles heard by the robot";
   fit->uncertainty = used > 0 ? std::max(fit->rms, 1.0 / 60.0) / std::sqrt(double(used)) : 0.0;
+  if (used == 1) {
+    // One whistle fixes the offset only: the clock's drift (not measured, up to kTypicalDrift)
+    // moves the mapping the farther from it, up to the log's first and last moment.
+    double at = 0.0;
+    for (const auto& a : fit->anchors)
+      if (a.used) at = a.logTime;
+    double reach = 0.0;
+    for (const auto& l : log) reach = std::max(reach, std::abs(l.time - at));
+    fit->uncertainty = std::hypot(fit->uncertainty, kTypicalDrift * reach);
+  }
   for (auto& a : weak) {
     a.videoTime += interval / 2.0;
     a.residual = a.videoTime - fit->toVideo(a.logTime);

@@ -6,12 +6,14 @@
 #include "created_files.h"
 #include "kicklab/db/database.h"
 #include "kicklab/pipeline/import.h"
+#include "progress_bar.h"
 
 namespace kicklab::cli {
 void addImportCommand(CLI::App& app, int& exitCode) {
   struct Options {
     std::string dir, db, group, event;
     bool quiet = false;
+    int threads = 0;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd =
@@ -24,6 +26,10 @@ void addImportCommand(CLI::App& app, int& exitCode) {
       ->check(keptDatabase());
   cmd->add_option("--group", opt->group, "Group tag for reports, e.g. old/new or GO15/RC15");
   cmd->add_option("--event", opt->event, "Competition name (default: guessed from the name)");
+  cmd->add_option("--threads", opt->threads,
+                  "Threads reading the files (0: all cores); what is stored does not depend on it")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
   cmd->add_flag("--quiet,-q", opt->quiet, "No progress lines on stderr");
   cmd->callback([opt, &exitCode] {
     // The game folder is checked before the database is touched: a wrong folder never leaves
@@ -40,7 +46,16 @@ void addImportCommand(CLI::App& app, int& exitCode) {
       pipeline::ImportOptions options;
       options.group = opt->group;
       options.event = opt->event;
-      if (!opt->quiet) options.report = [](const std::string& line) { std::cerr << line << "\n"; };
+      ProgressBar bar("import: reading", opt->quiet);
+      options.threads = opt->threads;
+      options.progress = [&bar](const pipeline::ImportProgress& p) {
+        bar.update(p.files, p.totalFiles, p.bytes, p.totalBytes);
+      };
+      if (!opt->quiet)
+        options.report = [&bar](const std::string& line) {
+          bar.finish();
+          std::cerr << line << "\n";
+        };
       return pipeline::importGames(opt->dir, *db, options);
     }();  // the database is closed here, before a failed run removes what it created
     if (!summary) {

@@ -58,7 +58,7 @@ class ChapteredPlayer : public ::testing::Test {
     {
       auto db = db::Database::open(dbPath);
       ASSERT_TRUE(db) << db.error();
-      auto imported = pipeline::importGames(demo, *db, {"new", "", {}});
+      auto imported = pipeline::importGames(demo, *db, {"new", "", {}, 0, {}});
       ASSERT_TRUE(imported) << imported.error();
       ASSERT_EQ(imported->videos, 1);
     }

@@ -106,7 +106,7 @@ TEST_F(DemoGame, WritesTheArchiveLayout) {
 void expectImportedEventsMatchTheTruthKicks(const fs::path& game, const nlohmann::json& truth) {
   auto db = db::Database::open(":memory:");
   ASSERT_TRUE(db) << db.error();
-  auto summary = pipeline::importGames(game, *db, {"new", "", {}});
+  auto summary = pipeline::importGames(game, *db, {"new", "", {}, 0, {}});
   ASSERT_TRUE(summary) << summary.error();
   EXPECT_EQ(summary->robotLogs, 5);
   EXPECT_EQ(summary->skipped, 0);
@@ -135,7 +135,7 @@ TEST_F(DemoGame, TruthLabelsAreTheLabelingToolsFormat) {
   ASSERT_EQ(status_, "");
   auto db = db::Database::open(":memory:");
   ASSERT_TRUE(db) << db.error();
-  ASSERT_TRUE(pipeline::importGames(game(), *db, {"new", "", {}}));
+  ASSERT_TRUE(pipeline::importGames(game(), *db, {"new", "", {}, 0, {}}));
   int annotations = 0;
   std::map<std::string, std::string> files;  // robot folder → labels-truth.json text
   for (const auto& r : truth_["robots"]) {
@@ -175,7 +175,7 @@ TEST_F(DemoGame, TruthLabelsAreTheLabelingToolsFormat) {
 void expectReplayAgreesWithTheLoggedDecisions(const fs::path& game) {
   auto db = db::Database::open(":memory:");
   ASSERT_TRUE(db);
-  ASSERT_TRUE(pipeline::importGames(game, *db, {"new", "", {}}));
+  ASSERT_TRUE(pipeline::importGames(game, *db, {"new", "", {}, 0, {}}));
   pipeline::RunOptions o;
   o.params = *config::loadPreset("rc15");
   pipeline::RunSummary same, other;
@@ -201,7 +201,7 @@ TEST_F(DemoGame, ResultsDoNotDependOnTheThreadCount) {
   ASSERT_EQ(status_, "");
   auto db = db::Database::open(":memory:");
   ASSERT_TRUE(db);
-  ASSERT_TRUE(pipeline::importGames(game(), *db, {"new", "", {}}));
+  ASSERT_TRUE(pipeline::importGames(game(), *db, {"new", "", {}, 0, {}}));
   pipeline::RunOptions o;
   o.params = *config::loadPreset("rc15");
   o.events = pipeline::EventSelection::Decisions;
@@ -278,7 +278,7 @@ TEST_F(DemoGame, SyncRecoversTheTrueClocksFromAutomaticAnchors) {
   ASSERT_EQ(status_, "");
   auto db = db::Database::open(":memory:");
   ASSERT_TRUE(db);
-  ASSERT_TRUE(pipeline::importGames(game(), *db, {"new", "", {}}));
+  ASSERT_TRUE(pipeline::importGames(game(), *db, {"new", "", {}, 0, {}}));
   auto synced = pipeline::syncGames(*db, {});
   ASSERT_TRUE(synced) << synced.error();
   ASSERT_EQ(synced->size(), 5u);
@@ -459,7 +459,7 @@ TEST_F(DemoGame2015, SyncRecoversTheTrueClocksFromGameControllerStates) {
   EXPECT_EQ(truth_["log_style"], "2015");
   auto db = db::Database::open(":memory:");
   ASSERT_TRUE(db);
-  ASSERT_TRUE(pipeline::importGames(game(), *db, {"new", "", {}}));
+  ASSERT_TRUE(pipeline::importGames(game(), *db, {"new", "", {}, 0, {}}));
   auto synced = pipeline::syncGames(*db, {});
   ASSERT_TRUE(synced) << synced.error();
   ASSERT_EQ(synced->size(), 5u);
@@ -596,7 +596,7 @@ TEST_F(ChapteredDemo, ImportRegistersOneVideoWithBothChapters) {
   ASSERT_TRUE(db);
   std::vector<std::string> lines;
   auto summary = pipeline::importGames(
-      chaptered_, *db, {"new", "", [&](const std::string& l) { lines.push_back(l); }});
+      chaptered_, *db, {"new", "", [&](const std::string& l) { lines.push_back(l); }, 0, {}});
   ASSERT_TRUE(summary) << summary.error();
   EXPECT_EQ(summary->videos, 1);
   EXPECT_EQ(summary->skipped, 0);
@@ -610,7 +610,7 @@ TEST_F(ChapteredDemo, ImportRegistersOneVideoWithBothChapters) {
   EXPECT_NE(lines.front().find("1 videos, GH010042.MP4 in 2 chapters"), std::string::npos)
       << lines.front();
   // Re-importing changes nothing.
-  auto again = pipeline::importGames(chaptered_, *db, {"new", "", {}});
+  auto again = pipeline::importGames(chaptered_, *db, {"new", "", {}, 0, {}});
   ASSERT_TRUE(again);
   EXPECT_EQ(db->videos(db->games()->front().id)->size(), 1u);
 }
@@ -634,7 +634,7 @@ std::map<int, pipeline::SyncResult> syncedClocks(const fs::path& game) {
   auto db = db::Database::open(":memory:");
   EXPECT_TRUE(db);
   if (!db) return out;
-  EXPECT_TRUE(pipeline::importGames(game, *db, {"new", "", {}}));
+  EXPECT_TRUE(pipeline::importGames(game, *db, {"new", "", {}, 0, {}}));
   auto synced = pipeline::syncGames(*db, {});
   EXPECT_TRUE(synced) << synced.error();
   if (!synced) return out;
@@ -653,7 +653,7 @@ TEST_F(ChapteredDemo, SyncGivesTheOneFileClocksWithinAFrame) {
   ASSERT_EQ(joined.size(), 5u);
   auto db = db::Database::open(":memory:");
   ASSERT_TRUE(db);
-  ASSERT_TRUE(pipeline::importGames(chaptered_, *db, {"new", "", {}}));
+  ASSERT_TRUE(pipeline::importGames(chaptered_, *db, {"new", "", {}, 0, {}}));
   auto logs = db->robotLogs(db->games()->front().id);
   ASSERT_TRUE(logs);
   std::printf(
@@ -772,7 +772,7 @@ TEST(ChapterImport, AMissingGoProChapterIsReported) {
   fs::copy_file(first, dir / "game" / "videos" / "GH030042.MP4");
   auto db = db::Database::open(":memory:");
   ASSERT_TRUE(db);
-  auto summary = pipeline::importGames(dir / "game", *db, {"", "", {}});
+  auto summary = pipeline::importGames(dir / "game", *db, {"", "", {}, 0, {}});
   ASSERT_TRUE(summary) << summary.error();
   EXPECT_EQ(summary->videos, 1);
   ASSERT_EQ(summary->problems.size(), 1u);

@@ -247,7 +247,8 @@ TEST(VideoInput, ImportStoresOnlyUsableVideosAndNamesTheRest) {
   // good.mp4 and half.mp4 are stored; the four others are named and skipped.
   EXPECT_NE(r.out.find("1 robot logs, 2 videos"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("skipped 4 file(s)"), std::string::npos) << r.out;
-  expectOnlyKickLabLines(r, 7);  // 4 skipped, 1 truncated, the game, the robot log
+  // 4 skipped, 1 truncated, the game, the robot log, the progress line at the end of reading
+  expectOnlyKickLabLines(r, 8);
   const std::vector<std::pair<std::string, std::string>> said = {
       {"notes.mp4", ": cannot open as video: "},
       {"empty.mov", ": empty file (0 bytes) (skipped)"},

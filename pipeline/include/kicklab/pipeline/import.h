@@ -3,6 +3,7 @@
 // of DESIGN.md §3), indexes every robot log, extracts its kick events and stores it all in the
 // database. Re-importing is idempotent (natural keys; labels are never touched).
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -33,11 +34,23 @@ struct DiscoveredGame {
 /// Error when `dir` does not exist or holds no game.
 core::Result<std::vector<DiscoveredGame>> discoverGames(const std::filesystem::path& dir);
 
+/// How far the reading of a folder's files has come (ImportOptions::progress).
+struct ImportProgress {
+  int files = 0, totalFiles = 0;
+  std::uint64_t bytes = 0, totalBytes = 0;
+};
+
 struct ImportOptions {
   std::string group;  ///< group tag for the games ("" keeps a stored tag)
   std::string event;  ///< competition name; "" = guessed from the game name (e.g. "RC15")
-  /// Progress and problems, one line each (file and place named), e.g. to stderr.
+  /// Progress and problems, one line each (file and place named), e.g. to stderr; called on
+  /// the calling thread, in the folder's order, whatever `threads` is.
   std::function<void(const std::string&)> report;
+  /// Files are read (indexed, analysed, checked, hashed) on this many threads; 0 = all cores.
+  /// What is stored does not depend on it: the database is written afterwards, in order.
+  int threads = 0;
+  /// After each file read, from any reading thread (calls are serialised).
+  std::function<void(const ImportProgress&)> progress;
 };
 
 struct ImportSummary {

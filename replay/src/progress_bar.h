@@ -1,0 +1,68 @@
+#pragma once
+// Progress of a long command on stderr (issue 28): on a terminal one line redrawn in place
+// (files, MB, ETA) at most ten times a second and erased at the end; otherwise a plain line at
+// most every five seconds and one at the end; nothing when quiet. Not thread-safe: the caller
+// serialises update() (ImportOptions::progress is).
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+namespace kicklab::cli {
+
+class ProgressBar {
+ public:
+  ProgressBar(std::string what, bool quiet)
+      : what_(std::move(what)), quiet_(quiet), terminal_(::isatty(STDERR_FILENO) == 1) {}
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
+  ~ProgressBar() { finish(); }
+
+  void update(int files, int totalFiles, std::uint64_t bytes, std::uint64_t totalBytes) {
+    if (quiet_) return;
+    const auto now = Clock::now();
+    const bool last = files == totalFiles;
+    const auto since = now - shown_;
+    if (!last &&
+        since < (terminal_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(5000)))
+      return;
+    shown_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double share = totalBytes > 0 ? static_cast<double>(bytes) / totalBytes
+                                        : (totalFiles > 0 ? double(files) / totalFiles : 1.0);
+    char eta[32] = "";
+    if (!last && share > 0.0)
+      std::snprintf(eta, sizeof eta, ", ETA %.0f s", elapsed * (1.0 - share) / share);
+    char line[200];
+    std::snprintf(line, sizeof line, "%s: %d of %d files, %.1f of %.1f MB%s", what_.c_str(), files,
+                  totalFiles, bytes / 1e6, totalBytes / 1e6, eta);
+    if (terminal_) {
+      constexpr int kWidth = 20;
+      const int filled = static_cast<int>(share * kWidth + 0.5);
+      std::fprintf(stderr, "\r[%s%s] %s\033[K", std::string(filled, '#').c_str(),
+                   std::string(kWidth - filled, ' ').c_str(), line);
+      drawn_ = true;
+    } else {
+      std::fprintf(stderr, "%s\n", line);
+    }
+    std::fflush(stderr);
+  }
+
+  /// Erases the bar (a terminal) so that the lines after it start clean.
+  void finish() {
+    if (drawn_) std::fprintf(stderr, "\r\033[K");
+    drawn_ = false;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::string what_;
+  bool quiet_, terminal_;
+  bool drawn_ = false;
+  Clock::time_point start_ = Clock::now(), shown_ = start_;
+};
+
+}  // namespace kicklab::cli
