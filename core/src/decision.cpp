@@ -11,8 +11,20 @@
 
 namespace kicklab::core {
 
+int ActionEvaluation::sampleCount() const {
+  int n = 0;
+  for (const int c : counts) n += c;
+  return n;
+}
+
+void ActionEvaluation::dropSamples() {
+  std::vector<Vec2>().swap(ends);
+  std::vector<SampleLabel>().swap(labels);
+}
+
 double ActionEvaluation::share(SampleLabel l) const {
-  return labels.empty() ? 0.0 : double(counts[static_cast<int>(l)]) / double(labels.size());
+  const int n = sampleCount();
+  return n == 0 ? 0.0 : double(counts[static_cast<int>(l)]) / double(n);
 }
 
 double ActionEvaluation::inPlayShare() const {

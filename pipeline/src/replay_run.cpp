@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "kicklab/base/output_file.h"
+#include "kicklab/base/parallel_for.h"
 #include "kicklab/config/kick_rules_file.h"
 #include "kicklab/config/presets.h"
 #include "kicklab/db/database.h"
@@ -27,11 +28,18 @@ std::string loggedName(const std::string& s) {
   return s == "none" ? "turn" : s;
 }
 
+// A robot log whose logged decisions are replayed, and where it is on this machine.
+struct DecisionLog {
+  std::string game;
+  db::RobotLog log;
+  std::string file;
+};
+
 core::Result<std::vector<ReplayedState>> collectStates(db::Database& db, const RunOptions& o) {
   auto games = db.games();
   if (!games) return core::Error{games.error()};
   std::vector<ReplayedState> out;
-  std::optional<log::KickRules> rules;
+  std::vector<DecisionLog> decisionLogs;
   MediaLocator storedPaths;
   MediaLocator& media = o.media != nullptr ? *o.media : storedPaths;
   bool found = false;
@@ -60,32 +68,48 @@ core::Result<std::vector<ReplayedState>> collectStates(db::Database& db, const R
         }
         continue;
       }
-      if (!rules) {
-        auto r = config::loadKickRules();
-        if (!r) return core::Error{r.error()};
-        rules = std::move(*r);
-      }
       auto local = media.locate(mediaRef(l));
       if (!local) return core::Error{local.error()};
-      auto reader = log::LogReader::open(*local);
-      if (!reader) return core::Error{reader.error()};
-      const auto analysis = log::analyzeLog(*reader, *rules);
-      for (const auto& st : analysis.states) {
-        if (!st.bestAction || *st.bestAction == ActionType::None || !st.hasPose || !st.hasBall)
-          continue;
-        ReplayedState s;
-        s.game = g.name;
-        s.robot = l.playerNumber;
-        s.frame = st.frame;
-        s.logged = std::string(core::actionName(*st.bestAction));
-        s.state.robot = st.robotPose;
-        s.state.ball = st.ballField;
-        s.seed = core::Rng::deriveSeed(o.seed ^ (static_cast<std::uint64_t>(l.id) << 40), st.frame);
-        out.push_back(std::move(s));
-      }
+      decisionLogs.push_back({g.name, l, *local});
     }
   }
   if (!found && !o.game.empty()) return core::Error{db.path() + ": no game named '" + o.game + "'"};
+  if (decisionLogs.empty()) return out;
+  // Every logged decision frame: the logs are read on o.threads threads, each into its own
+  // slot, and joined in the database's order.
+  auto rules = config::loadKickRules();
+  if (!rules) return core::Error{rules.error()};
+  std::vector<std::vector<ReplayedState>> perLog(decisionLogs.size());
+  std::vector<std::string> errors(decisionLogs.size());
+  base::parallelFor(decisionLogs.size(), std::max(1, o.threads), [&](std::size_t i) {
+    const DecisionLog& d = decisionLogs[i];
+    auto reader = log::LogReader::open(d.file);
+    if (!reader) {
+      errors[i] = reader.error();
+      return;
+    }
+    const auto analysis = log::analyzeLog(*reader, *rules);
+    for (const auto& st : analysis.states) {
+      if (!st.bestAction || *st.bestAction == ActionType::None || !st.hasPose || !st.hasBall)
+        continue;
+      ReplayedState s;
+      s.game = d.game;
+      s.robot = d.log.playerNumber;
+      s.frame = st.frame;
+      s.logged = std::string(core::actionName(*st.bestAction));
+      s.state.robot = st.robotPose;
+      s.state.ball = st.ballField;
+      s.seed =
+          core::Rng::deriveSeed(o.seed ^ (static_cast<std::uint64_t>(d.log.id) << 40), st.frame);
+      perLog[i].push_back(std::move(s));
+    }
+  });
+  for (std::size_t i = 0; i < decisionLogs.size(); ++i) {
+    if (!errors[i].empty()) return core::Error{errors[i]};
+    out.insert(out.end(), std::make_move_iterator(perLog[i].begin()),
+               std::make_move_iterator(perLog[i].end()));
+    std::vector<ReplayedState>().swap(perLog[i]);
+  }
   return out;
 }
 
@@ -104,6 +128,10 @@ core::Result<std::vector<ReplayedState>> replayRun(db::Database& db, const RunOp
     for (std::size_t i = next++; i < states.size(); i = next++) {
       core::Rng rng(states[i].seed);
       states[i].decision = core::decide(states[i].state, o.field, o.params, potential, rng);
+      // A logged decision frame is only counted and written as figures, never stored with its
+      // samples: drop them at once (all of a competition's states are held until the end).
+      if (states[i].eventId == 0)
+        for (auto& ev : states[i].decision.evaluations) ev.dropSamples();
       ++done;
     }
   };

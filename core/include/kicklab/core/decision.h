@@ -65,7 +65,11 @@ struct ActionEvaluation {
   bool acceptable = false;     ///< passes eq. 3.29
   double rotation = 0.0;       ///< turn strategy only: rotation to apply first (rad)
 
-  int sampleCount() const { return static_cast<int>(labels.size()); }
+  /// Samples drawn (the sum of `counts`: still known after dropSamples()).
+  int sampleCount() const;
+  /// Frees `ends` and `labels` (the per-sample data), keeping counts and figures: for
+  /// decisions only counted or summarised (replay run over every logged state).
+  void dropSamples();
   double share(SampleLabel l) const;
   double inPlayShare() const;
 };

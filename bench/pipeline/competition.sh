@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# A whole competition (issue 28): a folder of HALVES demo halves (copies of the halves of one
+# demo seed under distinct game names, as a team's archive of a tournament), then `replay
+# import` and `replay run --events decisions` on it, each beside its baseline measured in this
+# script: `cat` of every file of the folder (import) and the core benchmark's decisions per
+# second and core (run). Wall time, CPU time and max RSS from /usr/bin/time.
+# Usage: bench/pipeline/competition.sh [BUILD_DIR=build] [HALVES=40] [MINUTES=10] [THREADS=0]
+set -euo pipefail
+build="$(cd "${1:-build}" && pwd)"
+halves="${2:-40}"
+minutes="${3:-10}"
+threads="${4:-0}"
+replay="$build/replay/replay"
+work="$(mktemp -d "${TMPDIR:-/tmp}/kicklab-competition.XXXXXX")"
+trap 'rm -rf "$work"' EXIT
+
+"$replay" demo --out "$work/demo" --minutes "$minutes" --seed 1 --size 320x180 >/dev/null 2>&1
+mkdir "$work/competition"
+i=0
+while [ "$i" -lt "$halves" ]; do
+  for half in "$work"/demo/*/; do
+    [ "$i" -lt "$halves" ] || break
+    name="$(basename "$half")"
+    cp -r "$half" "$work/competition/game$((i / 2))-${name}"
+    i=$((i + 1))
+  done
+done
+files=$(find "$work/competition" -type f | wc -l)
+bytes=$(du -sb "$work/competition" | cut -f1)
+logs=$(find "$work/competition" -name game.log | wc -l)
+echo "folder: $halves halves of $minutes minutes, $logs robot logs, $files files, $((bytes / 1000000)) MB"
+
+timed() {  # LABEL CMD...: prints LABEL wall / cpu / max RSS
+  local label="$1"; shift
+  /usr/bin/time -f "%e %U %S %M" -o "$work/time" "$@" >"$work/out" 2>"$work/err" || {
+    cat "$work/err" >&2; return 1; }
+  read -r wall user sys rss < "$work/time"
+  printf '%-34s wall %6.2f s  cpu %6.2f s  max RSS %5d MB\n' "$label" "$wall" \
+    "$(echo "$user + $sys" | bc -l)" $((rss / 1024))
+}
+find "$work/competition" -type f -exec cat {} + >/dev/null  # warm the page cache
+timed "cat (every file)" find "$work/competition" -type f -exec cat {} +
+timed "replay import --threads $threads" "$replay" import "$work/competition" --db "$work/k.db" \
+  --threads "$threads" -q
+timed "replay run --events decisions" "$replay" run --db "$work/k.db" --events decisions \
+  --threads "$threads"
+grep "replayed states" "$work/out"
+"$build/bench/core/kicklab_core_bench" --benchmark_filter=BM_DecideMidfield \
+  --benchmark_min_time=0.5 2>/dev/null | grep BM_ || true
