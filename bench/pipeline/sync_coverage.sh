@@ -3,12 +3,14 @@
 # `replay sync --check-against truth.json` on demo halves: per half the worst robot and how many
 # robots the ± covered, then per style the worst robot of all and the share covered.
 # Usage: bench/pipeline/sync_coverage.sh [BUILD_DIR=build] [MINUTES=5]
-#        (SEEDS="3 4 5 6 8 9 10 11 12 13" STYLES="2015 2019" in the environment)
+#        (SEEDS="3 4 5 6 8 9 10 11 12 13" STYLES="2015 2019" GC_LOG=auto|java|gc3 in the
+#        environment; auto: the Java program's whole-second log for 2015, GameController 3 for 2019)
 set -euo pipefail
 build="$(cd "${1:-build}" && pwd)"
 minutes="${2:-5}"
 seeds="${SEEDS:-3 4 5 6 8 9 10 11 12 13}"
 styles="${STYLES:-2015 2019}"
+gclog="${GC_LOG:-auto}"
 replay="$build/replay/replay"
 work="$(mktemp -d /tmp/kicklab-sync-coverage.XXXXXX)"
 trap 'rm -rf "$work"' EXIT
@@ -17,7 +19,7 @@ for style in $styles; do
   for seed in $seeds; do
     dir="$work/$style-$seed"
     "$replay" demo --out "$dir" --home rc15 --minutes "$minutes" --size 160x96 --log-style "$style" \
-      --seed "$seed" >/dev/null 2>&1
+      --seed "$seed" --gc-log "$gclog" >/dev/null 2>&1
     "$replay" import "$dir/rc15-demo-half1" --db "$dir/k.db" --quiet >/dev/null
     line=$("$replay" sync --db "$dir/k.db" --check-against "$dir/rc15-demo-half1/truth.json" \
       2>/dev/null | tail -1)
@@ -27,5 +29,5 @@ for style in $styles; do
     worst=$(echo "$w $worst" | awk '{print ($1 > $2) ? $1 : $2}')
     rm -rf "$dir"
   done
-  echo "style $style, $minutes-minute halves, seeds $seeds: ± covered $covered of $total robot logs; worst robot $worst ms"
+  echo "style $style, GameController log $gclog, $minutes-minute halves, seeds $seeds: ± covered $covered of $total robot logs; worst robot $worst ms"
 done

@@ -86,6 +86,7 @@ LogAnalysis analyzeLog(const LogReader& reader, const KickRules& rules,
     if (onProblem) onProblem(p);
   };
   const LogIndex& index = reader.index();
+  analysis.states.reserve(index.frames().size());  // one state per frame at most
   const auto ballId = index.nameId(BallModel::kName);
   const auto poseId = index.nameId(RobotPose::kName);
   const BehaviorModel* boundModel = nullptr;
