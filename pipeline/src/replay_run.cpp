@@ -35,7 +35,14 @@ struct DecisionLog {
   std::string file;
 };
 
-core::Result<std::vector<ReplayedState>> collectStates(db::Database& db, const RunOptions& o) {
+// The event states to replay (kicks, all) and the robot logs whose decision frames are (the
+// Decisions selection).
+struct Collected {
+  std::vector<ReplayedState> states;
+  std::vector<DecisionLog> decisionLogs;
+};
+
+core::Result<Collected> collectStates(db::Database& db, const RunOptions& o) {
   auto games = db.games();
   if (!games) return core::Error{games.error()};
   std::vector<ReplayedState> out;
@@ -74,21 +81,24 @@ core::Result<std::vector<ReplayedState>> collectStates(db::Database& db, const R
     }
   }
   if (!found && !o.game.empty()) return core::Error{db.path() + ": no game named '" + o.game + "'"};
-  if (decisionLogs.empty()) return out;
-  // Every logged decision frame: the logs are read on o.threads threads, each into its own
-  // slot, and joined in the database's order.
-  auto rules = config::loadKickRules();
-  if (!rules) return core::Error{rules.error()};
-  std::vector<std::vector<ReplayedState>> perLog(decisionLogs.size());
-  std::vector<std::string> errors(decisionLogs.size());
-  base::parallelFor(decisionLogs.size(), std::max(1, o.threads), [&](std::size_t i) {
-    const DecisionLog& d = decisionLogs[i];
+  return Collected{std::move(out), std::move(decisionLogs)};
+}
+
+// The logged decision frames of `logs`, read on `threads` threads, each log into its own slot,
+// joined in the given order.
+core::Result<std::vector<ReplayedState>> readDecisionFrames(const std::vector<DecisionLog>& logs,
+                                                            const log::KickRules& rules,
+                                                            const RunOptions& o) {
+  std::vector<std::vector<ReplayedState>> perLog(logs.size());
+  std::vector<std::string> errors(logs.size());
+  base::parallelFor(logs.size(), std::max(1, o.threads), [&](std::size_t i) {
+    const DecisionLog& d = logs[i];
     auto reader = log::LogReader::open(d.file);
     if (!reader) {
       errors[i] = reader.error();
       return;
     }
-    const auto analysis = log::analyzeLog(*reader, *rules);
+    const auto analysis = log::analyzeLog(*reader, rules);
     for (const auto& st : analysis.states) {
       if (!st.bestAction || *st.bestAction == ActionType::None || !st.hasPose || !st.hasBall)
         continue;
@@ -104,7 +114,8 @@ core::Result<std::vector<ReplayedState>> collectStates(db::Database& db, const R
       perLog[i].push_back(std::move(s));
     }
   });
-  for (std::size_t i = 0; i < decisionLogs.size(); ++i) {
+  std::vector<ReplayedState> out;
+  for (std::size_t i = 0; i < logs.size(); ++i) {
     if (!errors[i].empty()) return core::Error{errors[i]};
     out.insert(out.end(), std::make_move_iterator(perLog[i].begin()),
                std::make_move_iterator(perLog[i].end()));
@@ -113,23 +124,16 @@ core::Result<std::vector<ReplayedState>> collectStates(db::Database& db, const R
   return out;
 }
 
-}  // namespace
-
-core::Result<std::vector<ReplayedState>> replayRun(db::Database& db, const RunOptions& o,
-                                                   RunSummary& summary) {
-  auto collected = collectStates(db, o);
-  if (!collected) return collected;
-  std::vector<ReplayedState>& states = *collected;
-
-  const core::StrategicPotential potential(o.field);
-  const auto start = std::chrono::steady_clock::now();
+// Decides every state on o.threads threads (a decision frame's samples are dropped once
+// decided: it is only counted and written as figures); progress(done) from the calling thread.
+void decideAll(std::vector<ReplayedState>& states, const RunOptions& o,
+               const core::PotentialField& potential,
+               const std::function<void(std::size_t)>& progress) {
   std::atomic<std::size_t> next{0}, done{0};
   const auto work = [&] {
     for (std::size_t i = next++; i < states.size(); i = next++) {
       core::Rng rng(states[i].seed);
       states[i].decision = core::decide(states[i].state, o.field, o.params, potential, rng);
-      // A logged decision frame is only counted and written as figures, never stored with its
-      // samples: drop them at once (all of a competition's states are held until the end).
       if (states[i].eventId == 0)
         for (auto& ev : states[i].decision.evaluations) ev.dropSamples();
       ++done;
@@ -138,19 +142,90 @@ core::Result<std::vector<ReplayedState>> replayRun(db::Database& db, const RunOp
   const int threads = std::max(1, o.threads);
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  if (o.progress) {
+  if (progress) {
     // The calling thread reports progress while the pool works, then helps finish.
     std::thread worker(work);
     while (done.load() < states.size()) {
-      o.progress(done.load(), states.size());
+      progress(done.load());
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
     worker.join();
-    o.progress(states.size(), states.size());
+    progress(states.size());
   } else {
     work();
   }
   for (auto& t : pool) t.join();
+}
+
+// One replayed state counted into the summary.
+void count(const ReplayedState& s, RunSummary& summary) {
+  const std::string replayed(core::actionName(s.decision.action));
+  ++summary.states;
+  if (!s.logged.empty()) {
+    ++summary.withLogged;
+    summary.agreements += s.logged == replayed;
+    ++summary.confusion[s.logged][replayed];
+  }
+  if (!s.executed.empty() && s.executed != "turn") {
+    for (const auto& ev : s.decision.evaluations)
+      if (core::actionName(ev.type) == s.executed) {
+        ++summary.executedJudged;
+        summary.executedRisky += !ev.acceptable;
+      }
+  }
+}
+
+// Every logged decision frame, streamed: a batch of logs (two per thread) is read, decided and
+// counted, then dropped unless o.keepStates; memory is bounded by a batch, whatever the number
+// of logs. Nothing is stored in the database (decision frames are not events).
+core::Result<std::vector<ReplayedState>> replayDecisionFrames(const std::vector<DecisionLog>& logs,
+                                                              const RunOptions& o,
+                                                              RunSummary& summary) {
+  std::vector<ReplayedState> kept;
+  if (logs.empty()) return kept;
+  auto rules = config::loadKickRules();
+  if (!rules) return core::Error{rules.error()};
+  const core::StrategicPotential potential(o.field);
+  const std::size_t batch = 2 * static_cast<std::size_t>(std::max(1, o.threads));
+  double seconds = 0.0;
+  for (std::size_t b = 0; b < logs.size(); b += batch) {
+    const std::vector<DecisionLog> some(
+        logs.begin() + static_cast<std::ptrdiff_t>(b),
+        logs.begin() + static_cast<std::ptrdiff_t>(std::min(logs.size(), b + batch)));
+    auto states = readDecisionFrames(some, *rules, o);
+    if (!states) return core::Error{states.error()};
+    const auto start = std::chrono::steady_clock::now();
+    decideAll(*states, o, potential, {});
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const ReplayedState& s : *states) count(s, summary);
+    if (o.keepStates)
+      kept.insert(kept.end(), std::make_move_iterator(states->begin()),
+                  std::make_move_iterator(states->end()));
+    if (o.progress) o.progress(std::min(logs.size(), b + batch), logs.size());
+  }
+  summary.seconds = seconds;
+  return kept;
+}
+
+}  // namespace
+
+core::Result<std::vector<ReplayedState>> replayRun(db::Database& db, const RunOptions& o,
+                                                   RunSummary& summary) {
+  auto collected = collectStates(db, o);
+  if (!collected) return core::Error{collected.error()};
+  if (o.events == EventSelection::Decisions) {
+    summary = {};
+    summary.parameterSet = o.params.name;
+    return replayDecisionFrames(collected->decisionLogs, o, summary);
+  }
+  std::vector<ReplayedState>& states = collected->states;
+
+  const core::StrategicPotential potential(o.field);
+  const auto start = std::chrono::steady_clock::now();
+  decideAll(states, o, potential,
+            o.progress ? std::function<void(std::size_t)>(
+                             [&](std::size_t done) { o.progress(done, states.size()); })
+                       : std::function<void(std::size_t)>());
   summary = {};
   summary.parameterSet = o.params.name;
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -159,20 +234,8 @@ core::Result<std::vector<ReplayedState>> replayRun(db::Database& db, const RunOp
   if (!tx) return core::Error{tx.error()};
   std::size_t changed = 0;  // stored results of this parameter set that this run would change
   for (const ReplayedState& s : states) {
+    count(s, summary);
     const std::string replayed(core::actionName(s.decision.action));
-    ++summary.states;
-    if (!s.logged.empty()) {
-      ++summary.withLogged;
-      summary.agreements += s.logged == replayed;
-      ++summary.confusion[s.logged][replayed];
-    }
-    if (!s.executed.empty() && s.executed != "turn") {
-      for (const auto& ev : s.decision.evaluations)
-        if (core::actionName(ev.type) == s.executed) {
-          ++summary.executedJudged;
-          summary.executedRisky += !ev.acceptable;
-        }
-    }
     if (s.eventId == 0) continue;
     db::ReplayedDecision d;
     d.eventId = s.eventId;
@@ -198,7 +261,7 @@ core::Result<std::vector<ReplayedState>> replayRun(db::Database& db, const RunOp
                        "the stored run's); --overwrite replaces them, --name NAME stores these "
                        "under another name; nothing stored"};
   if (auto c = tx->commit(); !c) return core::Error{c.error()};
-  return collected;
+  return states;
 }
 
 core::Status writeRunOutput(const fs::path& out, const std::vector<ReplayedState>& states) {

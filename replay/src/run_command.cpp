@@ -68,11 +68,15 @@ void addRunCommand(CLI::App& app, int& exitCode) {
     o.game = opt->game;
     o.overwrite = opt->overwrite;
     o.media = &*media;
-    if (isatty(fileno(stderr)))
-      o.progress = [](std::size_t done, std::size_t total) {
-        std::fprintf(stderr, "\rreplaying %zu/%zu", done, total);
+    // Without --out nothing needs every state at once: they stream.
+    o.keepStates = !opt->out.empty();
+    if (isatty(fileno(stderr))) {
+      const char* unit = o.events == pipeline::EventSelection::Decisions ? " robot logs" : "";
+      o.progress = [unit](std::size_t done, std::size_t total) {
+        std::fprintf(stderr, "\rreplaying %zu/%zu%s", done, total, unit);
         if (done == total) std::fprintf(stderr, "\n");
       };
+    }
     pipeline::RunSummary summary;
     auto states = pipeline::replayRun(*db, o, summary);
     if (!states) return fail(states.error());

@@ -33,8 +33,13 @@ struct RunOptions {
   EventSelection events = EventSelection::Kicks;
   int threads = 1;
   std::uint64_t seed = 1;
-  std::string game;                                                   ///< only this game; "" = all
-  std::function<void(std::size_t done, std::size_t total)> progress;  ///< from the calling thread
+  std::string game;  ///< only this game; "" = all
+  /// From the calling thread: states decided (events), or robot logs done (Decisions).
+  std::function<void(std::size_t done, std::size_t total)> progress;
+  /// Decisions: false streams — each batch of logs (two per thread) is read, decided, counted
+  /// into the summary and dropped, so memory does not grow with the number of logs, and
+  /// replayRun returns no states. true: every state is returned (for writeRunOutput).
+  bool keepStates = true;
   /// false: when stored results of this parameter set (by name) differ from this run's (other
   /// values under the same name, or another seed), replayRun stores nothing and fails; an
   /// identical re-run is idempotent. true: this run's results replace the stored ones.
