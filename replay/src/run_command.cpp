@@ -9,6 +9,7 @@
 #include "kicklab/config/presets.h"
 #include "kicklab/db/database.h"
 #include "kicklab/pipeline/replay_run.h"
+#include "progress_bar.h"
 
 namespace kicklab::cli {
 
@@ -16,7 +17,7 @@ void addRunCommand(CLI::App& app, int& exitCode) {
   struct Options {
     std::string db, preset = config::kDefaultPreset, params, name, events = "kicks", out, game,
                     field = config::kDefaultField, media;
-    bool overwrite = false;
+    bool overwrite = false, quiet = false;
     int threads = 0;
     std::uint64_t seed = 1;
   };
@@ -39,6 +40,7 @@ void addRunCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--out", opt->out, "Also write every replayed state to FILE.csv or FILE.json");
   cmd->add_option("--name", opt->name,
                   "Store the results under this parameter-set name (default: the preset's)");
+  cmd->add_flag("--quiet,-q", opt->quiet, "No progress lines on stderr");
   cmd->add_flag("--overwrite", opt->overwrite,
                 "Replace stored results of the same name that this run changes");
   cmd->callback([opt, &exitCode] {
@@ -70,15 +72,15 @@ void addRunCommand(CLI::App& app, int& exitCode) {
     o.media = &*media;
     // Without --out nothing needs every state at once: they stream.
     o.keepStates = !opt->out.empty();
-    if (isatty(fileno(stderr))) {
-      const char* unit = o.events == pipeline::EventSelection::Decisions ? " robot logs" : "";
-      o.progress = [unit](std::size_t done, std::size_t total) {
-        std::fprintf(stderr, "\rreplaying %zu/%zu%s", done, total, unit);
-        if (done == total) std::fprintf(stderr, "\n");
-      };
-    }
+    ProgressBar bar("run: replaying", opt->quiet, /*finalLine=*/false);
+    const std::string unit =
+        o.events == pipeline::EventSelection::Decisions ? "robot logs" : "states";
+    o.progress = [&bar, unit](std::size_t done, std::size_t total) {
+      bar.updateCount(done, total, unit);
+    };
     pipeline::RunSummary summary;
     auto states = pipeline::replayRun(*db, o, summary);
+    bar.finish();
     if (!states) return fail(states.error());
     if (!opt->out.empty())
       if (auto s = pipeline::writeRunOutput(opt->out, *states); !s) return fail(s.error());

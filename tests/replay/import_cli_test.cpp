@@ -85,6 +85,7 @@ TEST(ImportCli, StreamedDecisionsCountTheSameAsKeptOnes) {
   ASSERT_EQ(cli_test::replay("import " + q(dir / "games") + db + " -q", dir).exitCode, 0);
   const auto streamed = cli_test::replay("run" + db + " --events decisions --threads 3", dir);
   ASSERT_EQ(streamed.exitCode, 0) << streamed.err;
+  EXPECT_EQ(streamed.err, "");  // off a terminal, a short run prints no progress line
   const auto kept = cli_test::replay(
       "run" + db + " --events decisions --threads 1 --out " + q(dir / "all.csv"), dir);
   ASSERT_EQ(kept.exitCode, 0) << kept.err;
