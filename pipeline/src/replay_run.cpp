@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <span>
 #include <sstream>
 #include <thread>
 
@@ -86,7 +87,7 @@ core::Result<Collected> collectStates(db::Database& db, const RunOptions& o) {
 
 // The logged decision frames of `logs`, read on `threads` threads, each log into its own slot,
 // joined in the given order.
-core::Result<std::vector<ReplayedState>> readDecisionFrames(const std::vector<DecisionLog>& logs,
+core::Result<std::vector<ReplayedState>> readDecisionFrames(std::span<const DecisionLog> logs,
                                                             const log::KickRules& rules,
                                                             const RunOptions& o) {
   std::vector<std::vector<ReplayedState>> perLog(logs.size());
@@ -189,10 +190,8 @@ core::Result<std::vector<ReplayedState>> replayDecisionFrames(const std::vector<
   const std::size_t batch = 2 * static_cast<std::size_t>(std::max(1, o.threads));
   double seconds = 0.0;
   for (std::size_t b = 0; b < logs.size(); b += batch) {
-    const std::vector<DecisionLog> some(
-        logs.begin() + static_cast<std::ptrdiff_t>(b),
-        logs.begin() + static_cast<std::ptrdiff_t>(std::min(logs.size(), b + batch)));
-    auto states = readDecisionFrames(some, *rules, o);
+    auto states = readDecisionFrames(
+        std::span<const DecisionLog>(logs).subspan(b, std::min(batch, logs.size() - b)), *rules, o);
     if (!states) return core::Error{states.error()};
     const auto start = std::chrono::steady_clock::now();
     decideAll(*states, o, potential, {});

@@ -35,7 +35,8 @@ core::Result<AgreementData> measureAgreement(db::Database& db, const SuggestOpti
   std::map<std::int64_t, const db::Annotation*> labeled;  // event -> the person's labels
   for (const db::EventAnnotation& a : *annotations)
     if (a.annotation.annotator == annotator) labeled[a.event.id] = &a.annotation;
-  std::map<std::string, std::optional<db::LabelScheme>> schemes;
+  // Per scheme name the keys of its labels (nullopt: no such scheme), read once.
+  std::map<std::string, std::optional<std::set<std::string>>> schemes;
   auto games = db.games();
   if (!games) return Error{games.error()};
   AgreementData out;
@@ -47,7 +48,7 @@ core::Result<AgreementData> measureAgreement(db::Database& db, const SuggestOpti
   for (const db::Game& game : *games) {
     if (!options.game.empty() && game.name != options.game) continue;
     found = true;
-    if (labeled.empty()) break;
+    if (labeled.empty()) continue;  // nothing to read the game's logs for
     auto input = gatherEvidence(db, game, report, options.media);
     if (!input) return Error{input.error()};
     input->evidence.ownSide = ownSideFromGoals(input->evidence, field);
@@ -60,11 +61,15 @@ core::Result<AgreementData> measureAgreement(db::Database& db, const SuggestOpti
       if (scheme == schemes.end()) {
         auto read = db.labelScheme(a.scheme);
         if (!read) return Error{read.error()};
-        scheme = schemes.emplace(a.scheme, std::move(*read)).first;
+        std::optional<std::set<std::string>> keys;
+        if (*read) {
+          keys.emplace();
+          for (const db::LabelDef& l : (*read)->labels) keys->insert(l.key);
+        }
+        scheme = schemes.emplace(a.scheme, std::move(keys)).first;
       }
       if (!scheme->second) continue;
-      std::set<std::string> inScheme;
-      for (const db::LabelDef& l : scheme->second->labels) inScheme.insert(l.key);
+      const std::set<std::string>& inScheme = *scheme->second;
       ++events;
       for (const db::Suggestion& g : suggestLabels(k, input->kicks, input->evidence, raw, field)) {
         if (g.value == db::SuggestedValue::kUnknown || !inScheme.count(g.key)) continue;
