@@ -1,11 +1,14 @@
 # `cmake --install` and the Debian package (cpack -G DEB).
-# Layout under the prefix: bin/replay, bin/kicklab, share/kicklab/ (the data folder, which the
+# Layout under the prefix: bin/replay, bin/kicklab, lib/kicklab/kicklab-media.so (found relative to
+# the executables, media.h), share/kicklab/ (the data folder, which the
 # executables find relative to themselves, see config/include/kicklab/config/data_dir.h),
 # share/doc/kicklab/.
 set(CMAKE_INSTALL_DOCDIR share/doc/kicklab)
 include(GNUInstallDirs)
 
 install(TARGETS replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The video and chart module, where the executables look for it (media/include/kicklab/media/media.h).
+install(TARGETS kicklab_media_module LIBRARY DESTINATION lib/kicklab)
 if(KICKLAB_BUILD_APP)
   install(TARGETS kicklab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

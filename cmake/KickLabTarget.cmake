@@ -2,7 +2,12 @@
 # Unity sources (KICKLAB_UNITY_BUILD): a cold build parses the heavy headers (CLI11, Qt, Eigen,
 # nlohmann-json, GoogleTest) once per batch of sources instead of once per source (issue 23).
 function(kicklab_configure_target target)
-  set_target_properties(${target} PROPERTIES UNITY_BUILD ${KICKLAB_UNITY_BUILD})
+  # Position-independent and hidden: the static libraries are linked into the media module as
+  # well as into the executables (media/), and the module shows only its entry point.
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ${KICKLAB_UNITY_BUILD}
+                                             POSITION_INDEPENDENT_CODE ON
+                                             CXX_VISIBILITY_PRESET hidden
+                                             VISIBILITY_INLINES_HIDDEN ON)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
   if(KICKLAB_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
@@ -29,6 +34,8 @@ function(kicklab_add_test name)
   cmake_parse_arguments(ARG "POSTGRES" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} kicklab_test_main)
+  # Tests run the code that loads the media module (media.h); it must be built first.
+  add_dependencies(${name} kicklab_media_module)
   target_compile_definitions(${name} PRIVATE KICKLAB_DATA_DIR="${KICKLAB_DATA_DIR}"
                                              KICKLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
   kicklab_configure_target(${name})

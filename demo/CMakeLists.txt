@@ -13,6 +13,6 @@ add_library(kicklab_demo
 target_include_directories(kicklab_demo PUBLIC include)
 target_link_libraries(kicklab_demo
   PUBLIC kicklab_core
-  PRIVATE kicklab_config kicklab_labels kicklab_render kicklab_logparsing kicklab_video
+  PRIVATE kicklab_config kicklab_labels kicklab_media kicklab_logparsing
           nlohmann_json::nlohmann_json yaml-cpp)
 kicklab_configure_target(kicklab_demo)

@@ -11,5 +11,5 @@ add_library(kicklab_experiments
 target_include_directories(kicklab_experiments PUBLIC include)
 target_link_libraries(kicklab_experiments
   PUBLIC kicklab_core kicklab_config
-  PRIVATE kicklab_render nlohmann_json::nlohmann_json)
+  PRIVATE kicklab_media nlohmann_json::nlohmann_json)
 kicklab_configure_target(kicklab_experiments)

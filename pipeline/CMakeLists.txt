@@ -17,5 +17,5 @@ add_library(kicklab_pipeline
 target_include_directories(kicklab_pipeline PUBLIC include)
 target_link_libraries(kicklab_pipeline
   PUBLIC kicklab_core kicklab_db nlohmann_json::nlohmann_json
-  PRIVATE kicklab_config kicklab_logparsing kicklab_video)
+  PRIVATE kicklab_config kicklab_logparsing kicklab_media)
 kicklab_configure_target(kicklab_pipeline)

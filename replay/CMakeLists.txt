@@ -19,7 +19,7 @@ add_executable(replay
   src/sync_command.cpp
 )
 target_link_libraries(replay PRIVATE kicklab_config kicklab_pipeline kicklab_labels kicklab_report
-                                     kicklab_experiments kicklab_demo kicklab_render kicklab_suggest
-                                     kicklab_logparsing kicklab_video kicklab_db
+                                     kicklab_experiments kicklab_demo kicklab_suggest
+                                     kicklab_logparsing kicklab_media kicklab_db
                                      nlohmann_json::nlohmann_json CLI11::CLI11)
 kicklab_configure_target(replay)

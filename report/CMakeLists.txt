@@ -12,5 +12,5 @@ add_library(kicklab_report
 target_include_directories(kicklab_report PUBLIC include)
 target_link_libraries(kicklab_report
   PUBLIC kicklab_core kicklab_db
-  PRIVATE kicklab_labels kicklab_render nlohmann_json::nlohmann_json)
+  PRIVATE kicklab_labels kicklab_media nlohmann_json::nlohmann_json)
 kicklab_configure_target(kicklab_report)

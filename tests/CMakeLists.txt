@@ -15,7 +15,7 @@ add_subdirectory(pg)
 add_subdirectory(support)
 
 # One test binary per module; each links only its module, so the build proves the dependency graph.
-foreach(module core logparsing video db config render pipeline labels report suggest experiments demo
+foreach(module base core logparsing video db config render pipeline labels report suggest experiments demo
                replay
                docs app install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

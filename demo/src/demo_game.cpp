@@ -15,8 +15,7 @@
 #include "kicklab/config/presets.h"
 #include "kicklab/core/sim/game.h"
 #include "kicklab/labels/io.h"
-#include "kicklab/render/field_renderer.h"
-#include "kicklab/video/video_encoder.h"
+#include "kicklab/media/media.h"
 #include "robot_log.h"
 
 namespace kicklab::demo {
@@ -170,11 +169,14 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
   es.preset = videoSettings.x264Preset;
   es.crf = videoSettings.crf;
   es.audioSampleRate = kAudioRate;
-  auto encoder = video::VideoEncoder::open((dir / "videos" / videoFiles[0]).string(), es);
-  if (!encoder) return core::Error{encoder.error()};
+  // Drawn and encoded in the video and chart module (media.h).
+  auto loaded = media::load();
+  if (!loaded) return core::Error{loaded.error()};
+  auto video =
+      (*loaded)->openDemoVideo((dir / "videos" / videoFiles[0]).string(), es, config.field);
+  if (!video) return core::Error{video.error()};
   int chapter = 0;
   std::int64_t videoFrame = 0;
-  render::FieldRenderer renderer(config.field, es.width, es.height);
   AudioSynth audio(whistleVideoTimes, core::Rng::deriveSeed(spec.seed, 0xA0D10));
   std::vector<float> chunk(kAudioRate / config.cyclesPerSecond);
 
@@ -188,24 +190,22 @@ core::Status generateDemoGame(const DemoGameSpec& spec, const DemoVideoSettings&
     if (snap.time + 1e-9 >= videoStart) {
       if (videoFrame == chapterFirst[static_cast<size_t>(chapter) + 1] &&
           chapter + 1 < chapterCount) {
-        if (auto s = encoder->finish(); !s) return core::Error{s.error()};
         ++chapter;
-        auto next = video::VideoEncoder::open(
-            (dir / "videos" / videoFiles[static_cast<size_t>(chapter)]).string(), es);
-        if (!next) return core::Error{next.error()};
-        *encoder = std::move(*next);
+        if (auto s = (*video)->nextChapter(
+                (dir / "videos" / videoFiles[static_cast<size_t>(chapter)]).string());
+            !s)
+          return core::Error{s.error()};
       }
       ++videoFrame;
-      const render::RgbFrame frame = renderer.render(snap);
-      if (auto s = encoder->addFrame(frame.pixels, frame.bytesPerLine); !s)
-        return core::Error{s.error()};
+      if (auto s = (*video)->addFrame(snap); !s) return core::Error{s.error()};
       audio.generate(chunk.data(), chunk.size());
-      if (auto s = encoder->addAudio(chunk.data(), chunk.size()); !s) return core::Error{s.error()};
+      if (auto s = (*video)->addAudio(chunk.data(), chunk.size()); !s)
+        return core::Error{s.error()};
     }
     if (progress && cycle % 300 == 0) progress(spec.name, double(cycle) / cycles);
     ++cycle;
   }
-  if (auto s = encoder->finish(); !s) return core::Error{s.error()};
+  if (auto s = (*video)->finish(); !s) return core::Error{s.error()};
   for (auto& l : logs)
     if (auto s = l.close(); !s) return s;
 

@@ -11,6 +11,7 @@
 #include "kicklab/experiments/field.h"
 #include "kicklab/experiments/samples.h"
 #include "kicklab/experiments/strategies.h"
+#include "kicklab/media/media.h"
 #include "kicklab/render/charts.h"
 
 namespace kicklab::experiments {
@@ -18,6 +19,37 @@ namespace fs = std::filesystem;
 using core::Error;
 
 namespace {
+
+// The figures of render/charts.h, drawn in the video and chart module (media.h), which is loaded
+// for the first figure.
+namespace charts {
+
+core::Status saveFieldHeatmap(const fs::path& png, const std::string& title,
+                              const core::FieldGeometry& field, const render::FieldGrid& grid,
+                              double lo, double hi) {
+  auto loaded = media::load();
+  if (!loaded) return Error{"cannot draw " + png.string() + ": " + loaded.error()};
+  return (*loaded)->saveFieldHeatmap(png.string(), title, field, grid, lo, hi);
+}
+
+core::Status savePatchMaps(const fs::path& png, const std::string& title,
+                           const core::FieldGeometry& field,
+                           const std::vector<render::PatchPanel>& panels, double patchSize,
+                           const std::vector<render::LegendEntry>& legend) {
+  auto loaded = media::load();
+  if (!loaded) return Error{"cannot draw " + png.string() + ": " + loaded.error()};
+  return (*loaded)->savePatchMaps(png.string(), title, field, panels, patchSize, legend);
+}
+
+core::Status saveLineChart(const fs::path& png, const std::string& title, const std::string& xLabel,
+                           const std::string& yLabel, const std::vector<double>& xs,
+                           const std::vector<double>& ys, bool logX) {
+  auto loaded = media::load();
+  if (!loaded) return Error{"cannot draw " + png.string() + ": " + loaded.error()};
+  return (*loaded)->saveLineChart(png.string(), title, xLabel, yLabel, xs, ys, logX);
+}
+
+}  // namespace charts
 
 constexpr int kThesisStates = 22032;  // thesis section 4.1
 
@@ -105,7 +137,7 @@ void samples(const ExperimentOptions& o, const core::FieldGeometry& field,
   w.text("samples.csv", csv.str());
   w.text("samples.json", j.dump(2) + "\n");
   w.status(
-      render::saveLineChart(w.dir / "fig_4_2_samples.png",
+      charts::saveLineChart(w.dir / "fig_4_2_samples.png",
                             "Unstable states (top decision < 50 % of " +
                                 std::to_string(cfg.repetitions) + " votes), preset " + params.name,
                             "samples per action (log scale)", "unstable states", xs, ys, true),
@@ -256,12 +288,12 @@ void strategies(const ExperimentOptions& o, const core::FieldGeometry& field,
   const std::vector<render::LegendEntry> kickLegend{{{46, 160, 67}, "turn strategy fewer kicks"},
                                                     {{200, 40, 40}, "simulation fewer kicks"},
                                                     {{60, 110, 200}, "same (< 0.5 kicks)"}};
-  w.status(render::savePatchMaps(w.dir / "fig_4_3_time.png",
+  w.status(charts::savePatchMaps(w.dir / "fig_4_3_time.png",
                                  "Time to score: turn strategy vs simulation (" + params.name + ")",
                                  field, timePanels, cfg.step, timeLegend),
            "fig_4_3_time.png");
   w.status(
-      render::savePatchMaps(w.dir / "fig_4_4_kicks.png",
+      charts::savePatchMaps(w.dir / "fig_4_4_kicks.png",
                             "Kicks to score: turn strategy vs simulation (" + params.name + ")",
                             field, kickPanels, cfg.step, kickLegend),
       "fig_4_4_kicks.png");
@@ -333,13 +365,13 @@ void fieldExperiment(const ExperimentOptions& o, const core::FieldGeometry& fiel
                              g.potential.nx, g.potential.ny, g.potential.values};
   auto [glo, ghi] = range(grounded.values);
   const double gabs = std::max(std::abs(glo), std::abs(ghi));
-  w.status(render::saveFieldHeatmap(w.dir / "fig_3_6_grounded_field.png",
+  w.status(charts::saveFieldHeatmap(w.dir / "fig_3_6_grounded_field.png",
                                     "Grounded potential field, eq. 3.25 (s), preset " + params.name,
                                     field, grounded, -gabs, gabs),
            "fig_3_6_grounded_field.png");
   const render::FieldGrid eq320 = sampleField(*strategic, field, 0.05);
   auto [slo, shi] = range(eq320.values);
-  w.status(render::saveFieldHeatmap(w.dir / "fig_3_5_strategic_field.png",
+  w.status(charts::saveFieldHeatmap(w.dir / "fig_3_5_strategic_field.png",
                                     "Strategic potential field, eq. 3.20", field, eq320, slo, shi),
            "fig_3_5_strategic_field.png");
   core::Pose2D mate;
@@ -348,7 +380,7 @@ void fieldExperiment(const ExperimentOptions& o, const core::FieldGeometry& fiel
   const core::InfluencedPotential influenced(strategic, {mate}, core::InfluenceParams{});
   const render::FieldGrid roi = sampleField(influenced, field, 0.05);
   auto [rlo, rhi] = range(roi.values);
-  w.status(render::saveFieldHeatmap(w.dir / "fig_3_7_region_of_influence.png",
+  w.status(charts::saveFieldHeatmap(w.dir / "fig_3_7_region_of_influence.png",
                                     "Eq. 3.20 + region of influence (eq. 3.27) of a teammate at "
                                     "(1.5, 1.0) facing 180 deg",
                                     field, roi, rlo, rhi),

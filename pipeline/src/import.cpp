@@ -20,8 +20,7 @@
 #include "kicklab/db/database.h"
 #include "kicklab/db/transaction.h"
 #include "kicklab/log/log_analysis.h"
-#include "kicklab/video/chapters.h"
-#include "kicklab/video/video_check.h"
+#include "kicklab/media/media.h"
 
 namespace kicklab::pipeline {
 namespace fs = std::filesystem;
@@ -324,7 +323,10 @@ struct ReadVideo {
 
 ReadVideo readVideo(const fs::path& file) {
   ReadVideo out;
-  out.check = video::checkVideo(file.string());
+  if (auto loaded = media::load(); !loaded)
+    out.check = core::Error{file.string() + ": " + loaded.error()};
+  else
+    out.check = (*loaded)->checkVideo(file.string());
   if (!*out.check) return out;
   std::error_code ec;
   out.sizeBytes = static_cast<std::int64_t>(fs::file_size(file, ec));
@@ -479,7 +481,9 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
       files.push_back(v.string());
     }
     std::vector<std::string> chapterNotes;
-    const auto recordings = video::findRecordings(files, &chapterNotes);
+    // Every file here passed its check, so the module is loaded.
+    const auto recordings = files.empty() ? std::vector<std::vector<std::string>>{}
+                                          : (*media::load())->findRecordings(files, &chapterNotes);
     for (const std::string& note : chapterNotes) {
       summary.problems.push_back(note);
       if (options.report) options.report(note);
@@ -497,7 +501,7 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
       // A chapter not copied off the card shifts the clock of every later one: say so.
       int expected = -1;
       for (const std::string& file : chapters) {
-        const auto name = video::goproName(file);
+        const auto name = (*media::load())->goproName(file);
         if (!name) break;
         if (expected < 0) expected = name->take.rfind("GOPR", 0) == 0 ? 0 : 1;
         if (name->chapter != expected) {

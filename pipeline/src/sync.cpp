@@ -11,11 +11,10 @@
 #include "kicklab/config/presets.h"
 #include "kicklab/db/database.h"
 #include "kicklab/log/log_analysis.h"
+#include "kicklab/media/media.h"
 #include "kicklab/pipeline/gc_choice.h"
 #include "kicklab/pipeline/gc_events.h"
 #include "kicklab/pipeline/media.h"
-#include "kicklab/video/audio.h"
-#include "kicklab/video/whistle_detector.h"
 
 namespace kicklab::pipeline {
 namespace fs = std::filesystem;
@@ -169,25 +168,16 @@ core::Result<std::vector<VideoMoment>> detectVideoWhistles(const fs::path& path)
 
 core::Result<std::vector<VideoMoment>> detectVideoWhistles(const std::vector<fs::path>& chapters) {
   if (chapters.empty()) return core::Error{"no video file"};
-  const fs::path& path = chapters.front();
-  const auto decode = [&]() -> video::Result<video::AudioTrack> {
-    if (chapters.size() == 1) return video::decodeAudioMono(path.string(), kAudioRate);
-    // The chapters' audio on the one clock of the recording: every chapter's whistles count.
-    std::vector<std::string> files;
-    for (const auto& c : chapters) files.push_back(c.string());
-    auto recording = video::openRecording(files);
-    if (!recording) return video::Error{recording.error()};
-    return video::decodeAudioMono(*recording, kAudioRate);
-  };
-  auto audio = decode();
-  if (!audio) return core::Error{audio.error()};
-  auto coarse = video::detectWhistles(*audio);
-  if (!coarse) return core::Error{path.string() + ": " + coarse.error()};
-  const auto onsets = video::refineWhistleOnsets(*audio, std::move(*coarse));
+  auto loaded = media::load();
+  if (!loaded) return core::Error{chapters.front().string() + ": " + loaded.error()};
+  std::vector<std::string> files;
+  for (const auto& c : chapters) files.push_back(c.string());
+  const auto onsets = (*loaded)->whistles(files, kAudioRate);
+  if (!onsets) return core::Error{onsets.error()};
   std::vector<VideoMoment> out;
   double strongest = 1e-9;
-  for (const auto& o : onsets) strongest = std::max(strongest, o.strength);
-  for (const auto& o : onsets) out.push_back({o.time, "whistle", o.strength / strongest});
+  for (const auto& o : *onsets) strongest = std::max(strongest, o.strength);
+  for (const auto& o : *onsets) out.push_back({o.time, "whistle", o.strength / strongest});
   return out;
 }
 

@@ -141,8 +141,4 @@ std::optional<std::string> fieldDotsPng(const FieldDots& map) {
   return toPng(image);
 }
 
-std::string base64(const std::string& bytes) {
-  return QByteArray::fromStdString(bytes).toBase64().toStdString();
-}
-
 }  // namespace kicklab::render

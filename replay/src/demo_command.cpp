@@ -8,7 +8,7 @@
 #include "kicklab/config/defaults.h"
 #include "kicklab/config/presets.h"
 #include "kicklab/demo/demo_game.h"
-#include "kicklab/render/offscreen_gui.h"
+#include "kicklab/media/media.h"
 
 namespace kicklab::cli {
 
@@ -87,7 +87,12 @@ void addDemoCommand(CLI::App& app, int& exitCode) {
       games.push_back({home->name + "-demo-half1", home->name, *home, *away, opt->seed,
                        opt->minutes, opt->logStyle, opt->gcLog});
     }
-    render::ensureOffscreenGui();  // rendering needs Qt's fonts, not a display
+    // The video is drawn and encoded by the media module: without it nothing is written.
+    if (auto loaded = media::load(); !loaded) {
+      std::cerr << "replay demo: " << loaded.error() << "\n";
+      exitCode = 1;
+      return;
+    }
     for (const auto& g : games) {
       const bool tty = isatty(fileno(stderr));
       auto status =

@@ -8,10 +8,7 @@
 #include <optional>
 
 #include "commands.h"
-#include "kicklab/video/chapters.h"
-#include "kicklab/video/frame_reader.h"
-#include "kicklab/video/image_file.h"
-#include "kicklab/video/libav_log.h"
+#include "kicklab/media/media.h"
 
 namespace kicklab::cli {
 
@@ -50,65 +47,28 @@ void addFrameCommand(CLI::App& app, int& exitCode) {
       exitCode = 2;
       return;
     }
-    // What libav logs meanwhile is summarised in this command's own lines (libav_log.h).
-    video::LibavCapture libavLog;
-    const auto withLog = [&libavLog](const std::string& line) {
-      const std::string said = libavLog.summary();
-      return said.empty() || line.find("(libav: ") != std::string::npos ? line
-                                                                        : line + " (" + said + ")";
-    };
-    std::vector<std::string> chapters = opt->videos;
-    if (chapters.size() > 1) {
-      const auto recordings = video::findRecordings(chapters);
-      if (recordings.size() != 1) {
-        std::cerr << "replay frame: these files are not the chapters of one recording (";
-        for (size_t i = 0; i < recordings.size(); ++i)
-          std::cerr << (i ? "; " : "")
-                    << std::filesystem::path(recordings[i].front()).filename().string()
-                    << (recordings[i].size() > 1 ? " + chapters" : "");
-        std::cerr << "); see docs/formats.md, Video chapters\n";
-        exitCode = 2;
-        return;
-      }
-      chapters = recordings.front();
+    auto loaded = media::load();
+    if (!loaded) {
+      std::cerr << "replay frame: " << loaded.error() << "\n";
+      exitCode = 1;
+      return;
     }
-    video::ReaderOptions options;
-    options.indexCachePath = opt->indexCache;
-    options.onProblem = [](const std::string& line) {
+    media::FrameRequest request;
+    request.videos = opt->videos;
+    request.out = opt->out;
+    request.indexCache = opt->indexCache;
+    request.frame = opt->frame;
+    request.time = opt->time;
+    request.onWarning = [](const std::string& line) {
       std::cerr << "replay frame: warning: " << line << "\n";
     };
-    auto reader = video::FrameReader::openChapters(chapters, options);
-    if (!reader) {
-      std::cerr << "replay frame: " << withLog(reader.error()) << "\n";
-      exitCode = 1;
+    const media::FrameOutcome outcome = (*loaded)->writeFrame(request);
+    if (outcome.exitCode != 0) {
+      std::cerr << "replay frame: " << outcome.line << "\n";
+      exitCode = outcome.exitCode;
       return;
     }
-    auto frame = opt->frame ? reader->frame(*opt->frame) : reader->frameAtTime(*opt->time);
-    if (!frame) {
-      std::cerr << "replay frame: " << withLog(frame.error()) << "\n";
-      exitCode = 1;
-      return;
-    }
-    if (auto written = video::writeImage(*frame, opt->out); !written) {
-      std::cerr << "replay frame: " << written.error() << "\n";
-      exitCode = 1;
-      return;
-    }
-    if (libavLog.count() > 0)
-      std::cerr << "replay frame: warning: " << chapters.front() << ": damaged video data skipped ("
-                << libavLog.summary() << ")\n";
-    const video::Recording& recording = reader->recording();
-    const video::ChapterFrame at = recording.locate(frame->number);
-    const video::Chapter& chapter = recording.chapters()[static_cast<size_t>(at.chapter)];
-    const auto& e = chapter.index.entry(at.frame);
-    std::cout << "frame " << frame->number << " of " << reader->frameCount() << " (";
-    if (recording.chapterCount() > 1)
-      std::cout << "chapter " << at.chapter + 1 << " of " << recording.chapterCount() << ": "
-                << std::filesystem::path(chapter.path).filename().string() << " frame " << at.frame
-                << ", ";
-    std::cout << "t = " << frame->time << " s, pts " << e.pts << " in "
-              << chapter.index.timeBaseNum() << "/" << chapter.index.timeBaseDen() << ", "
-              << frame->width << "x" << frame->height << ") -> " << opt->out << "\n";
+    std::cout << outcome.line << "\n";
   });
 }
 

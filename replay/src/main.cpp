@@ -9,14 +9,11 @@
 #include <iostream>
 
 #include "commands.h"
-#include "kicklab/video/libav_log.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"KickLab headless tools: import, sync, replay and report SPL kick decisions"};
   app.require_subcommand(1);
   int exitCode = 0;
-  // libav reports through our own error values; its own chatter stays off the terminal.
-  kicklab::video::setLibavLog(kicklab::video::LibavLog::kErrors);
   kicklab::cli::addDecideCommand(app, exitCode);
   kicklab::cli::addDemoCommand(app, exitCode);
   kicklab::cli::addImportCommand(app, exitCode);

@@ -1,9 +1,12 @@
-// The HTML report: tables plus the charts of render/ (report_charts.h), embedded as base64 PNG.
+// The HTML report: tables plus the charts of render/ (report_charts.h, drawn in the module of
+// media.h), embedded as base64 PNG.
 
 #include <cstddef>
 #include <cstdio>
 #include <optional>
 
+#include "kicklab/base/base64.h"
+#include "kicklab/media/media.h"
 #include "kicklab/render/report_charts.h"
 #include "kicklab/report/report.h"
 
@@ -36,7 +39,7 @@ std::string escape(const std::string& s) {
 
 std::optional<std::string> dataUri(const std::optional<std::string>& png) {
   if (!png) return std::nullopt;
-  return "data:image/png;base64," + render::base64(*png);
+  return "data:image/png;base64," + base::base64(*png);
 }
 
 render::Rgb outcomeColour(KickOutcome o) {
@@ -170,12 +173,16 @@ core::Result<std::string> formatReportHtml(const Report& r) {
     html += "</tr>\n";
   }
   html += "</table>\n<p>Cells: count (percentage of the base) [Wilson 95 % interval, %].</p>\n";
-  auto bars = dataUri(render::shareBarChartPng(barChart(r)));
+  // The charts are drawn by the video and chart module, loaded only for HTML (media.h).
+  auto loaded = media::load();
+  if (!loaded) return core::Error{"report: cannot draw the charts: " + loaded.error()};
+  const media::Media& charts = **loaded;
+  auto bars = dataUri(charts.shareBarChartPng(barChart(r)));
   if (!bars) return core::Error{"report: cannot encode the bar chart as PNG"};
   html += "<img alt=\"Table 4.1 shares with Wilson 95 % intervals\" src=\"" + *bars + "\">\n";
   html += "<h2>Kick positions</h2>\n";
   for (const auto& g : r.groups) {
-    auto map = dataUri(render::fieldDotsPng(fieldMap(r, g)));
+    auto map = dataUri(charts.fieldDotsPng(fieldMap(r, g)));
     if (!map) return core::Error{"report: cannot encode the field map as PNG"};
     html += "<h3>" + escape(g) + "</h3>\n<img alt=\"kick positions of " + escape(g) + "\" src=\"" +
             *map + "\">\n";

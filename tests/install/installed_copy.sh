@@ -23,13 +23,13 @@ else
   prefix="$scratch/moved"
 fi
 
-for f in bin/replay share/kicklab/presets/rc15.json share/kicklab/fields/spl2015.json \
+for f in bin/replay lib/kicklab/kicklab-media.so share/kicklab/presets/rc15.json share/kicklab/fields/spl2015.json \
          share/kicklab/kick_rules.json share/kicklab/label_schemes/default15.json; do
   [[ -e "$prefix/$f" ]] || { echo "FAIL: $f not installed under $prefix"; exit 1; }
 done
 
-# No hint from the environment: the copy must find its data beside itself.
-unset KICKLAB_DATA_DIR
+# No hint from the environment: the copy must find its data and its module beside itself.
+unset KICKLAB_DATA_DIR KICKLAB_MEDIA_MODULE
 cd "$scratch"
 "$prefix/bin/replay" decide --pose -1,0,0 --ball 0,0 --json > decide.json
 grep -q '"best_action"' decide.json || { echo "FAIL: decide printed: $(cat decide.json)"; exit 1; }

@@ -18,7 +18,7 @@ set_source_files_properties(interrupted_work_test.cpp video_input_test.cpp reade
 kicklab_add_test(kicklab_replay_db_rules_tests
   SOURCES db_rules_test.cpp media_cli_test.cpp suggest_cli_test.cpp java_gc_cli_test.cpp
           label_archive_cli_test.cpp sync_check_cli_test.cpp
-          import_cli_test.cpp
+          import_cli_test.cpp startup_cli_test.cpp
   LIBS kicklab_db nlohmann_json::nlohmann_json)
 target_compile_definitions(kicklab_replay_db_rules_tests PRIVATE KICKLAB_REPLAY="$<TARGET_FILE:replay>"
                                                                  KICKLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -42,7 +42,4 @@ struct FieldDots {
 std::optional<std::string> shareBarChartPng(const ShareBarChart& chart);
 std::optional<std::string> fieldDotsPng(const FieldDots& map);
 
-/// Standard base64 (RFC 4648, with padding) of `bytes`, for data: URIs.
-std::string base64(const std::string& bytes);
-
 }  // namespace kicklab::render

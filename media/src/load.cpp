@@ -1,0 +1,76 @@
+#include <dlfcn.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <system_error>
+
+#include "kicklab/media/media.h"
+#include "module_entry.h"
+
+namespace kicklab::media {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kModuleFile = "kicklab-media.so";
+
+std::atomic<bool> mapped{false};
+
+// Where the module is: $KICKLAB_MEDIA_MODULE, else lib/kicklab/ beside the executable or up to
+// three folders above it; when none exists, the installed location (for the error line).
+fs::path modulePath() {
+  if (const char* env = std::getenv("KICKLAB_MEDIA_MODULE"); env != nullptr && *env != '\0')
+    return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return fs::path("lib") / "kicklab" / kModuleFile;
+  fs::path dir = exe.parent_path();
+  for (int up = 0; up <= 3 && !dir.empty(); ++up, dir = dir.parent_path()) {
+    const fs::path candidate = dir / "lib" / "kicklab" / kModuleFile;
+    if (fs::is_regular_file(candidate, ec)) return candidate;
+    if (dir == dir.root_path()) break;
+  }
+  return exe.parent_path().parent_path() / "lib" / "kicklab" / kModuleFile;
+}
+
+base::Result<const Media*> open() {
+  const fs::path path = modulePath();
+  const std::string where = "the video and chart module " + path.string();
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) {
+    const char* why = dlerror();
+    return base::Error{"cannot load " + where + " (" + (why != nullptr ? why : "unknown") +
+                       "); set KICKLAB_MEDIA_MODULE to the file"};
+  }
+  using Entry = const Media* (*)();
+  auto* entry = reinterpret_cast<Entry>(dlsym(handle, kModuleEntry));
+  if (entry == nullptr)
+    return base::Error{"cannot load " + where + ": it is not KickLab's (no " +
+                       std::string(kModuleEntry) + ")"};
+  const Media* media = entry();
+  if (media == nullptr || media->interfaceVersion() != kInterfaceVersion)
+    return base::Error{"cannot load " + where + ": interface version " +
+                       std::to_string(media != nullptr ? media->interfaceVersion() : 0) +
+                       ", this program needs " + std::to_string(kInterfaceVersion) +
+                       " (a module of another build)"};
+  mapped = true;
+  return media;
+}
+
+}  // namespace
+
+base::Result<const Media*> load() {
+  static std::once_flag once;
+  static std::optional<base::Result<const Media*>> result;
+  std::call_once(once, [] { result.emplace(open()); });
+  return *result;
+}
+
+bool loaded() {
+  return mapped;
+}
+
+}  // namespace kicklab::media
