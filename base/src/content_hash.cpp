@@ -67,16 +67,22 @@ Result<std::string> contentHash(const std::filesystem::path& path) {
                                                                        &XXH3_freeState);
   if (!state || XXH3_128bits_reset(state.get()) == XXH_ERROR)
     return Error{path.string() + ": cannot set up the content hash"};
-  constexpr std::size_t kChunk = std::size_t{4} << 20;
-  std::vector<char> buffer(kChunk);
+  constexpr std::size_t kChunk = std::size_t{1} << 20;
+  // Not zeroed: every byte hashed was read first.
+  const auto buffer = std::make_unique_for_overwrite<char[]>(kChunk);
   for (std::uint64_t offset = 0;;) {
-    const long got = readAt(f.fd, buffer.data(), kChunk, offset);
+    const long got = readAt(f.fd, buffer.get(), kChunk, offset);
     if (got < 0) return readFailed(path);
     if (got == 0) break;
-    XXH3_128bits_update(state.get(), buffer.data(), static_cast<std::size_t>(got));
+    XXH3_128bits_update(state.get(), buffer.get(), static_cast<std::size_t>(got));
     offset += static_cast<std::uint64_t>(got);
   }
   const XXH128_hash_t h = XXH3_128bits_digest(state.get());
+  return hex(h.high64) + hex(h.low64);
+}
+
+std::string contentHash(std::string_view bytes) {
+  const XXH128_hash_t h = XXH3_128bits(bytes.data(), bytes.size());
   return hex(h.high64) + hex(h.low64);
 }
 

@@ -6,6 +6,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "kicklab/core/decision.h"
@@ -86,6 +91,56 @@ void BM_DecideFieldGrid(benchmark::State& st) {
   report(st, 4 * params.samples);
 }
 BENCHMARK(BM_DecideFieldGrid);
+
+// The states a `replay run --events decisions --out FILE.csv` decided (their pose_x, pose_y,
+// pose_rot_deg, ball_x and ball_y columns), in the file named by $KICKLAB_BENCH_STATES: the
+// core's own rate on exactly the work of a run, the baseline of bench/pipeline/competition.sh.
+std::vector<WorldState> loggedStates() {
+  std::vector<WorldState> states;
+  const char* path = std::getenv("KICKLAB_BENCH_STATES");
+  if (path == nullptr) return states;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // the header; the columns are replay_run.cpp's
+  std::vector<std::string> header;
+  for (std::stringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto column = [&](const char* name) {
+    return std::find(header.begin(), header.end(), name) - header.begin();
+  };
+  const auto px = column("pose_x"), py = column("pose_y"), pr = column("pose_rot_deg"),
+             bx = column("ball_x"), by = column("ball_y");
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    for (std::stringstream c(line); std::getline(c, line, ',');) cells.push_back(line);
+    if (static_cast<std::ptrdiff_t>(cells.size()) <= std::max({px, py, pr, bx, by})) continue;
+    WorldState s;
+    s.robot.translation = {std::stod(cells[px]), std::stod(cells[py])};
+    s.robot.rotation = degToRad(std::stod(cells[pr]));
+    s.ball = {std::stod(cells[bx]), std::stod(cells[by])};
+    states.push_back(s);
+  }
+  return states;
+}
+
+void BM_DecideLoggedStates(benchmark::State& st) {
+  static const std::vector<WorldState> states = loggedStates();
+  if (states.empty()) {
+    st.SkipWithError("set KICKLAB_BENCH_STATES to a replay run --out CSV");
+    return;
+  }
+  const FieldGeometry field;
+  const StrategicPotential potential(field);
+  const DecisionParams params = rc15();
+  Rng rng(1);
+  size_t i = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(decide(states[i], field, params, potential, rng));
+    if (++i == states.size()) i = 0;
+  }
+  report(st, 4 * params.samples);
+  st.counters["states"] = double(states.size());
+}
+BENCHMARK(BM_DecideLoggedStates);
 
 }  // namespace
 }  // namespace kicklab::core

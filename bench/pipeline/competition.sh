@@ -3,7 +3,8 @@
 # demo seed under distinct game names, as a team's archive of a tournament), then `replay
 # import` and `replay run --events decisions` on it, each beside its baseline measured in this
 # script: `cat` of every file of the folder (import) and the core benchmark's decisions per
-# second and core (run). Wall time, CPU time and max RSS from /usr/bin/time.
+# second and core on the states of one of the halves (run; BM_DecideMidfield, one fixed state,
+# for reference). Wall time, CPU time and max RSS from /usr/bin/time.
 # Usage: bench/pipeline/competition.sh [BUILD_DIR=build] [HALVES=40] [MINUTES=10] [THREADS=0]
 set -euo pipefail
 build="$(cd "${1:-build}" && pwd)"
@@ -45,5 +46,12 @@ timed "replay import --threads $threads" "$replay" import "$work/competition" --
 timed "replay run --events decisions" "$replay" run --db "$work/k.db" --events decisions \
   --threads "$threads"
 grep "replayed states" "$work/out"
-"$build/bench/core/kicklab_core_bench" --benchmark_filter=BM_DecideMidfield \
-  --benchmark_min_time=0.5 2>/dev/null | grep BM_ || true
+# The baseline on the same work: one half's decision states, decided by the core benchmark on one
+# thread (BM_DecideLoggedStates), beside the pipeline on that half on one thread.
+first="$(basename "$(ls -d "$work"/competition/*/ | head -1)")"
+timed "replay run, one half, 1 thread" "$replay" run --db "$work/k.db" --events decisions \
+  --game "$first" --threads 1 --out "$work/states.csv" -q
+grep "replayed states" "$work/out"
+KICKLAB_BENCH_STATES="$work/states.csv" "$build/bench/core/kicklab_core_bench" \
+  --benchmark_filter='BM_DecideMidfield|BM_DecideLoggedStates' --benchmark_min_time=2 2>/dev/null |
+  grep BM_ || true

@@ -78,7 +78,7 @@ std::size_t forEachBehaviorFrame(const LogReader& reader, const BehaviorVisitor&
 }
 
 LogAnalysis analyzeLog(const LogReader& reader, const KickRules& rules,
-                       const ProblemSink& onProblem) {
+                       const ProblemSink& onProblem, KeepStates keep) {
   LogAnalysis analysis;
   analysis.problems = reader.index().problems();
   const ProblemSink collect = [&](const LogProblem& p) {
@@ -86,7 +86,8 @@ LogAnalysis analyzeLog(const LogReader& reader, const KickRules& rules,
     if (onProblem) onProblem(p);
   };
   const LogIndex& index = reader.index();
-  analysis.states.reserve(index.frames().size());  // one state per frame at most
+  if (keep == KeepStates::kEvery)
+    analysis.states.reserve(index.frames().size());  // one state per frame at most
   const auto ballId = index.nameId(BallModel::kName);
   const auto poseId = index.nameId(RobotPose::kName);
   const BehaviorModel* boundModel = nullptr;
@@ -137,7 +138,11 @@ LogAnalysis analyzeLog(const LogReader& reader, const KickRules& rules,
         LoggedState state =
             extractor->extract(behavior, ball ? &*ball : nullptr, pose ? &*pose : nullptr);
         events.add(state, classifier->classify(behavior));
-        analysis.states.push_back(std::move(state));
+        ++analysis.stateCount;
+        if (keep == KeepStates::kEvery || analysis.states.size() < 2)
+          analysis.states.push_back(std::move(state));
+        else
+          analysis.states.back() = std::move(state);
       },
       collect);
   analysis.events = events.finish();

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <memory>
 #include <optional>
 #include <unordered_map>
 
@@ -57,7 +58,8 @@ class MemorySource {
 // requested offset, so payloads larger than it are skipped without being read.
 class FileSource {
  public:
-  FileSource(int fd, std::uint64_t size) : fd_(fd), size_(size), buffer_(kBufferSize) {}
+  FileSource(int fd, std::uint64_t size)
+      : fd_(fd), size_(size), buffer_(std::make_unique_for_overwrite<char[]>(kBufferSize)) {}
   std::uint64_t size() const { return size_; }
   std::string_view window(std::uint64_t offset, std::size_t min) {
     if (offset < begin_ ||
@@ -67,7 +69,7 @@ class FileSource {
       const std::size_t want =
           static_cast<std::size_t>(std::min<std::uint64_t>(kBufferSize, size_ - offset));
       while (filled_ < want) {
-        const ssize_t got = ::pread(fd_, buffer_.data() + filled_, want - filled_,
+        const ssize_t got = ::pread(fd_, buffer_.get() + filled_, want - filled_,
                                     static_cast<off_t>(offset + filled_));
         if (got < 0 && errno == EINTR) continue;
         if (got <= 0) {
@@ -77,7 +79,7 @@ class FileSource {
         filled_ += static_cast<std::size_t>(got);
       }
     }
-    return std::string_view(buffer_.data() + (offset - begin_), begin_ + filled_ - offset);
+    return std::string_view(buffer_.get() + (offset - begin_), begin_ + filled_ - offset);
   }
   const std::string& error() const { return error_; }
 
@@ -85,7 +87,7 @@ class FileSource {
   static constexpr std::size_t kBufferSize = 1u << 20;
   int fd_;
   std::uint64_t size_;
-  std::vector<char> buffer_;
+  std::unique_ptr<char[]> buffer_;  ///< not zeroed: only what was read is looked at
   std::uint64_t begin_ = 0;
   std::size_t filled_ = 0;
   std::string error_;
@@ -106,7 +108,7 @@ class LogIndexBuilder {
     std::uint16_t previousName = kNoName;
     while (pos < n) {
       const std::uint64_t start = pos;
-      const std::string_view w = source.window(pos, kMaxHeader);
+      std::string_view w = source.window(pos, kMaxHeader);
       if (w.size() < std::min<std::uint64_t>(kMaxHeader, n - pos)) {
         return stop(start, std::nullopt, "read error: " + source.error());
       }
@@ -152,6 +154,9 @@ class LogIndexBuilder {
       }
       std::string_view name;
       std::uint32_t size = 0;
+      // A file source has one window: looking ahead (nextFrameBelow above, unexpectedAt below)
+      // may move it, so the header is read again from a window that holds it.
+      w = source.window(start, kMaxHeader);
       const Header h = parseHeader(w, n - pos, name, size);
       if (h == Header::Truncated) return truncated(start, frame);
       if (h != Header::Ok) {
@@ -194,6 +199,8 @@ class LogIndexBuilder {
           continue;
         }
       }
+      // `name` pointed into the window unexpectedAt may have moved (it reads the next entry).
+      parseHeader(source.window(start, kMaxHeader), n - pos, name, size);
       pos += 4 + name.size() + 1 + 4;
       if (n - pos < size) return truncated(start, frame);
       const auto id = intern(name, previousName);

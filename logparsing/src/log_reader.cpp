@@ -71,19 +71,25 @@ core::Result<LogReader> LogReader::open(const std::filesystem::path& path,
                   : S_ISCHR(st.st_mode)  ? "a character device"
                                          : "not a file") +
                  ")"};
+  // A log of a game half (a few MB) is mapped with every page populated at once and indexed in
+  // the mapping: the file is read once, and analysis finds every page present (issue 28). A
+  // larger log is indexed through pread (much faster than faulting in each page of a mapping),
+  // and only the pages asked for are mapped: memory stays bounded for multi-GB logs.
+  const bool populate = static_cast<std::uint64_t>(st.st_size) <= kPopulateLimit;
   std::unique_ptr<Mapping> mapping;
   if (st.st_size > 0) {
     mapping = std::make_unique<Mapping>();
     mapping->length = static_cast<std::size_t>(st.st_size);
-    mapping->address = ::mmap(nullptr, mapping->length, PROT_READ, MAP_PRIVATE, fd, 0);
+    mapping->address = ::mmap(nullptr, mapping->length, PROT_READ,
+                              MAP_PRIVATE | (populate ? MAP_POPULATE : 0), fd, 0);
     if (mapping->address == MAP_FAILED) {
       return Error{file + ": cannot map: " + std::strerror(errno)};
     }
   }
-  // The mapping serves on-demand payload reads; indexing reads the file, which is much faster
-  // than faulting in every page of the mapping.
   LogReader reader(file, std::move(mapping), {});
-  reader.index_ = buildIndexFromFile(fd, static_cast<std::uint64_t>(st.st_size), file, onProblem);
+  reader.index_ =
+      populate ? buildIndex(reader.data_, file, onProblem)
+               : buildIndexFromFile(fd, static_cast<std::uint64_t>(st.st_size), file, onProblem);
   return reader;
 }
 

@@ -242,33 +242,26 @@ ReadLog readRobotLog(const fs::path& path, const log::KickRules& rules) {
     out.error = reader.error();
     return out;
   }
+  // Import stores the log's span and its events; the states in between are not kept.
   const log::LogAnalysis analysis = log::analyzeLog(
-      *reader, rules, [&](const log::LogProblem& p) { out.problems.push_back(p.message); });
+      *reader, rules, [&](const log::LogProblem& p) { out.problems.push_back(p.message); },
+      log::KeepStates::kFirstAndLast);
   if (analysis.states.empty()) {
     out.error = path.string() + ": no readable behavior frame";
     return out;
   }
-  auto hash = fileFingerprint(path);
-  if (!hash) {
-    out.error = hash.error();
-    return out;
-  }
   db::RobotLog& record = out.record;
   record.path = fs::absolute(path).lexically_normal().string();
-  record.contentHash = *hash;
-  std::error_code sizeError;
-  record.sizeBytes = static_cast<std::int64_t>(fs::file_size(path, sizeError));
-  if (sizeError) {
-    out.error = path.string() + ": " + sizeError.message();
-    return out;
-  }
+  // The bytes the reader mapped and analysed: the file is read once (issue 28).
+  record.contentHash = base::contentHash(reader->data());
+  record.sizeBytes = static_cast<std::int64_t>(reader->fileSize());
   parseRobotFolder(path.parent_path().filename().string(), record.playerNumber, record.robotName);
   record.firstFrame = analysis.states.front().frame;
   record.lastFrame = analysis.states.back().frame;
   record.beginMs = analysis.states.front().timeMs;
   record.endMs = analysis.states.back().timeMs;
   out.events = analysis.events;
-  out.frames = analysis.states.size();
+  out.frames = analysis.stateCount;
   return out;
 }
 

@@ -1,6 +1,6 @@
 kicklab_add_test(kicklab_logparsing_tests
   SOURCES log_reader_test.cpp behavior_fixture_test.cpp naoth_conformance_test.cpp writer_roundtrip_test.cpp corruption_test.cpp kick_events_test.cpp gc_log_test.cpp
-          java_gc_fixture_test.cpp
+          java_gc_fixture_test.cpp file_source_test.cpp
   LIBS kicklab_logparsing)
 target_compile_definitions(kicklab_logparsing_tests
                            PRIVATE KICKLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

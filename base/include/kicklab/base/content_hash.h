@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "kicklab/base/result.h"
 
@@ -14,6 +15,10 @@ namespace kicklab::base {
 /// Errors: "<path>: cannot open file (<reason>)", "<path>: not a regular file",
 /// "<path>: read failed (<reason>)".
 Result<std::string> contentHash(const std::filesystem::path& path);
+
+/// The same hash of bytes already in memory (e.g. a mapped file): contentHash(path) of a file
+/// holding exactly `bytes`.
+std::string contentHash(std::string_view bytes);
 
 /// The fingerprint rows stored before issue 26 hold (16 hex digits): FNV-1a of the size, the
 /// first MiB and the last MiB. Only for recognising a file against such a row: a same-size edit

@@ -23,15 +23,22 @@ using BehaviorVisitor = std::function<void(const FrameRef& frame, const Behavior
 std::size_t forEachBehaviorFrame(const LogReader& reader, const BehaviorVisitor& visit,
                                  const ProblemSink& onProblem = {});
 
+/// Which states analyzeLog keeps: every one, or only the first and the last (what import stores:
+/// the log's span; memory independent of the log's length). Events are built from every state
+/// either way.
+enum class KeepStates { kEvery, kFirstAndLast };
+
 struct LogAnalysis {
-  std::vector<LoggedState> states;  ///< one per behavior frame, in log order
+  /// One per behavior frame, in log order (KeepStates::kFirstAndLast: the first and the last).
+  std::vector<LoggedState> states;
+  std::size_t stateCount = 0;  ///< behavior frames analysed, whatever was kept
   std::vector<KickEvent> events;
   std::vector<LogProblem> problems;            ///< indexing and decoding problems, in order
   std::shared_ptr<const BehaviorModel> model;  ///< the last BehaviorStateComplete's model
 };
 
 LogAnalysis analyzeLog(const LogReader& reader, const KickRules& rules,
-                       const ProblemSink& onProblem = {});
+                       const ProblemSink& onProblem = {}, KeepStates keep = KeepStates::kEvery);
 
 /// When the robot heard a whistle (robot clock, ms): the FrameInfo time of the first frame of
 /// each run of frames whose WhistlePercept reports whistleDetected, in log order. An entry that

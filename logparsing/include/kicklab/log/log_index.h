@@ -78,7 +78,7 @@ inline constexpr std::size_t kMaxRepresentationNames = 65535;
 /// when the frame before it had one, counts as cut off too (N = end of file). Never allocates more
 /// than the index.
 LogIndex buildIndex(std::string_view data, const std::string& file, const ProblemSink& onProblem);
-/// The same, reading an open file descriptor with pread through one 4 MiB buffer (page-cache
+/// The same, reading an open file descriptor with pread through one 1 MiB buffer (page-cache
 /// reads are several times faster than faulting in a mapping). A read error is reported like a
 /// structural problem.
 LogIndex buildIndexFromFile(int fd, std::uint64_t size, const std::string& file,
