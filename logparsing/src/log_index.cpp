@@ -293,7 +293,14 @@ class LogIndexBuilder {
     }
   }
 
-  bool knownName(std::string_view name) const { return ids_.find(std::string(name)) != ids_.end(); }
+  // A log has a handful of names: comparing them is cheaper than hashing (this runs at every
+  // frame, in plausibleAt).
+  bool knownName(std::string_view name) const {
+    if (index_.names_.size() > 16) return ids_.find(name) != ids_.end();
+    for (const std::string& known : index_.names_)
+      if (known == name) return true;
+    return false;
+  }
 
   // Representation names are C++ identifiers.
   static bool identifier(std::string_view name) {
@@ -445,7 +452,7 @@ class LogIndexBuilder {
       if (guess != kNoName && index_.names_[guess] == name) return guess;
     }
     std::uint16_t id;
-    if (const auto it = ids_.find(std::string(name)); it != ids_.end()) {
+    if (const auto it = ids_.find(name); it != ids_.end()) {
       id = it->second;
     } else {
       if (index_.names_.size() >= kMaxRepresentationNames) return std::nullopt;
@@ -551,7 +558,12 @@ class LogIndexBuilder {
   std::optional<FrameRef> suspect_;  // closed without FrameInfo, not yet reported
   bool reportedOrder_ = false;       // an entry after the FrameInfo was reported for this frame
   std::uint16_t frameInfoName_ = kNoName;
-  std::unordered_map<std::string, std::uint16_t> ids_;
+  // Looked up by string_view (at every frame, in plausibleAt): no string is built for a lookup.
+  struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  std::unordered_map<std::string, std::uint16_t, NameHash, std::equal_to<>> ids_;
   std::vector<std::uint16_t> next_;
 };
 

@@ -58,6 +58,11 @@ class Module final : public Media {
       const std::vector<std::string>& paths, std::vector<std::string>* notes) const override {
     return video::findRecordings(paths, notes);
   }
+  std::vector<std::vector<std::string>> groupChapters(
+      const std::vector<video::ChapterCandidate>& files,
+      std::vector<std::string>* notes) const override {
+    return video::groupChapters(files, notes);
+  }
   std::optional<video::GoProName> goproName(const std::string& fileName) const override {
     return video::goproName(fileName);
   }

@@ -460,7 +460,7 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
     // Only a usable video is stored: it opens, is indexed and its first frame decodes
     // (video_check.h). An unusable one is skipped and named; a truncated one that still plays
     // in part is stored with a problem naming how much of it is usable.
-    std::vector<std::string> files;
+    std::vector<video::ChapterCandidate> files;
     for (const fs::path& v : g.videos) {
       const auto& check = *read.videos.at(v.string()).check;
       if (!check) {
@@ -471,12 +471,12 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
         summary.problems.push_back(check->warning);
         if (options.report) options.report(check->warning);
       }
-      files.push_back(v.string());
+      files.push_back(check->candidate);
     }
     std::vector<std::string> chapterNotes;
-    // Every file here passed its check, so the module is loaded.
+    // Every file here passed its check (which probed it), so the module is loaded.
     const auto recordings = files.empty() ? std::vector<std::vector<std::string>>{}
-                                          : (*media::load())->findRecordings(files, &chapterNotes);
+                                          : (*media::load())->groupChapters(files, &chapterNotes);
     for (const std::string& note : chapterNotes) {
       summary.problems.push_back(note);
       if (options.report) options.report(note);

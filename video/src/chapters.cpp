@@ -134,20 +134,25 @@ std::vector<std::vector<std::string>> groupChapters(const std::vector<ChapterCan
   return out;
 }
 
+ChapterCandidate chapterCandidate(const VideoInfo& info) {
+  ChapterCandidate c;
+  c.path = info.path;
+  c.creationTime = info.creationTime;
+  c.durationSeconds = info.durationSeconds;
+  c.width = info.width;
+  c.height = info.height;
+  c.frameRate = info.frameRate;
+  if (info.videoStream >= 0) c.codec = info.streams[static_cast<size_t>(info.videoStream)].codec;
+  return c;
+}
+
 std::vector<std::vector<std::string>> findRecordings(const std::vector<std::string>& paths,
                                                      std::vector<std::string>* notes) {
   std::vector<ChapterCandidate> files;
   for (const std::string& p : paths) {
     ChapterCandidate c;
     c.path = p;
-    if (auto info = probeVideo(p)) {
-      c.creationTime = info->creationTime;
-      c.durationSeconds = info->durationSeconds;
-      c.width = info->width;
-      c.height = info->height;
-      c.frameRate = info->frameRate;
-      if (info->videoStream >= 0) c.codec = info->streams[info->videoStream].codec;
-    }
+    if (auto info = probeVideo(p)) c = chapterCandidate(*info);
     files.push_back(std::move(c));
   }
   return groupChapters(files, notes);

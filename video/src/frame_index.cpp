@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "av_handles.h"
+#include "opened_input.h"
 
 namespace kicklab::video {
 
@@ -59,7 +59,11 @@ std::int64_t FrameIndex::keyframeAtOrBefore(std::int64_t n) const {
 Result<FrameIndex> buildFrameIndex(const std::string& path) {
   InputContextPtr fmt;
   if (auto err = openInput(path, fmt); !err.empty()) return Error{err};
-  const int vs = av_find_best_stream(fmt.get(), AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  return indexInput(fmt.get(), path);
+}
+
+Result<FrameIndex> detail::indexInput(AVFormatContext* fmt, const std::string& path) {
+  const int vs = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
   if (vs < 0) return Error{path + ": no video stream"};
   // Only the video stream's packets are needed; the demuxer can skip the others' payloads.
   for (unsigned i = 0; i < fmt->nb_streams; ++i) {
@@ -71,7 +75,7 @@ Result<FrameIndex> buildFrameIndex(const std::string& path) {
   if (!pkt) return Error{path + ": out of memory"};
   std::int32_t order = 0;
   for (;;) {
-    const int rc = av_read_frame(fmt.get(), pkt.get());
+    const int rc = av_read_frame(fmt, pkt.get());
     if (rc == AVERROR_EOF) break;
     if (rc < 0) {
       if (entries.empty()) return Error{path + ": cannot read packets: " + avErrorText(rc)};

@@ -4,9 +4,11 @@
 #include <cstdio>
 
 #include "frame_decoder.h"
+#include "kicklab/video/chapters.h"
 #include "kicklab/video/frame_index.h"
 #include "kicklab/video/libav_log.h"
 #include "kicklab/video/video_info.h"
+#include "opened_input.h"
 
 namespace kicklab::video {
 
@@ -29,10 +31,15 @@ std::string seconds(double s) {
 
 Result<VideoCheck> checkVideo(const std::string& path) {
   LibavCapture log;
-  auto info = probeVideo(path);
+  // Probed and indexed from one opening of the file (issue 28: each opening parses the whole
+  // container index and reads the stream info again).
+  detail::InputContextPtr input;
+  if (auto err = detail::openInput(path, input); !err.empty()) return Error{withLog(err, log)};
+  auto info = detail::describeInput(input.get(), path);
   if (!info) return Error{withLog(info.error(), log)};
-  auto index = buildFrameIndex(path);
+  auto index = detail::indexInput(input.get(), path);
   if (!index) return Error{withLog(index.error(), log)};
+  input.reset();
   std::unique_ptr<detail::FrameDecoder> decoder;
   if (auto err = detail::FrameDecoder::open(path, *index, 1, decoder); !err.empty())
     return Error{withLog(err, log)};
@@ -42,6 +49,7 @@ Result<VideoCheck> checkVideo(const std::string& path) {
   if (!err.empty()) return Error{withLog(err, log)};
   if (!decoded) return Error{withLog(path + ": the first frame does not decode", log)};
   VideoCheck check;
+  check.candidate = chapterCandidate(*info);
   check.frameCount = index->frameCount();
   check.durationSeconds = index->durationSeconds();
   const auto& stream = info->streams[static_cast<size_t>(info->videoStream)];

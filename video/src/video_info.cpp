@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "av_handles.h"
+#include "opened_input.h"
 
 namespace kicklab::video {
 
@@ -54,6 +54,10 @@ std::optional<double> parseCreationTime(const char* text) {
 Result<VideoInfo> probeVideo(const std::string& path) {
   InputContextPtr fmt;
   if (auto err = openInput(path, fmt); !err.empty()) return Error{err};
+  return describeInput(fmt.get(), path);
+}
+
+Result<VideoInfo> detail::describeInput(AVFormatContext* fmt, const std::string& path) {
   VideoInfo info;
   info.path = path;
   info.container = fmt->iformat->name;
@@ -77,14 +81,14 @@ Result<VideoInfo> probeVideo(const std::string& path) {
     s.durationSeconds = seconds(st->duration, st->time_base);
     info.streams.push_back(s);
   }
-  info.videoStream = av_find_best_stream(fmt.get(), AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-  info.audioStream = av_find_best_stream(fmt.get(), AVMEDIA_TYPE_AUDIO, -1, -1, nullptr, 0);
+  info.videoStream = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  info.audioStream = av_find_best_stream(fmt, AVMEDIA_TYPE_AUDIO, -1, -1, nullptr, 0);
   if (info.audioStream < 0) info.audioStream = -1;
   if (info.videoStream < 0) return Error{path + ": no video stream"};
   AVStream* vs = fmt->streams[info.videoStream];
   info.width = vs->codecpar->width;
   info.height = vs->codecpar->height;
-  const AVRational guessed = av_guess_frame_rate(fmt.get(), vs, nullptr);
+  const AVRational guessed = av_guess_frame_rate(fmt, vs, nullptr);
   info.frameRateNum = guessed.num;
   info.frameRateDen = guessed.den > 0 ? guessed.den : 1;
   info.frameRate = guessed.den > 0 ? av_q2d(guessed) : 0.0;

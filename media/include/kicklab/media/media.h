@@ -33,7 +33,7 @@
 namespace kicklab::media {
 
 /// Bumped whenever Media or a type it passes changes.
-inline constexpr int kInterfaceVersion = 1;
+inline constexpr int kInterfaceVersion = 2;
 
 /// What `replay frame` asks for: one frame of a video (or of the chapters of one recording) by
 /// number or by time, written as PNG or PPM.
@@ -75,6 +75,9 @@ class Media {
   virtual base::Result<video::VideoCheck> checkVideo(const std::string& path) const = 0;
   virtual std::vector<std::vector<std::string>> findRecordings(
       const std::vector<std::string>& paths, std::vector<std::string>* notes) const = 0;
+  /// findRecordings() of files already probed (VideoCheck::candidate): nothing is opened.
+  virtual std::vector<std::vector<std::string>> groupChapters(
+      const std::vector<video::ChapterCandidate>& files, std::vector<std::string>* notes) const = 0;
   virtual std::optional<video::GoProName> goproName(const std::string& fileName) const = 0;
   /// The whistles of a video, or of the chapters of one recording on its joined clock: its audio
   /// decoded to mono at `sampleRate` Hz, video::detectWhistles, then refineWhistleOnsets.

@@ -39,6 +39,10 @@ struct ChapterCandidate {
   double frameRate = 0.0;
 };
 
+struct VideoInfo;
+/// The ChapterCandidate of a probed file.
+ChapterCandidate chapterCandidate(const VideoInfo& info);
+
 /// Groups files into recordings by the rules above; each recording lists its chapters in order.
 /// Recordings come in the order of their first file in `files`; no file is dropped. A file with
 /// a GoPro name joins its take only when it is another chapter of it: the same chapter number

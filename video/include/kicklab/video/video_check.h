@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "kicklab/video/chapters.h"
 #include "kicklab/video/result.h"
 
 namespace kicklab::video {
@@ -20,6 +21,8 @@ struct VideoCheck {
   /// whose index ends more than max(0.1 s, 1 %) before the announced duration, e.g.
   /// "x.mp4: truncated video: 39 frames (1.56 s) usable of 4.00 s announced (libav: ...)".
   std::string warning;
+  /// What chapter grouping compares (chapters.h, groupChapters), from the same probe.
+  ChapterCandidate candidate;
 };
 
 /// Checks `path` (reads every packet of its video stream once, decodes the first frame).
