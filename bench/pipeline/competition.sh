@@ -4,7 +4,8 @@
 # import` and `replay run --events decisions` on it, each beside its baseline measured in this
 # script: `cat` of every file of the folder (import) and the core benchmark's decisions per
 # second and core on the states of one of the halves (run; BM_DecideMidfield, one fixed state,
-# for reference). Wall time, CPU time and max RSS from /usr/bin/time.
+# for reference); for import also its robot logs alone beside `cat` of them, and ffmpeg reading
+# every video packet. Wall time, CPU time and max RSS from /usr/bin/time.
 # Usage: bench/pipeline/competition.sh [BUILD_DIR=build] [HALVES=40] [MINUTES=10] [THREADS=0]
 set -euo pipefail
 build="$(cd "${1:-build}" && pwd)"
@@ -43,6 +44,16 @@ find "$work/competition" -type f -exec cat {} + >/dev/null  # warm the page cach
 timed "cat (every file)" find "$work/competition" -type f -exec cat {} +
 timed "replay import --threads $threads" "$replay" import "$work/competition" --db "$work/k.db" \
   --threads "$threads" -q
+# Where import's time goes: the robot logs alone (the same folder without its videos, hard
+# links), and the least libav needs to read every video packet (ffmpeg copying each video's
+# stream to nowhere, one file after another: CPU time is the figure to compare).
+cp -al "$work/competition" "$work/logs-only"
+rm -rf "$work"/logs-only/*/videos
+timed "replay import, robot logs only" "$replay" import "$work/logs-only" --db "$work/logs.db" \
+  --threads "$threads" -q
+timed "cat (robot logs only)" find "$work/logs-only" -name game.log -exec cat {} +
+timed "ffmpeg -c copy of every video" find "$work/competition" -name '*.mp4' -exec \
+  ffmpeg -v error -nostdin -i {} -map 0:v -c copy -f null - \;
 timed "replay run --events decisions" "$replay" run --db "$work/k.db" --events decisions \
   --threads "$threads"
 grep "replayed states" "$work/out"

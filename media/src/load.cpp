@@ -8,7 +8,17 @@
 #include <system_error>
 
 #include "kicklab/media/media.h"
+#include "kicklab/render/offscreen_gui.h"
 #include "module_entry.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+// LeakSanitizer asks the executable, not the module, for its suppressions: every program that
+// can load the module gets them here (render/offscreen_gui.h says which and why). Weak and
+// exported, as render's own hook for the programs that link Qt directly.
+extern "C" __attribute__((weak, visibility("default"))) const char* __lsan_default_suppressions() {
+  return kicklab::render::kQtLeakSuppressions;
+}
+#endif
 
 namespace kicklab::media {
 namespace fs = std::filesystem;

@@ -8,10 +8,9 @@
 #include <string>
 
 #if defined(__SANITIZE_ADDRESS__)
-// fontconfig (loaded by Qt's text rendering) keeps a process-lifetime cache that LeakSanitizer
-// reports at exit; it is not ours to free. Every user of Qt text in replay comes through here.
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:libfontconfig\n";
+// What Qt keeps until exit (offscreen_gui.h). Weak and exported: the media loader has the same.
+extern "C" __attribute__((weak, visibility("default"))) const char* __lsan_default_suppressions() {
+  return kicklab::render::kQtLeakSuppressions;
 }
 #endif
 
