@@ -40,8 +40,25 @@ timed() {  # LABEL CMD...: prints LABEL wall / cpu / max RSS
   printf '%-34s wall %6.2f s  cpu %6.2f s  max RSS %5d MB\n' "$label" "$wall" \
     "$(echo "$user + $sys" | bc -l)" $((rss / 1024))
 }
-find "$work/competition" -type f -exec cat {} + >/dev/null  # warm the page cache
-timed "cat (every file)" find "$work/competition" -type f -exec cat {} +
+# The folder was just written: let writeback finish, warm the page cache, then the best of three
+# `cat` runs (the first after a copy can be twice as slow as the rest).
+sync
+find "$work/competition" -type f -exec cat {} + >/dev/null
+best_cat() {  # LABEL DIR NAME-PATTERN: the fastest of three `cat` runs of those files
+  local label="$1" dir="$2" pattern="$3" best="" line
+  wall() { sed -E 's/.* wall +([0-9.]+) s.*/\1/' <<<"$1"; }
+  for _ in 1 2 3; do
+    # To /dev/null: timed() keeps a command's stdout in a file, and writing 1.3 GB there would
+    # be timed too.
+    line="$(timed "$label" sh -c 'find "$1" -type f -name "$2" -exec cat {} + >/dev/null' sh \
+      "$dir" "$pattern")"
+    if [ -z "$best" ] || awk -v a="$(wall "$line")" -v b="$(wall "$best")" 'BEGIN { exit !(a < b) }'; then
+      best="$line"
+    fi
+  done
+  echo "$best"
+}
+best_cat "cat (every file, best of 3)" "$work/competition" '*'
 timed "replay import --threads $threads" "$replay" import "$work/competition" --db "$work/k.db" \
   --threads "$threads" -q
 # Where import's time goes: the robot logs alone (the same folder without its videos, hard
@@ -51,7 +68,7 @@ cp -al "$work/competition" "$work/logs-only"
 rm -rf "$work"/logs-only/*/videos
 timed "replay import, robot logs only" "$replay" import "$work/logs-only" --db "$work/logs.db" \
   --threads "$threads" -q
-timed "cat (robot logs only)" find "$work/logs-only" -name game.log -exec cat {} +
+best_cat "cat (robot logs only, best of 3)" "$work/logs-only" game.log
 timed "ffmpeg -c copy of every video" find "$work/competition" -name '*.mp4' -exec \
   ffmpeg -v error -nostdin -i {} -map 0:v -c copy -f null - \;
 timed "replay run --events decisions" "$replay" run --db "$work/k.db" --events decisions \
