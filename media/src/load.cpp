@@ -1,9 +1,9 @@
 #include <dlfcn.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <system_error>
 
@@ -26,8 +26,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kModuleFile = "kicklab-media.so";
-
-std::atomic<bool> mapped{false};
 
 // Where the module is: $KICKLAB_MEDIA_MODULE, else lib/kicklab/ beside the executable or up to
 // three folders above it; when none exists, the installed location (for the error line).
@@ -66,7 +64,6 @@ base::Result<const Media*> open() {
                        std::to_string(media != nullptr ? media->interfaceVersion() : 0) +
                        ", this program needs " + std::to_string(kInterfaceVersion) +
                        " (a module of another build)"};
-  mapped = true;
   return media;
 }
 
@@ -77,10 +74,6 @@ base::Result<const Media*> load() {
   static std::optional<base::Result<const Media*>> result;
   std::call_once(once, [] { result.emplace(open()); });
   return *result;
-}
-
-bool loaded() {
-  return mapped;
 }
 
 }  // namespace kicklab::media

@@ -88,6 +88,39 @@ TEST(KickEvents, ScriptedSequence) {
   }
 }
 
+// What import keeps (KeepStates::kFirstAndLast): the same events and problems, the first and the
+// last state, and the count of every state.
+TEST(KickEvents, KeepingFirstAndLastStateGivesTheSameEvents) {
+  const ActiveOptionRecord approach{
+      "play_soccer", "playing", {{"attack", "approach", {}, 0, 0}}, 0, 0};
+  const std::vector<Step> script = {
+      {3, {approach}, "none"},
+      {4, {under({"sidekick", "sidekick_left_foot", {}, 0, 0})}, "sidekick_right"},
+      {2, {approach}, "none"},
+      {3, {under({"fast_forward_kick", "kick", {}, 0, 0})}, "kick_short"},
+  };
+  const auto reader = LogReader::fromBuffer("script.log", scriptedLog(script));
+  const auto every = analyzeLog(reader, KickRules::naoth2015());
+  const auto ends = analyzeLog(reader, KickRules::naoth2015(), {}, KeepStates::kFirstAndLast);
+  ASSERT_EQ(every.states.size(), 12u);
+  EXPECT_EQ(every.stateCount, 12u);
+  EXPECT_EQ(ends.stateCount, 12u);
+  ASSERT_EQ(ends.states.size(), 2u);
+  EXPECT_EQ(ends.states.front().frame, every.states.front().frame);
+  EXPECT_EQ(ends.states.back().frame, every.states.back().frame);
+  EXPECT_EQ(ends.states.back().timeMs, every.states.back().timeMs);
+  ASSERT_EQ(ends.events.size(), every.events.size());
+  ASSERT_EQ(every.events.size(), 2u);
+  for (std::size_t i = 0; i < every.events.size(); ++i) {
+    EXPECT_EQ(ends.events[i].action, every.events[i].action) << i;
+    EXPECT_EQ(ends.events[i].beginFrame, every.events[i].beginFrame) << i;
+    EXPECT_EQ(ends.events[i].endFrame, every.events[i].endFrame) << i;
+    EXPECT_EQ(ends.events[i].robotPose.translation, every.events[i].robotPose.translation) << i;
+    EXPECT_EQ(ends.events[i].loggedBestAction, every.events[i].loggedBestAction) << i;
+  }
+  EXPECT_EQ(ends.problems.size(), every.problems.size());
+}
+
 TEST(KickEvents, RulesFromDataFileEqualTheBuiltInTable) {
   const auto rules = KickRules::load(std::filesystem::path(KICKLAB_DATA_DIR) / "kick_rules.json");
   ASSERT_TRUE(rules.ok()) << rules.error();

@@ -109,7 +109,4 @@ class Media {
 /// file could not be loaded and why. Every later call returns the same.
 base::Result<const Media*> load();
 
-/// Whether the module is mapped in this process (for tests of what a command loads).
-bool loaded();
-
 }  // namespace kicklab::media
