@@ -31,7 +31,7 @@ set_target_properties(kicklab_app PROPERTIES AUTOMOC ON)
 target_include_directories(kicklab_app PUBLIC src)
 target_link_libraries(kicklab_app
   PUBLIC Qt5::Core Qt5::Gui Qt5::Widgets kicklab_db kicklab_video kicklab_core kicklab_config
-         kicklab_pipeline kicklab_labels kicklab_report
+         kicklab_pipeline kicklab_labels kicklab_report kicklab_media_impl
   PRIVATE kicklab_logparsing)
 kicklab_configure_target(kicklab_app)
 

@@ -27,6 +27,7 @@
 #include "kicklab/config/defaults.h"
 #include "kicklab/config/presets.h"
 #include "kicklab/db/database.h"
+#include "kicklab/media/in_process.h"
 #include "kicklab/pipeline/import.h"
 #include "kicklab/pipeline/media.h"
 #include "kicklab/pipeline/replay_run.h"
@@ -66,6 +67,9 @@ QString databaseName(const QString& spec) {
 
 MainWindow::MainWindow(WindowOptions options, QWidget* parent)
     : QMainWindow(parent), options_(std::move(options)) {
+  // The app links FFmpeg and Qt itself: import and sync use them in this process (one copy of the
+  // video library and of libav's log state), not through the media module.
+  media::provide(media::inProcessMedia());
   QSettings settings;
   if (options_.annotator.isEmpty() && settings.contains("annotator")) {
     options_.annotator = settings.value("annotator").toString();

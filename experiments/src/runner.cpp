@@ -421,6 +421,9 @@ core::Result<ExperimentReport> runExperiment(const std::string& name,
                  " uses the legacy algorithm; the experiments need simulated kicks"};
   const auto field = config::loadField(options.field);
   if (!field) return Error{field.error()};
+  // The figures are drawn by the media module: without it nothing is computed or written.
+  if (auto loaded = media::load(); !loaded)
+    return Error{"experiment " + name + ": " + loaded.error()};
   std::error_code ec;
   fs::create_directories(options.outDir, ec);
   if (ec) return Error{options.outDir.string() + ": cannot create folder: " + ec.message()};

@@ -157,8 +157,14 @@ class LogIndexBuilder {
       // A file source has one window: looking ahead (nextFrameBelow above, unexpectedAt below)
       // may move it, so the header is read again from a window that holds it.
       w = source.window(start, kMaxHeader);
+      if (w.size() < std::min<std::uint64_t>(kMaxHeader, n - pos))
+        return stop(start, std::nullopt, "read error: " + source.error());
       const Header h = parseHeader(w, n - pos, name, size);
       if (h == Header::Truncated) return truncated(start, frame);
+      // What the messages below say of a bad header, kept: repairLastSize and nextGoodEntry look
+      // ahead and may move the window `name` points into.
+      const std::string badCause = h != Header::Ok ? describe(h, name, size) : std::string();
+      const std::string badName = h != Header::Ok ? std::string(name) : std::string();
       if (h != Header::Ok) {
         if (const auto next = repairLastSize(source, start)) {
           pos = *next;
@@ -170,11 +176,10 @@ class LogIndexBuilder {
         // The file was cut inside this entry, or its size is damaged and good entries follow.
         if (haveFrame_ && frame != current_.number) closeFrame();  // that one ended cleanly
         if (!nextGoodEntry(source, start, resyncFloor())) return truncated(start, frame);
-        if (const auto next =
-                resync(source, start, frame,
-                       "damaged size " + std::to_string(size) + " of '" + std::string(name) +
-                           "' (it reaches past the end of the file at byte " + std::to_string(n) +
-                           ", but good entries follow)")) {
+        if (const auto next = resync(source, start, frame,
+                                     "damaged size " + std::to_string(size) + " of '" + badName +
+                                         "' (it reaches past the end of the file at byte " +
+                                         std::to_string(n) + ", but good entries follow)")) {
           pos = *next;
           previousName = kNoName;
           continue;
@@ -182,9 +187,8 @@ class LogIndexBuilder {
         return finish();
       }
       if (h != Header::Ok) {
-        std::string cause = describe(h, name, size);
         if (haveFrame_ && frame != current_.number) closeFrame();  // that one ended cleanly
-        if (const auto next = resync(source, start, frame, cause)) {
+        if (const auto next = resync(source, start, frame, badCause)) {
           pos = *next;
           previousName = kNoName;
           continue;
@@ -200,7 +204,10 @@ class LogIndexBuilder {
         }
       }
       // `name` pointed into the window unexpectedAt may have moved (it reads the next entry).
-      parseHeader(source.window(start, kMaxHeader), n - pos, name, size);
+      w = source.window(start, kMaxHeader);
+      if (w.size() < std::min<std::uint64_t>(kMaxHeader, n - pos))
+        return stop(start, std::nullopt, "read error: " + source.error());
+      parseHeader(w, n - pos, name, size);
       pos += 4 + name.size() + 1 + 4;
       if (n - pos < size) return truncated(start, frame);
       const auto id = intern(name, previousName);

@@ -1,5 +1,6 @@
 #include <dlfcn.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -67,9 +68,16 @@ base::Result<const Media*> open() {
   return media;
 }
 
+std::atomic<const Media*> provided{nullptr};
+
 }  // namespace
 
+void provide(const Media& media) {
+  provided = &media;
+}
+
 base::Result<const Media*> load() {
+  if (const Media* media = provided.load()) return media;
   static std::once_flag once;
   static std::optional<base::Result<const Media*>> result;
   std::call_once(once, [] { result.emplace(open()); });

@@ -252,8 +252,18 @@ ReadLog readRobotLog(const fs::path& path, const log::KickRules& rules) {
   }
   db::RobotLog& record = out.record;
   record.path = fs::absolute(path).lexically_normal().string();
-  // The bytes the reader mapped and analysed: the file is read once (issue 28).
-  record.contentHash = base::contentHash(reader->data());
+  // A log the reader mapped whole is hashed in its mapping: the file is read once (issue 28). A
+  // larger one is read again through pread, so that only the pages analysis used stay mapped.
+  if (reader->fileSize() <= log::LogReader::kPopulateLimit) {
+    record.contentHash = base::contentHash(reader->data());
+  } else {
+    auto hash = fileFingerprint(path);
+    if (!hash) {
+      out.error = hash.error();
+      return out;
+    }
+    record.contentHash = *hash;
+  }
   record.sizeBytes = static_cast<std::int64_t>(reader->fileSize());
   parseRobotFolder(path.parent_path().filename().string(), record.playerNumber, record.robotName);
   record.firstFrame = analysis.states.front().frame;
@@ -316,10 +326,8 @@ struct ReadVideo {
 
 ReadVideo readVideo(const fs::path& file) {
   ReadVideo out;
-  if (auto loaded = media::load(); !loaded)
-    out.check = core::Error{file.string() + ": " + loaded.error()};
-  else
-    out.check = (*loaded)->checkVideo(file.string());
+  // importGames() loaded the module before any video is read.
+  out.check = (*media::load())->checkVideo(file.string());
   if (!*out.check) return out;
   std::error_code ec;
   out.sizeBytes = static_cast<std::int64_t>(fs::file_size(file, ec));
@@ -433,6 +441,14 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
   if (!games) return core::Error{games.error()};
   auto rules = config::loadKickRules();
   if (!rules) return core::Error{rules.error()};
+  // Videos are checked by the media module: without it nothing is imported, rather than games
+  // that would look as if they had no video.
+  std::size_t videoCount = 0;
+  for (const auto& g : *games) videoCount += g.videos.size();
+  if (videoCount > 0)
+    if (auto loaded = media::load(); !loaded)
+      return core::Error{loaded.error() + " (needed for the " + std::to_string(videoCount) +
+                         " videos of " + dir.string() + ")"};
   ReadFolder read = readFolder(*games, *rules, options);
 
   // The whole import is one transaction (each robot log a savepoint of it, so a skipped log

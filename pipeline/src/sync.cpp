@@ -189,6 +189,17 @@ core::Result<std::vector<RobotSync>> syncGames(db::Database& db, const SyncOptio
   std::vector<RobotSync> out;
   MediaLocator storedPaths;
   MediaLocator& media = options.media != nullptr ? *options.media : storedPaths;
+  // Whistles are found by the media module: without it nothing is synchronised, rather than
+  // results that lack every video anchor.
+  for (const auto& game : *games) {
+    if (!options.game.empty() && game.name != options.game) continue;
+    auto videos = db.videos(game.id);
+    if (!videos) return core::Error{videos.error()};
+    if (videos->empty()) continue;
+    if (auto loaded = media::load(); !loaded)
+      return core::Error{loaded.error() + " (needed for the video of game " + game.name + ")"};
+    break;
+  }
   bool found = false;
   for (const auto& game : *games) {
     if (!options.game.empty() && game.name != options.game) continue;

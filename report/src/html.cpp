@@ -175,7 +175,7 @@ core::Result<std::string> formatReportHtml(const Report& r) {
   html += "</table>\n<p>Cells: count (percentage of the base) [Wilson 95 % interval, %].</p>\n";
   // The charts are drawn by the video and chart module, loaded only for HTML (media.h).
   auto loaded = media::load();
-  if (!loaded) return core::Error{"report: cannot draw the charts: " + loaded.error()};
+  if (!loaded) return core::Error{"cannot draw the charts: " + loaded.error()};
   const media::Media& charts = **loaded;
   auto bars = dataUri(charts.shareBarChartPng(barChart(r)));
   if (!bars) return core::Error{"report: cannot encode the bar chart as PNG"};

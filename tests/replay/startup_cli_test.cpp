@@ -115,6 +115,22 @@ TEST(Startup, AMissingModuleIsOneLineAndOnlyItsCommandsNeedIt) {
       cli_test::replay("demo --minutes 0.1 --size 160x96 --out " + q(dir / "more"), dir, env);
   expectOneLine(demoWithout, 1, "replay demo: cannot load the video and chart module " + missing);
   EXPECT_FALSE(fs::exists(dir / "more"));
+  // Import and sync of games with videos stop before anything is stored, rather than store games
+  // that look as if they had no video.
+  const auto import = cli_test::replay(
+      "import " + q(dir / "games") + " --db " + q(dir / "new.db") + " -q", dir, env);
+  expectOneLine(import, 1, "cannot load the video and chart module " + missing);
+  EXPECT_NE(import.err.find("(needed for the 2 videos of "), std::string::npos) << import.err;
+  EXPECT_FALSE(fs::exists(dir / "new.db"));
+  const auto dumped = cli_test::replay("db dump --db " + q(db), dir);
+  ASSERT_EQ(dumped.exitCode, 0) << dumped.err;
+  const auto sync = cli_test::replay("sync --db " + q(db), dir, env);
+  expectOneLine(sync, 1, "cannot load the video and chart module " + missing);
+  EXPECT_EQ(cli_test::replay("db dump --db " + q(db), dir).out, dumped.out);
+  const auto experiment =
+      cli_test::replay("experiment field --quick --out " + q(dir / "figures"), dir, env);
+  expectOneLine(experiment, 1, "cannot load the video and chart module " + missing);
+  EXPECT_FALSE(fs::exists(dir / "figures"));
   // A file that is not the module is refused as such.
   std::ofstream(dir / "fake.so") << "not a shared object\n";
   expectOneLine(cli_test::replay("frame " + q(video) + " --frame 0 --out " + q(dir / "f.png"), dir,

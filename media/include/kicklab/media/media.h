@@ -106,7 +106,12 @@ class Media {
 };
 
 /// The module, loaded on the first call (thread-safe; never unloaded), or one line saying which
-/// file could not be loaded and why. Every later call returns the same.
+/// file could not be loaded and why. Every later call returns the same. After provide(), that
+/// Media, and no module is loaded.
 base::Result<const Media*> load();
+
+/// Makes load() return `media` (in_process.h: a program that links FFmpeg and Qt itself). Call
+/// before anything calls load().
+void provide(const Media& media);
 
 }  // namespace kicklab::media
