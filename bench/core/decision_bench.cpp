@@ -73,15 +73,11 @@ void BM_DecideNearGoal(benchmark::State& st) {
 }
 BENCHMARK(BM_DecideNearGoal);
 
-// States cycling over the whole field (1 m grid, 45° steps): the average over positions.
-void BM_DecideFieldGrid(benchmark::State& st) {
+// Decides `states` one after another, round and round, for as long as the benchmark runs.
+void decideCycling(benchmark::State& st, const std::vector<WorldState>& states) {
   const FieldGeometry field;
   const StrategicPotential potential(field);
   const DecisionParams params = rc15();
-  std::vector<WorldState> states;
-  for (double x = -4.0; x <= 4.01; x += 1.0)
-    for (double y = -2.5; y <= 2.51; y += 1.0)
-      for (int r = 0; r < 8; ++r) states.push_back(stateAt(x, y, 45.0 * r));
   Rng rng(1);
   size_t i = 0;
   for (auto _ : st) {
@@ -89,6 +85,15 @@ void BM_DecideFieldGrid(benchmark::State& st) {
     if (++i == states.size()) i = 0;
   }
   report(st, 4 * params.samples);
+}
+
+// States cycling over the whole field (1 m grid, 45° steps): the average over positions.
+void BM_DecideFieldGrid(benchmark::State& st) {
+  std::vector<WorldState> states;
+  for (double x = -4.0; x <= 4.01; x += 1.0)
+    for (double y = -2.5; y <= 2.51; y += 1.0)
+      for (int r = 0; r < 8; ++r) states.push_back(stateAt(x, y, 45.0 * r));
+  decideCycling(st, states);
 }
 BENCHMARK(BM_DecideFieldGrid);
 
@@ -125,19 +130,10 @@ std::vector<WorldState> loggedStates() {
 void BM_DecideLoggedStates(benchmark::State& st) {
   static const std::vector<WorldState> states = loggedStates();
   if (states.empty()) {
-    st.SkipWithError("set KICKLAB_BENCH_STATES to a replay run --out CSV");
+    st.SkipWithError("no states read: set KICKLAB_BENCH_STATES to a replay run --out CSV file");
     return;
   }
-  const FieldGeometry field;
-  const StrategicPotential potential(field);
-  const DecisionParams params = rc15();
-  Rng rng(1);
-  size_t i = 0;
-  for (auto _ : st) {
-    benchmark::DoNotOptimize(decide(states[i], field, params, potential, rng));
-    if (++i == states.size()) i = 0;
-  }
-  report(st, 4 * params.samples);
+  decideCycling(st, states);
   st.counters["states"] = double(states.size());
 }
 BENCHMARK(BM_DecideLoggedStates);

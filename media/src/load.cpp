@@ -8,6 +8,7 @@
 #include <string>
 #include <system_error>
 
+#include "kicklab/base/beside_executable.h"
 #include "kicklab/media/media.h"
 #include "kicklab/render/offscreen_gui.h"
 #include "module_entry.h"
@@ -28,21 +29,15 @@ namespace {
 
 constexpr const char* kModuleFile = "kicklab-media.so";
 
-// Where the module is: $KICKLAB_MEDIA_MODULE, else lib/kicklab/ beside the executable or up to
-// three folders above it; when none exists, the installed location (for the error line).
+// Where the module is: $KICKLAB_MEDIA_MODULE, else lib/kicklab/ beside the executable
+// (base::besideExecutable, as the data folder is found).
 fs::path modulePath() {
   if (const char* env = std::getenv("KICKLAB_MEDIA_MODULE"); env != nullptr && *env != '\0')
     return env;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return fs::path("lib") / "kicklab" / kModuleFile;
-  fs::path dir = exe.parent_path();
-  for (int up = 0; up <= 3 && !dir.empty(); ++up, dir = dir.parent_path()) {
-    const fs::path candidate = dir / "lib" / "kicklab" / kModuleFile;
-    if (fs::is_regular_file(candidate, ec)) return candidate;
-    if (dir == dir.root_path()) break;
-  }
-  return exe.parent_path().parent_path() / "lib" / "kicklab" / kModuleFile;
+  return base::besideExecutable(fs::path("lib") / "kicklab" / kModuleFile, [](const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec);
+  });
 }
 
 base::Result<const Media*> open() {

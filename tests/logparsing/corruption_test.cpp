@@ -31,19 +31,7 @@ std::string smallLog() {
 
 // 200 frames numbered 1001..1200, each with its behavior, a pose symbol and a ball.
 std::string longLog() {
-  std::string bytes;
-  LogWriter out(bytes);
-  auto writer = BehaviorLogWriter::create(out, testing::kickBehavior());
-  for (std::uint32_t n = 1; n <= 200; ++n) {
-    FrameRecord r;
-    r.frameNumber = 1000 + n;
-    r.timeMs = 33 * n;
-    r.activeOptions = {{"play_soccer", "playing", {}, 0, 0}};
-    r.symbols["robot_pose.x"] = 10.0 * n;
-    r.ball = BallModel{true, true, {10, 20}, {}, {}};
-    if (!writer->writeFrame(r).ok()) return {};
-  }
-  return bytes;
+  return testing::playingLog(1001, 200);
 }
 
 TEST(Corruption, CutAtEveryByteOffset) {

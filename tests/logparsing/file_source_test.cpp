@@ -12,7 +12,6 @@
 #include <fstream>
 #include <random>
 
-#include "kicklab/log/behavior_writer.h"
 #include "kicklab/log/log_index.h"
 #include "test_behavior.h"
 
@@ -23,19 +22,7 @@ namespace fs = std::filesystem;
 
 // About 4 MB: 24000 frames, each with its behavior, symbols and a ball.
 std::string severalWindows() {
-  std::string bytes;
-  LogWriter out(bytes);
-  auto writer = BehaviorLogWriter::create(out, testing::kickBehavior());
-  for (std::uint32_t n = 1; n <= 24000; ++n) {
-    FrameRecord r;
-    r.frameNumber = n;
-    r.timeMs = 33 * n;
-    r.activeOptions = {{"play_soccer", "playing", {}, 0, 0}};
-    r.symbols["robot_pose.x"] = 10.0 * n;
-    r.ball = BallModel{true, true, {10, 20}, {}, {}};
-    if (!writer->writeFrame(r).ok()) return {};
-  }
-  return bytes;
+  return testing::playingLog(1, 24000);
 }
 
 void expectSameIndex(const LogIndex& a, const LogIndex& b, const std::string& what) {

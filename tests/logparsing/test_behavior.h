@@ -1,7 +1,11 @@
 #pragma once
 // A small NaoTH-like behavior for tests: the options and symbols a kick needs.
 
+#include <cstdint>
+#include <string>
+
 #include "kicklab/log/behavior_definition.h"
+#include "kicklab/log/behavior_writer.h"
 
 namespace kicklab::log::testing {
 
@@ -42,6 +46,24 @@ inline BehaviorDefinition kickBehavior() {
       {"head.look_at_ball", true, ""},
   };
   return d;
+}
+
+/// A log of kickBehavior(): `frames` frames numbered from `first`, the k-th (1-based) at 33·k ms,
+/// each playing, with robot_pose.x = 10·k and a ball; "" when the writer fails.
+inline std::string playingLog(std::uint32_t first, std::uint32_t frames) {
+  std::string bytes;
+  LogWriter out(bytes);
+  auto writer = BehaviorLogWriter::create(out, kickBehavior());
+  for (std::uint32_t k = 1; k <= frames; ++k) {
+    FrameRecord r;
+    r.frameNumber = first + k - 1;
+    r.timeMs = 33 * k;
+    r.activeOptions = {{"play_soccer", "playing", {}, 0, 0}};
+    r.symbols["robot_pose.x"] = 10.0 * k;
+    r.ball = BallModel{true, true, {10, 20}, {}, {}};
+    if (!writer->writeFrame(r).ok()) return {};
+  }
+  return bytes;
 }
 
 }  // namespace kicklab::log::testing

@@ -46,23 +46,38 @@ bool hasVideoOrGui(const std::string& files) {
   return false;
 }
 
-TEST(Startup, OnlyTheVideoAndChartCommandsMapFfmpegAndQt) {
-  const fs::path dir =
-      fs::path(KICKLAB_BINARY_DIR) / "cli-tests" / ("startup-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const auto demo = cli_test::demo("--minutes 0.3 --seed 3 --size 160x96", dir / "games", dir);
-  ASSERT_EQ(demo.exitCode, 0) << demo.err;
-  const fs::path db = dir / "k.db";
-  ASSERT_EQ(cli_test::replay("import " + q(dir / "games") + " --db " + q(db) + " -q", dir).exitCode,
-            0);
-  fs::path log, video;
-  for (const auto& e : fs::recursive_directory_iterator(dir / "games")) {
-    if (e.path().filename() == "game.log" && log.empty()) log = e.path();
-    if (e.path().extension() == ".mp4" && video.empty()) video = e.path();
+// A short demo game (two halves with videos) imported into a database of its own, in a fresh
+// folder of this test; `db` is empty when that failed (said by the failed expectation).
+struct ImportedDemo {
+  fs::path dir, db, log, video;  ///< the folder, the database, a robot log and a video in it
+};
+
+ImportedDemo importedDemo(const std::string& name, int seed) {
+  ImportedDemo g;
+  g.dir = fs::path(KICKLAB_BINARY_DIR) / "cli-tests" / (name + "-" + std::to_string(::getpid()));
+  fs::remove_all(g.dir);
+  fs::create_directories(g.dir);
+  const auto demo = cli_test::demo(
+      "--minutes 0.3 --seed " + std::to_string(seed) + " --size 160x96", g.dir / "games", g.dir);
+  EXPECT_EQ(demo.exitCode, 0) << demo.err;
+  const auto import = cli_test::replay(
+      "import " + q(g.dir / "games") + " --db " + q(g.dir / "k.db") + " -q", g.dir);
+  EXPECT_EQ(import.exitCode, 0) << import.err;
+  for (const auto& e : fs::recursive_directory_iterator(g.dir / "games")) {
+    if (e.path().filename() == "game.log" && g.log.empty()) g.log = e.path();
+    if (e.path().extension() == ".mp4" && g.video.empty()) g.video = e.path();
   }
-  ASSERT_FALSE(log.empty());
-  ASSERT_FALSE(video.empty());
+  EXPECT_FALSE(g.log.empty());
+  EXPECT_FALSE(g.video.empty());
+  if (demo.exitCode == 0 && import.exitCode == 0 && !g.log.empty() && !g.video.empty())
+    g.db = g.dir / "k.db";
+  return g;
+}
+
+TEST(Startup, OnlyTheVideoAndChartCommandsMapFfmpegAndQt) {
+  const ImportedDemo g = importedDemo("startup", 3);
+  ASSERT_FALSE(g.db.empty());
+  const fs::path &dir = g.dir, &db = g.db, &log = g.log, &video = g.video;
 
   for (const std::string& args :
        {std::string("--help"), "inspect " + q(log), "run --db " + q(db) + " --events decisions -q",
@@ -87,20 +102,9 @@ TEST(Startup, OnlyTheVideoAndChartCommandsMapFfmpegAndQt) {
 // Without its module a command that needs it says so in one line naming the file it looked
 // for, writes nothing and stores nothing; every other command works as before.
 TEST(Startup, AMissingModuleIsOneLineAndOnlyItsCommandsNeedIt) {
-  const fs::path dir =
-      fs::path(KICKLAB_BINARY_DIR) / "cli-tests" / ("no-module-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const auto demo = cli_test::demo("--minutes 0.3 --seed 4 --size 160x96", dir / "games", dir);
-  ASSERT_EQ(demo.exitCode, 0) << demo.err;
-  const fs::path db = dir / "k.db";
-  ASSERT_EQ(cli_test::replay("import " + q(dir / "games") + " --db " + q(db) + " -q", dir).exitCode,
-            0);
-  fs::path log, video;
-  for (const auto& e : fs::recursive_directory_iterator(dir / "games")) {
-    if (e.path().filename() == "game.log" && log.empty()) log = e.path();
-    if (e.path().extension() == ".mp4" && video.empty()) video = e.path();
-  }
+  const ImportedDemo g = importedDemo("no-module", 4);
+  ASSERT_FALSE(g.db.empty());
+  const fs::path &dir = g.dir, &db = g.db, &log = g.log, &video = g.video;
   const std::string missing = (dir / "nowhere" / "kicklab-media.so").string();
   const std::string env = "KICKLAB_MEDIA_MODULE=" + q(missing);
   const auto frame =
