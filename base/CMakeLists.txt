@@ -1,7 +1,9 @@
 # kicklab_base: the vocabulary shared by every library: the one Result/Error type, parallelFor, base64,
-# well-formed UTF-8, whole-file content hashes, what lies beside the executable, and the one way of reading an input file and of writing an output file.
+# well-formed UTF-8, whole-file content hashes, what lies beside the executable, a batch command's
+# allocator setting, and the one way of reading an input file and of writing an output file.
 add_library(kicklab_base
   src/base64.cpp
+  src/batch_allocator.cpp
   src/beside_executable.cpp
   src/content_hash.cpp
   src/input_file.cpp

@@ -1,10 +1,13 @@
-// Reconstruction and indexing throughput on a synthetic in-memory log (synthetic_game.h).
-// Reported as items (frames) per second.
+// Reconstruction and indexing throughput on a synthetic in-memory log (synthetic_game.h),
+// and import's work on one robot log file named by KICKLAB_BENCH_LOG (e.g. a demo half's
+// game.log; skipped when unset). Reported as items (frames) per second.
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <map>
 
+#include "kicklab/base/content_hash.h"
 #include "kicklab/log/log_analysis.h"
 #include "synthetic_game.h"
 
@@ -64,6 +67,40 @@ void BM_BuildIndex(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes.size()));
 }
 BENCHMARK(BM_BuildIndex)->Unit(benchmark::kMillisecond);
+
+const char* benchLog() {
+  return std::getenv("KICKLAB_BENCH_LOG");
+}
+
+// Opening (mapping and indexing) a log file, as every command that reads a log does.
+void BM_OpenLogFile(benchmark::State& state) {
+  if (benchLog() == nullptr) return state.SkipWithError("KICKLAB_BENCH_LOG not set");
+  std::size_t frames = 0;
+  for (auto _ : state) {
+    auto reader = LogReader::open(benchLog());
+    if (!reader) return state.SkipWithError(reader.error().c_str());
+    frames += reader->index().frames().size();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(frames));
+}
+BENCHMARK(BM_OpenLogFile)->Unit(benchmark::kMillisecond);
+
+// What `replay import` does with each robot log: open, analyse keeping the first and last
+// state, hash the mapped bytes.
+void BM_ImportLogFile(benchmark::State& state) {
+  if (benchLog() == nullptr) return state.SkipWithError("KICKLAB_BENCH_LOG not set");
+  const auto rules = KickRules::naoth2015();
+  std::size_t frames = 0;
+  for (auto _ : state) {
+    auto reader = LogReader::open(benchLog());
+    if (!reader) return state.SkipWithError(reader.error().c_str());
+    const auto a = analyzeLog(*reader, rules, {}, KeepStates::kFirstAndLast);
+    benchmark::DoNotOptimize(base::contentHash(reader->data()));
+    frames += a.stateCount;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(frames));
+}
+BENCHMARK(BM_ImportLogFile)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace kicklab::log

@@ -2,14 +2,17 @@
 
 namespace kicklab::log {
 
-void KickEventBuilder::add(const LoggedState& state, std::optional<core::ActionType> action) {
-  if (open_ && action && events_.back().action == *action) {
-    events_.back().endFrame = state.frame;
-    events_.back().endTimeMs = state.timeMs;
-    return;
-  }
+void KickEventBuilder::add(std::uint32_t frame, std::uint32_t timeMs,
+                           std::optional<core::ActionType> action) {
   open_ = action.has_value();
   if (!open_) return;
+  events_.back().endFrame = frame;
+  events_.back().endTimeMs = timeMs;
+}
+
+void KickEventBuilder::add(const LoggedState& state, std::optional<core::ActionType> action) {
+  if (!startsEvent(action)) return add(state.frame, state.timeMs, action);
+  open_ = true;
   KickEvent e;
   e.action = *action;
   e.beginFrame = e.endFrame = state.frame;

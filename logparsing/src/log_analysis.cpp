@@ -95,9 +95,24 @@ LogAnalysis analyzeLog(const LogReader& reader, const KickRules& rules,
   std::optional<KickClassifier> classifier;
   KickEventBuilder events;
   const FrameRef* previous = nullptr;
+  // A state is built in full only where it is kept or begins an event (issue 28: most frames
+  // only extend or end one). The last frame is kept aside until the next one, so that its state
+  // can be built once it is known to be the last.
+  struct Pending {
+    bool waiting = false;
+    BehaviorFrame behavior;
+    std::optional<BallModel> ball;
+    std::optional<RobotPose> pose;
+  } pending;
+  const auto keepState = [&](LoggedState state) {
+    if (keep == KeepStates::kEvery || analysis.states.size() < 2)
+      analysis.states.push_back(std::move(state));
+    else
+      analysis.states.back() = std::move(state);
+  };
   forEachBehaviorFrame(
       reader,
-      [&](const FrameRef& frame, const BehaviorFrame& behavior) {
+      [&](const FrameRef& frame, BehaviorFrame& behavior) {
         if (behavior.model.get() != boundModel) {
           boundModel = behavior.model.get();
           extractor.emplace(*boundModel);
@@ -135,16 +150,27 @@ LogAnalysis analyzeLog(const LogReader& reader, const KickRules& rules,
             collect(LogProblem{e->offset(), frame.number, reader.describe(*e, frame, p.error())});
           }
         }
-        LoggedState state =
-            extractor->extract(behavior, ball ? &*ball : nullptr, pose ? &*pose : nullptr);
-        events.add(state, classifier->classify(behavior));
+        const auto action = classifier->classify(behavior);
         ++analysis.stateCount;
-        if (keep == KeepStates::kEvery || analysis.states.size() < 2)
-          analysis.states.push_back(std::move(state));
-        else
-          analysis.states.back() = std::move(state);
+        if (keep == KeepStates::kEvery || analysis.states.empty() || events.startsEvent(action)) {
+          LoggedState state =
+              extractor->extract(behavior, ball ? &*ball : nullptr, pose ? &*pose : nullptr);
+          events.add(state, action);
+          keepState(std::move(state));
+          pending.waiting = false;
+          return;
+        }
+        events.add(frame.number, behavior.timeMs, action);
+        std::swap(pending.behavior, behavior);
+        pending.ball = ball;
+        pending.pose = pose;
+        pending.waiting = true;
       },
       collect);
+  // The extractor is bound to the model of the last frame visited: the pending one.
+  if (pending.waiting)
+    keepState(extractor->extract(pending.behavior, pending.ball ? &*pending.ball : nullptr,
+                                 pending.pose ? &*pending.pose : nullptr));
   analysis.events = events.finish();
   return analysis;
 }

@@ -44,6 +44,8 @@ namespace {
 // Bytes of an in-memory log.
 class MemorySource {
  public:
+  /// A window stays valid (and in place) for the whole build: nothing need be read again.
+  static constexpr bool kStableWindows = true;
   explicit MemorySource(std::string_view data) : data_(data) {}
   std::uint64_t size() const { return data_.size(); }
   std::string_view window(std::uint64_t offset, std::size_t) { return data_.substr(offset); }
@@ -58,6 +60,8 @@ class MemorySource {
 // requested offset, so payloads larger than it are skipped without being read.
 class FileSource {
  public:
+  /// One buffer: looking ahead moves the window.
+  static constexpr bool kStableWindows = false;
   FileSource(int fd, std::uint64_t size)
       : fd_(fd), size_(size), buffer_(std::make_unique_for_overwrite<char[]>(kBufferSize)) {}
   std::uint64_t size() const { return size_; }
@@ -156,9 +160,11 @@ class LogIndexBuilder {
       std::uint32_t size = 0;
       // A file source has one window: looking ahead (nextFrameBelow above, unexpectedAt below)
       // may move it, so the header is read again from a window that holds it.
-      w = source.window(start, kMaxHeader);
-      if (w.size() < std::min<std::uint64_t>(kMaxHeader, n - pos))
-        return stop(start, std::nullopt, "read error: " + source.error());
+      if constexpr (!Source::kStableWindows) {
+        w = source.window(start, kMaxHeader);
+        if (w.size() < std::min<std::uint64_t>(kMaxHeader, n - pos))
+          return stop(start, std::nullopt, "read error: " + source.error());
+      }
       const Header h = parseHeader(w, n - pos, name, size);
       if (h == Header::Truncated) return truncated(start, frame);
       // What the messages below say of a bad header, kept: repairLastSize and nextGoodEntry look
@@ -195,7 +201,7 @@ class LogIndexBuilder {
         }
         return finish();
       }
-      if (unexpectedAt(source, start, frame, name, previousName)) {
+      if (unexpectedAt(source, start, frame, name, size, previousName)) {
         // Where a grown size landed, maybe.
         if (const auto next = repairLastSize(source, start)) {
           pos = *next;
@@ -203,11 +209,13 @@ class LogIndexBuilder {
           continue;
         }
       }
-      // `name` pointed into the window unexpectedAt may have moved (it reads the next entry).
-      w = source.window(start, kMaxHeader);
-      if (w.size() < std::min<std::uint64_t>(kMaxHeader, n - pos))
-        return stop(start, std::nullopt, "read error: " + source.error());
-      parseHeader(w, n - pos, name, size);
+      if constexpr (!Source::kStableWindows) {
+        // `name` pointed into the window unexpectedAt may have moved (it reads the next entry).
+        w = source.window(start, kMaxHeader);
+        if (w.size() < std::min<std::uint64_t>(kMaxHeader, n - pos))
+          return stop(start, std::nullopt, "read error: " + source.error());
+        parseHeader(w, n - pos, name, size);
+      }
       pos += 4 + name.size() + 1 + 4;
       if (n - pos < size) return truncated(start, frame);
       const auto id = intern(name, previousName);
@@ -328,10 +336,18 @@ class LogIndexBuilder {
     const std::string_view w = source.window(at, kMaxHeader);
     if (w.size() < 4 + 2 + 4) return false;
     const std::uint32_t frame = load32(w.data());
-    if (frame < floor || frame - floor > kMaxResyncJump) return false;
     std::string_view name;
     std::uint32_t size = 0;
+    if (frame < floor || frame - floor > kMaxResyncJump) return false;
     if (parseHeader(w, n - at, name, size) != Header::Ok) return false;
+    return plausibleWith(source, at, floor, frame, name, size, needed);
+  }
+
+  // plausibleAt() of an entry whose good header (`frame`, `name`, `size`) was read already.
+  template <typename Source>
+  bool plausibleWith(Source& source, std::uint64_t at, std::uint32_t floor, std::uint32_t frame,
+                     std::string_view name, std::uint32_t size, int needed) {
+    if (frame < floor || frame - floor > kMaxResyncJump) return false;
     if (!knownName(name)) {
       if (!identifier(name)) return false;
       needed = std::max(needed, 2);
@@ -364,16 +380,16 @@ class LogIndexBuilder {
     return std::nullopt;
   }
 
-  // Whether the good header at `start` (of `frame` and `name`, after the entry named `previous`)
-  // breaks the pattern of this log: a new frame that is implausible, or that leaves the frame
-  // being read without FrameInfo, or a name not in its usual place.
+  // Whether the good header at `start` (of `frame`, `name` and `size`, after the entry named
+  // `previous`) breaks the pattern of this log: a new frame that is implausible, or that leaves the
+  // frame being read without FrameInfo, or a name not in its usual place.
   template <typename Source>
   bool unexpectedAt(Source& source, std::uint64_t start, std::uint32_t frame, std::string_view name,
-                    std::uint16_t previous) {
+                    std::uint32_t size, std::uint16_t previous) {
     if (!haveFrame_) return false;
     if (frame != current_.number)
       return (sawFrameInfo_ && !currentHasFrameInfo_) ||
-             !plausibleAt(source, start, current_.number + 1, 1);
+             !plausibleWith(source, start, current_.number + 1, frame, name, size, 1);
     return previous != kNoName && next_[previous] != kNoName &&
            index_.names_[next_[previous]] != name;
   }

@@ -11,7 +11,8 @@
 namespace kicklab::log {
 using core::Error;
 
-// A read-only mapping of a whole file; unmaps and closes in its destructor.
+// The bytes of a whole file, in a mapping: of the file itself, or anonymous memory the file was
+// read into. Unmaps in its destructor.
 struct LogReader::Mapping {
   struct FdCloser {
     void operator()(const int* fd) const {
@@ -25,6 +26,35 @@ struct LogReader::Mapping {
     if (address != MAP_FAILED) ::munmap(address, length);
   }
 };
+
+namespace {
+
+// Reads the `size` bytes of `fd` into fresh anonymous memory asking for huge pages; "" or why
+// not. On a virtual machine a fault or TLB miss per 4 KiB page of a file mapping costs more
+// than copying the page (issue 28: import of 200 logs 1.24 s mapped, 1.10 s read).
+// `address` and `length` describe the anonymous mapping (to be unmapped) whenever it was made.
+std::string readWhole(int fd, std::size_t size, void*& address, std::size_t& length) {
+  constexpr std::size_t kHugePage = std::size_t{2} << 20;
+  length = (size + kHugePage - 1) / kHugePage * kHugePage;
+  address = ::mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (address == MAP_FAILED) return std::string("cannot allocate: ") + std::strerror(errno);
+  ::madvise(address, length, MADV_HUGEPAGE);  // advisory: 4 KiB pages work too
+  auto* bytes = static_cast<char*>(address);
+  std::size_t got = 0;
+  while (got < size) {
+    const ssize_t r = ::pread(fd, bytes + got, size - got, static_cast<off_t>(got));
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) return std::string("cannot read: ") + std::strerror(errno);
+    if (r == 0)
+      return "file shrank while reading (" + std::to_string(got) + " of " + std::to_string(size) +
+             " bytes)";
+    got += static_cast<std::size_t>(r);
+  }
+  ::mprotect(address, length, PROT_READ);  // read-only, as a file mapping
+  return {};
+}
+
+}  // namespace
 
 LogReader::LogReader(std::string file, std::unique_ptr<Mapping> mapping, std::string owned)
     : file_(std::move(file)), mapping_(std::move(mapping)), owned_(std::move(owned)) {
@@ -71,25 +101,31 @@ core::Result<LogReader> LogReader::open(const std::filesystem::path& path,
                   : S_ISCHR(st.st_mode)  ? "a character device"
                                          : "not a file") +
                  ")"};
-  // A log of a game half (a few MB) is mapped with every page populated at once and indexed in
-  // the mapping: the file is read once, and analysis finds every page present (issue 28). A
-  // larger log is indexed through pread (much faster than faulting in each page of a mapping),
-  // and only the pages asked for are mapped: memory stays bounded for multi-GB logs.
-  const bool populate = static_cast<std::uint64_t>(st.st_size) <= kPopulateLimit;
+  // A log of a game half (a few MB) is read whole into memory and indexed there: the file is
+  // read once, and analysis finds every byte present (issue 28). A larger log is mapped and
+  // indexed through pread (much faster than faulting in each page of a mapping); only the pages
+  // asked for are mapped: memory stays bounded for multi-GB logs.
+  const bool whole = static_cast<std::uint64_t>(st.st_size) <= kInMemoryLimit;
   std::unique_ptr<Mapping> mapping;
   if (st.st_size > 0) {
     mapping = std::make_unique<Mapping>();
-    mapping->length = static_cast<std::size_t>(st.st_size);
-    mapping->address = ::mmap(nullptr, mapping->length, PROT_READ,
-                              MAP_PRIVATE | (populate ? MAP_POPULATE : 0), fd, 0);
-    if (mapping->address == MAP_FAILED) {
-      return Error{file + ": cannot map: " + std::strerror(errno)};
+    if (whole) {
+      if (auto err = readWhole(fd, static_cast<std::size_t>(st.st_size), mapping->address,
+                               mapping->length);
+          !err.empty())
+        return Error{file + ": " + err};
+    } else {
+      mapping->length = static_cast<std::size_t>(st.st_size);
+      mapping->address = ::mmap(nullptr, mapping->length, PROT_READ, MAP_PRIVATE, fd, 0);
+      if (mapping->address == MAP_FAILED)
+        return Error{file + ": cannot map: " + std::strerror(errno)};
     }
   }
   LogReader reader(file, std::move(mapping), {});
+  reader.data_ = reader.data_.substr(0, static_cast<std::size_t>(st.st_size));  // not the padding
   reader.index_ =
-      populate ? buildIndex(reader.data_, file, onProblem)
-               : buildIndexFromFile(fd, static_cast<std::uint64_t>(st.st_size), file, onProblem);
+      whole ? buildIndex(reader.data_, file, onProblem)
+            : buildIndexFromFile(fd, static_cast<std::uint64_t>(st.st_size), file, onProblem);
   return reader;
 }
 

@@ -252,9 +252,9 @@ ReadLog readRobotLog(const fs::path& path, const log::KickRules& rules) {
   }
   db::RobotLog& record = out.record;
   record.path = fs::absolute(path).lexically_normal().string();
-  // A log the reader mapped whole is hashed in its mapping: the file is read once (issue 28). A
+  // A log the reader read whole is hashed in memory: the file is read once (issue 28). A
   // larger one is read again through pread, so that only the pages analysis used stay mapped.
-  if (reader->fileSize() <= log::LogReader::kPopulateLimit) {
+  if (reader->fileSize() <= log::LogReader::kInMemoryLimit) {
     record.contentHash = base::contentHash(reader->data());
   } else {
     auto hash = fileFingerprint(path);

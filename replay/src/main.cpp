@@ -9,8 +9,11 @@
 #include <iostream>
 
 #include "commands.h"
+#include "kicklab/base/batch_allocator.h"
 
 int main(int argc, char** argv) {
+  // Import and run build one index after another of the same size (issue 28).
+  kicklab::base::keepFreedMemoryForReuse();
   CLI::App app{"KickLab headless tools: import, sync, replay and report SPL kick decisions"};
   app.require_subcommand(1);
   int exitCode = 0;

@@ -1,4 +1,4 @@
-// The index of a log read through pread (buildIndexFromFile: logs over LogReader::kPopulateLimit)
+// The index of a log read through pread (buildIndexFromFile: logs over LogReader::kInMemoryLimit)
 // is the index of the same bytes in memory (buildIndex), entry for entry and problem for problem,
 // for a log of several of the file reader's 1 MiB windows, whole and damaged near the window
 // ends, where looking ahead moves the window.

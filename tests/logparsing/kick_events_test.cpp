@@ -109,6 +109,12 @@ TEST(KickEvents, KeepingFirstAndLastStateGivesTheSameEvents) {
   EXPECT_EQ(ends.states.front().frame, every.states.front().frame);
   EXPECT_EQ(ends.states.back().frame, every.states.back().frame);
   EXPECT_EQ(ends.states.back().timeMs, every.states.back().timeMs);
+  // The last state is built after the pass (it begins no event): in full, from its own frame.
+  EXPECT_EQ(ends.states.back().gameState, every.states.back().gameState);
+  EXPECT_EQ(ends.states.back().bestAction, every.states.back().bestAction);
+  EXPECT_EQ(ends.states.back().robotPose.translation, every.states.back().robotPose.translation);
+  EXPECT_EQ(ends.states.back().ballField, every.states.back().ballField);
+  EXPECT_NE(ends.states.back().robotPose.translation, every.states[10].robotPose.translation);
   ASSERT_EQ(ends.events.size(), every.events.size());
   ASSERT_EQ(every.events.size(), 2u);
   for (std::size_t i = 0; i < every.events.size(); ++i) {

@@ -28,6 +28,14 @@ struct KickEvent {
 class KickEventBuilder {
  public:
   void add(const LoggedState& state, std::optional<core::ActionType> action);
+  /// Whether add() with this action begins an event (and so reads more of the state than its
+  /// frame and time).
+  bool startsEvent(std::optional<core::ActionType> action) const {
+    return action && !(open_ && events_.back().action == *action);
+  }
+  /// add() of a frame that begins no event (precondition: !startsEvent(action)): extends the
+  /// running event to it, or ends it.
+  void add(std::uint32_t frame, std::uint32_t timeMs, std::optional<core::ActionType> action);
   void interrupt();
   /// Closes a running event and returns all events; the builder is empty afterwards.
   std::vector<KickEvent> finish();

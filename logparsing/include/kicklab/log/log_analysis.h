@@ -16,8 +16,9 @@
 namespace kicklab::log {
 
 /// Called for every frame that has a BehaviorStateSparse and a model; `behavior` is reused
-/// between calls (copy what you keep).
-using BehaviorVisitor = std::function<void(const FrameRef& frame, const BehaviorFrame& behavior)>;
+/// between calls: copy what you keep, or take it whole (swap it with a frame of your own; the
+/// next frame is reconstructed into what you leave, whatever that holds).
+using BehaviorVisitor = std::function<void(const FrameRef& frame, BehaviorFrame& behavior)>;
 
 /// Reconstructs every frame's behavior in order. Returns the number of frames visited.
 std::size_t forEachBehaviorFrame(const LogReader& reader, const BehaviorVisitor& visit,

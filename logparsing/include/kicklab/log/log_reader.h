@@ -1,8 +1,8 @@
 #pragma once
-// Reads a NaoTH game.log: maps the file read-only and indexes it on open (a log of up to 64 MiB
-// in its mapping, populated at once; a larger one streaming through pread, its pages mapped on
-// demand: bounded memory for multi-GB logs), and decodes any representation of any frame on
-// demand, without a copy.
+// Reads a NaoTH game.log and indexes it on open (a log of up to 64 MiB read whole into memory
+// and indexed there; a larger one mapped read-only and indexed streaming through pread, its
+// pages mapped on demand: bounded memory for multi-GB logs), and decodes any representation of
+// any frame on demand, without a copy.
 //
 // Thread-safety: a LogReader is immutable after open; concurrent const calls are safe.
 // Lifetime: payload views are valid as long as the LogReader lives.
@@ -20,10 +20,11 @@ namespace kicklab::log {
 
 class LogReader {
  public:
-  /// Logs up to this size are mapped whole and indexed in memory; larger ones through pread.
-  static constexpr std::uint64_t kPopulateLimit = std::uint64_t{64} << 20;
+  /// Logs up to this size are read whole and indexed in memory; larger ones through pread.
+  static constexpr std::uint64_t kInMemoryLimit = std::uint64_t{64} << 20;
 
-  /// Maps and indexes the file. Fails only when the file cannot be opened or mapped; format
+  /// Reads (or maps) and indexes the file. Fails only when the file cannot be opened, read or
+  /// mapped; format
   /// problems are reported to `onProblem` (and kept in index().problems()).
   static core::Result<LogReader> open(const std::filesystem::path& path,
                                       const ProblemSink& onProblem = {});
