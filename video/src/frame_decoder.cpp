@@ -6,8 +6,16 @@ namespace kicklab::video::detail {
 
 std::string FrameDecoder::open(const std::string& path, const FrameIndex& index, int threads,
                                std::unique_ptr<FrameDecoder>& out) {
+  InputContextPtr fmt;
+  if (auto err = openInput(path, fmt); !err.empty()) return err;
+  return adopt(std::move(fmt), path, index, threads, out);
+}
+
+std::string FrameDecoder::adopt(InputContextPtr fmt, const std::string& path,
+                                const FrameIndex& index, int threads,
+                                std::unique_ptr<FrameDecoder>& out) {
   std::unique_ptr<FrameDecoder> d(new FrameDecoder(path, index));
-  if (auto err = openInput(path, d->fmt_); !err.empty()) return err;
+  d->fmt_ = std::move(fmt);
   const int vs = index.streamIndex();
   if (vs < 0 || vs >= static_cast<int>(d->fmt_->nb_streams) ||
       d->fmt_->streams[vs]->codecpar->codec_type != AVMEDIA_TYPE_VIDEO) {

@@ -22,6 +22,9 @@ class FrameDecoder {
   /// `index` must outlive the decoder. threads: decoder threads (0 = libav chooses).
   static std::string open(const std::string& path, const FrameIndex& index, int threads,
                           std::unique_ptr<FrameDecoder>& out);
+  /// open() of an input opened before (openInput), wherever it stands: the first decode seeks.
+  static std::string adopt(InputContextPtr fmt, const std::string& path, const FrameIndex& index,
+                           int threads, std::unique_ptr<FrameDecoder>& out);
 
   /// Decodes until frame `last` has come out, converting to RGB (outW x outH, 0 = native) and
   /// passing to `sink` every frame n in [first, last] with want(n). Continues from the current

@@ -62,7 +62,8 @@ Result<FrameIndex> buildFrameIndex(const std::string& path) {
   return indexInput(fmt.get(), path);
 }
 
-Result<FrameIndex> detail::indexInput(AVFormatContext* fmt, const std::string& path) {
+Result<FrameIndex> detail::indexInput(AVFormatContext* fmt, const std::string& path,
+                                      std::int64_t maxPackets) {
   const int vs = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
   if (vs < 0) return Error{path + ": no video stream"};
   // Only the video stream's packets are needed; the demuxer can skip the others' payloads.
@@ -74,7 +75,7 @@ Result<FrameIndex> detail::indexInput(AVFormatContext* fmt, const std::string& p
   PacketPtr pkt(av_packet_alloc());
   if (!pkt) return Error{path + ": out of memory"};
   std::int32_t order = 0;
-  for (;;) {
+  while (maxPackets < 0 || order < maxPackets) {
     const int rc = av_read_frame(fmt, pkt.get());
     if (rc == AVERROR_EOF) break;
     if (rc < 0) {

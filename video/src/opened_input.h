@@ -14,7 +14,9 @@ namespace kicklab::video::detail {
 Result<VideoInfo> describeInput(AVFormatContext* fmt, const std::string& path);
 
 /// buildFrameIndex() of the opened `fmt`: reads every packet of its video stream from where the
-/// input stands (just opened: the start), and leaves the other streams discarded.
-Result<FrameIndex> indexInput(AVFormatContext* fmt, const std::string& path);
+/// input stands (just opened: the start), and leaves the other streams discarded. With
+/// `maxPackets` >= 0, stops after that many video packets (the index of the first frames only).
+Result<FrameIndex> indexInput(AVFormatContext* fmt, const std::string& path,
+                              std::int64_t maxPackets = -1);
 
 }  // namespace kicklab::video::detail

@@ -1,7 +1,10 @@
 #include "kicklab/video/video_check.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string_view>
 
 #include "frame_decoder.h"
 #include "kicklab/video/chapters.h"
@@ -27,6 +30,72 @@ std::string seconds(double s) {
   return buf;
 }
 
+// How far short of the announced duration the frames may end before a video counts as
+// truncated: max(0.1 s, 1 %).
+double truncationTolerance(double announcedSeconds) {
+  return std::max(0.1, 0.01 * announcedSeconds);
+}
+
+// The video's duration as the header announces it: the stream's, else the container's; 0 when
+// neither says.
+double announcedSeconds(const VideoInfo& info) {
+  const auto& stream = info.streams[static_cast<size_t>(info.videoStream)];
+  return stream.durationSeconds > 0 ? stream.durationSeconds : std::max(0.0, info.durationSeconds);
+}
+
+struct SampleTable {
+  std::int64_t frames = 0;
+  double seconds = 0.0;
+};
+
+// Packets read for the first frame's decode when the sample table stands for the rest: enough
+// to hold frame 0 in presentation order whatever the B-frame delay (libav allows 16).
+constexpr std::int64_t kFirstPackets = 64;
+
+// What the container's own table of samples says of video stream `vs`, when it can stand for
+// reading every packet (issue 28: reading them was 70 % of import's video time). An MP4/MOV
+// file lists every sample (stts, stsz, stco), the demuxer reads that table on opening, and a
+// packet is read from exactly the bytes its entry names. So when every entry's bytes lie within
+// the file, its decode times never go back, and the table spans the announced duration well
+// within the truncation tolerance, reading the packets finds what the table tells. Anything
+// else (another container, a fragmented file whose table grows while reading, a cut file, a
+// duration near the tolerance) is nullopt: every packet is read. Discarded samples (before an
+// edit list's start) are not frames, as in the index. The span is of decode times, which for a
+// constant frame rate equals that of presentation times.
+std::optional<SampleTable> completeSampleTable(AVFormatContext* fmt, int vs, double announced) {
+  if (fmt->iformat == nullptr || fmt->pb == nullptr ||
+      std::string_view(fmt->iformat->name).find("mp4") == std::string_view::npos)
+    return std::nullopt;
+  AVStream* st = fmt->streams[vs];
+  const int n = avformat_index_get_entries_count(st);
+  const std::int64_t fileSize = avio_size(fmt->pb);
+  if (n < 2 || fileSize <= 0 || announced <= 0 || st->time_base.num <= 0 || st->time_base.den <= 0)
+    return std::nullopt;
+  std::int64_t frames = 0, first = 0, last = 0, lastDelta = 0, previous = INT64_MIN;
+  for (int i = 0; i < n; ++i) {
+    const AVIndexEntry* e = avformat_index_get_entry(st, i);
+    if (e == nullptr || e->pos < 0 || e->size <= 0 || e->size > fileSize - e->pos ||
+        e->timestamp == AV_NOPTS_VALUE || e->timestamp < previous)
+      return std::nullopt;
+    previous = e->timestamp;
+    if (e->flags & AVINDEX_DISCARD_FRAME) continue;
+    if (frames == 0)
+      first = e->timestamp;
+    else
+      lastDelta = e->timestamp - last;
+    last = e->timestamp;
+    ++frames;
+  }
+  if (frames < 2) return std::nullopt;
+  SampleTable table;
+  table.frames = frames;
+  table.seconds =
+      static_cast<double>(last + lastDelta - first) * st->time_base.num / st->time_base.den;
+  if (std::abs(announced - table.seconds) > 0.5 * truncationTolerance(announced))
+    return std::nullopt;
+  return table;
+}
+
 }  // namespace
 
 Result<VideoCheck> checkVideo(const std::string& path) {
@@ -37,11 +106,15 @@ Result<VideoCheck> checkVideo(const std::string& path) {
   if (auto err = detail::openInput(path, input); !err.empty()) return Error{withLog(err, log)};
   auto info = detail::describeInput(input.get(), path);
   if (!info) return Error{withLog(info.error(), log)};
-  auto index = detail::indexInput(input.get(), path);
+  const double announced = announcedSeconds(*info);
+  const auto table = completeSampleTable(input.get(), info->videoStream, announced);
+  // With a complete sample table only the first frames are indexed, for the decode below.
+  auto index = detail::indexInput(input.get(), path, table ? kFirstPackets : -1);
   if (!index) return Error{withLog(index.error(), log)};
-  input.reset();
+  // The first frame is decoded from the same opening (the decoder seeks back to it).
   std::unique_ptr<detail::FrameDecoder> decoder;
-  if (auto err = detail::FrameDecoder::open(path, *index, 1, decoder); !err.empty())
+  if (auto err = detail::FrameDecoder::adopt(std::move(input), path, *index, 1, decoder);
+      !err.empty())
     return Error{withLog(err, log)};
   bool decoded = false;
   const auto err = decoder->decode(
@@ -50,13 +123,12 @@ Result<VideoCheck> checkVideo(const std::string& path) {
   if (!decoded) return Error{withLog(path + ": the first frame does not decode", log)};
   VideoCheck check;
   check.candidate = chapterCandidate(*info);
-  check.frameCount = index->frameCount();
-  check.durationSeconds = index->durationSeconds();
-  const auto& stream = info->streams[static_cast<size_t>(info->videoStream)];
-  check.announcedSeconds =
-      stream.durationSeconds > 0 ? stream.durationSeconds : std::max(0.0, info->durationSeconds);
+  check.frameCount = table ? table->frames : index->frameCount();
+  check.durationSeconds = table ? table->seconds : index->durationSeconds();
+  check.announcedSeconds = announced;
+  check.fromSampleTable = table.has_value();
   const double shortBy = check.announcedSeconds - check.durationSeconds;
-  if (shortBy > std::max(0.1, 0.01 * check.announcedSeconds)) {
+  if (shortBy > truncationTolerance(check.announcedSeconds)) {
     check.warning = withLog(path + ": truncated video: " + std::to_string(check.frameCount) +
                                 " frames (" + seconds(check.durationSeconds) + ") usable of " +
                                 seconds(check.announcedSeconds) + " announced",

@@ -32,8 +32,8 @@
 
 namespace kicklab::media {
 
-/// Bumped whenever Media or a type it passes changes.
-inline constexpr int kInterfaceVersion = 2;
+/// Bumped whenever Media or a type it passes changes (3: VideoCheck::fromSampleTable).
+inline constexpr int kInterfaceVersion = 3;
 
 /// What `replay frame` asks for: one frame of a video (or of the chapters of one recording) by
 /// number or by time, written as PNG or PPM.

@@ -1,7 +1,8 @@
 #pragma once
 // Whether a file is a usable video, checked as an importer needs it: it opens as media, has a
-// video stream with a decoder, every frame of it is indexed (so its frame count and duration are
-// known), and its first frame decodes.
+// video stream with a decoder, every frame of it is known (so its frame count and duration are),
+// and its first frame decodes. Every frame is known either from reading every packet, or, for an
+// MP4/MOV file, from its complete sample table when that tells the same (video_check.cpp).
 
 #include <cstdint>
 #include <string>
@@ -12,8 +13,11 @@
 namespace kicklab::video {
 
 struct VideoCheck {
-  std::int64_t frameCount = 0;   ///< frames in the index (frame_index.h)
-  double durationSeconds = 0.0;  ///< from the index: frame 0 to the end of the last frame, s
+  std::int64_t frameCount = 0;   ///< frames of the index (frame_index.h)
+  double durationSeconds = 0.0;  ///< frame 0 to the end of the last frame, s
+  /// How the frames were counted: from the container's sample table (its entries' bytes all in
+  /// the file, spanning the announced duration), or by reading every packet.
+  bool fromSampleTable = false;
   /// The video stream's (else the container's) duration as its header announces it, s; 0 when
   /// the header does not say.
   double announcedSeconds = 0.0;
@@ -25,7 +29,8 @@ struct VideoCheck {
   ChapterCandidate candidate;
 };
 
-/// Checks `path` (reads every packet of its video stream once, decodes the first frame).
+/// Checks `path` (reads every packet of its video stream once, or for an MP4/MOV file whose
+/// sample table is complete only the first ones; decodes the first frame).
 /// Errors, one line naming the file and the cause, with what libav logged summarised: missing,
 /// not a regular file, empty, not media, no video stream, no decoder, no packet, first frame
 /// does not decode. Nothing libav logs meanwhile reaches stderr (libav_log.h).
