@@ -6,6 +6,7 @@ add_library(kicklab_pipeline
   src/decision_report.cpp
   src/gc_choice.cpp
   src/gc_events.cpp
+  src/folder_reading.cpp
   src/import.cpp
   src/label_archive.cpp
   src/media.cpp

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
+#include <future>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -77,6 +78,18 @@ base::Result<const Media*> load() {
   static std::optional<base::Result<const Media*>> result;
   std::call_once(once, [] { result.emplace(open()); });
   return *result;
+}
+
+base::Status loadInBackground() {
+  std::error_code ec;
+  if (provided.load() == nullptr && !fs::is_regular_file(modulePath(), ec)) {
+    auto loaded = load();  // fails at once: nothing to map
+    if (!loaded) return base::Error{loaded.error()};
+    return base::Ok{};
+  }
+  // A static future: its destructor waits for the thread at exit.
+  static std::future<void> pending = std::async(std::launch::async, [] { (void)load(); });
+  return base::Ok{};
 }
 
 }  // namespace kicklab::media

@@ -4,6 +4,8 @@
 #include "kicklab/base/parallel_for.h"
 #include "kicklab/pipeline/label_archive.h"
 
+#include "folder_reading.h"
+
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -26,18 +28,6 @@ namespace kicklab::pipeline {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The file's modification time in ns since the Unix epoch, from stat(2) (issue 14):
-// fs::last_write_time counts from libstdc++'s file clock epoch, not the Unix one.
-std::int64_t unixMtimeNs(const std::string& file, std::error_code& ec) {
-  struct stat st {};
-  if (::stat(file.c_str(), &st) != 0) {
-    ec.assign(errno, std::generic_category());
-    return 0;
-  }
-  ec.clear();
-  return static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1'000'000'000 + st.st_mtim.tv_nsec;
-}
 
 bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
   std::string e = p.extension().string();
@@ -225,59 +215,9 @@ core::Result<std::string> fileFingerprint(const fs::path& path) {
 
 namespace {
 
-// What reading one robot log found, before anything is stored.
-struct ReadLog {
-  std::string error;                  ///< not empty: the log is skipped for this reason
-  std::vector<std::string> problems;  ///< damaged places, one line each
-  db::RobotLog record;                ///< all but gameId
-  std::vector<log::KickEvent> events;
-  std::size_t frames = 0;
-};
-
-ReadLog readRobotLog(const fs::path& path, const log::KickRules& rules) {
-  ReadLog out;
-  auto reader = log::LogReader::open(
-      path, [&](const log::LogProblem& p) { out.problems.push_back(p.message); });
-  if (!reader) {
-    out.error = reader.error();
-    return out;
-  }
-  // Import stores the log's span and its events; the states in between are not kept.
-  const log::LogAnalysis analysis = log::analyzeLog(
-      *reader, rules, [&](const log::LogProblem& p) { out.problems.push_back(p.message); },
-      log::KeepStates::kFirstAndLast);
-  if (analysis.states.empty()) {
-    out.error = path.string() + ": no readable behavior frame";
-    return out;
-  }
-  db::RobotLog& record = out.record;
-  record.path = fs::absolute(path).lexically_normal().string();
-  // A log the reader read whole is hashed in memory: the file is read once (issue 28). A
-  // larger one is read again through pread, so that only the pages analysis used stay mapped.
-  if (reader->fileSize() <= log::LogReader::kInMemoryLimit) {
-    record.contentHash = base::contentHash(reader->data());
-  } else {
-    auto hash = fileFingerprint(path);
-    if (!hash) {
-      out.error = hash.error();
-      return out;
-    }
-    record.contentHash = *hash;
-  }
-  record.sizeBytes = static_cast<std::int64_t>(reader->fileSize());
-  parseRobotFolder(path.parent_path().filename().string(), record.playerNumber, record.robotName);
-  record.firstFrame = analysis.states.front().frame;
-  record.lastFrame = analysis.states.back().frame;
-  record.beginMs = analysis.states.front().timeMs;
-  record.endMs = analysis.states.back().timeMs;
-  out.events = analysis.events;
-  out.frames = analysis.stateCount;
-  return out;
-}
-
 // Stores one robot log read before in one savepoint of the import; problems go to `summary`,
 // nothing half-done stays.
-core::Status storeRobotLog(const fs::path& path, ReadLog read, std::int64_t gameId,
+core::Status storeRobotLog(const fs::path& path, detail::ReadLog read, std::int64_t gameId,
                            db::Database& db, const ImportOptions& options, ImportSummary& summary) {
   for (auto& p : read.problems) {
     if (options.report) options.report(p);
@@ -316,123 +256,6 @@ core::Status storeRobotLog(const fs::path& path, ReadLog read, std::int64_t game
   return core::Ok{};
 }
 
-// What reading one video file found: its check, and what identifies it on another machine.
-struct ReadVideo {
-  std::optional<core::Result<video::VideoCheck>> check;
-  std::string error;  ///< size, mtime or hash could not be read
-  std::int64_t sizeBytes = 0, mtimeNs = 0;
-  std::string hash;
-};
-
-ReadVideo readVideo(const fs::path& file) {
-  ReadVideo out;
-  // importGames() loaded the module before any video is read.
-  out.check = (*media::load())->checkVideo(file.string());
-  if (!*out.check) return out;
-  std::error_code ec;
-  out.sizeBytes = static_cast<std::int64_t>(fs::file_size(file, ec));
-  const auto mtime = unixMtimeNs(file.string(), ec);
-  if (ec) {
-    out.error = file.string() + ": " + ec.message();
-    return out;
-  }
-  out.mtimeNs = mtime;
-  auto hash = fileFingerprint(file);
-  if (!hash)
-    out.error = hash.error();
-  else
-    out.hash = *hash;
-  return out;
-}
-
-// What reading one GameController log found.
-struct ReadGcLog {
-  std::string error;
-  std::int64_t sizeBytes = 0;
-  std::string hash;
-};
-
-ReadGcLog readGcLog(const fs::path& gc) {
-  ReadGcLog out;
-  if (std::error_code ec; !fs::is_regular_file(gc, ec)) {
-    out.error = gc.string() + ": " +
-                (fs::exists(fs::symlink_status(gc, ec)) && !fs::exists(gc, ec)
-                     ? std::string("dangling symbolic link")
-                     : std::string("not a regular file"));
-    return out;
-  }
-  std::error_code ec;
-  const auto size = fs::file_size(gc, ec);
-  auto hash = fileFingerprint(gc);
-  if (ec || !hash) {
-    out.error = ec ? gc.string() + ": " + ec.message() : hash.error();
-    return out;
-  }
-  out.sizeBytes = static_cast<std::int64_t>(size);
-  out.hash = *hash;
-  return out;
-}
-
-// Every file of the folder read before anything is stored, on `options.threads` threads; each
-// result in its own slot, so the database is written in the folder's order whatever ran first.
-struct ReadFolder {
-  std::vector<std::vector<ReadLog>> logs;   // [game][log]
-  std::map<std::string, ReadVideo> videos;  // by path
-  std::vector<std::vector<ReadGcLog>> gcLogs;
-};
-
-ReadFolder readFolder(const std::vector<DiscoveredGame>& games, const log::KickRules& rules,
-                      const ImportOptions& options) {
-  struct Item {
-    int kind;  // 0 log, 1 video, 2 GameController log
-    std::size_t game, index;
-    fs::path path;
-    std::uint64_t bytes;
-  };
-  std::vector<Item> items;
-  ReadFolder out;
-  out.logs.resize(games.size());
-  out.gcLogs.resize(games.size());
-  ImportProgress progress;
-  const auto sizeOf = [](const fs::path& p) {
-    std::error_code ec;
-    const auto n = fs::file_size(p, ec);
-    return ec ? std::uint64_t{0} : static_cast<std::uint64_t>(n);
-  };
-  for (std::size_t g = 0; g < games.size(); ++g) {
-    out.logs[g].resize(games[g].robotLogs.size());
-    out.gcLogs[g].resize(games[g].gcLogs.size());
-    for (std::size_t i = 0; i < games[g].robotLogs.size(); ++i)
-      items.push_back({0, g, i, games[g].robotLogs[i], sizeOf(games[g].robotLogs[i])});
-    for (std::size_t i = 0; i < games[g].videos.size(); ++i)
-      items.push_back({1, g, i, games[g].videos[i], sizeOf(games[g].videos[i])});
-    for (std::size_t i = 0; i < games[g].gcLogs.size(); ++i)
-      items.push_back({2, g, i, games[g].gcLogs[i], sizeOf(games[g].gcLogs[i])});
-  }
-  // The largest first: the last file to finish is then a small one.
-  std::stable_sort(items.begin(), items.end(),
-                   [](const Item& a, const Item& b) { return a.bytes > b.bytes; });
-  progress.totalFiles = static_cast<int>(items.size());
-  for (const Item& i : items) progress.totalBytes += i.bytes;
-  std::vector<std::optional<ReadVideo>> videos(items.size());
-  std::mutex mutex;
-  base::parallelFor(items.size(), options.threads, [&](std::size_t k) {
-    const Item& item = items[k];
-    if (item.kind == 0) out.logs[item.game][item.index] = readRobotLog(item.path, rules);
-    if (item.kind == 1) videos[k] = readVideo(item.path);
-    if (item.kind == 2) out.gcLogs[item.game][item.index] = readGcLog(item.path);
-    if (options.progress) {
-      const std::lock_guard<std::mutex> lock(mutex);
-      ++progress.files;
-      progress.bytes += item.bytes;
-      options.progress(progress);
-    }
-  });
-  for (std::size_t k = 0; k < items.size(); ++k)
-    if (videos[k]) out.videos.emplace(items[k].path.string(), std::move(*videos[k]));
-  return out;
-}
-
 }  // namespace
 
 core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
@@ -442,14 +265,31 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
   auto rules = config::loadKickRules();
   if (!rules) return core::Error{rules.error()};
   // Videos are checked by the media module: without it nothing is imported, rather than games
-  // that would look as if they had no video.
+  // that would look as if they had no video. It is loaded while the robot logs are read (the
+  // videos are read after them); a missing module file stops the import at once.
   std::size_t videoCount = 0;
   for (const auto& g : *games) videoCount += g.videos.size();
+  const auto needed = [&](const std::string& error) {
+    return core::Error{error + " (needed for the " + std::to_string(videoCount) + " videos of " +
+                       dir.string() + ")"};
+  };
   if (videoCount > 0)
-    if (auto loaded = media::load(); !loaded)
-      return core::Error{loaded.error() + " (needed for the " + std::to_string(videoCount) +
-                         " videos of " + dir.string() + ")"};
-  ReadFolder read = readFolder(*games, *rules, options);
+    if (auto started = media::loadInBackground(); !started) return needed(started.error());
+  // What is said of the stored games waits until every file is read, so that it does not break
+  // into the reading's progress (and comes as it did when reading came first); also when the
+  // import fails half way.
+  struct HeldLines {
+    const ImportOptions& options;
+    std::vector<std::string> lines;
+    ~HeldLines() {
+      for (const std::string& line : lines) options.report(line);
+    }
+  } held{options, {}};
+  ImportOptions storing = options;
+  if (options.report)
+    storing.report = [&held](const std::string& line) { held.lines.push_back(line); };
+  // Declared after `held`: the reading has stopped before the held lines are said.
+  detail::FolderReader read(*games, *rules, options);
 
   // The whole import is one transaction (each robot log a savepoint of it, so a skipped log
   // leaves nothing behind): an interrupted or failed import stores nothing.
@@ -459,10 +299,14 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
   const auto skip = [&](const std::string& problem) {
     ++summary.skipped;
     summary.problems.push_back(problem);
-    if (options.report) options.report(problem + " (skipped)");
+    if (storing.report) storing.report(problem + " (skipped)");
   };
   for (std::size_t gi = 0; gi < games->size(); ++gi) {
     const DiscoveredGame& g = (*games)[gi];
+    read.waitFor(gi);
+    // Its videos are read: the module's loading has ended (and stops the import if it failed).
+    if (!g.videos.empty())
+      if (auto loaded = media::load(); !loaded) return needed(loaded.error());
     db::Game game;
     game.name = g.name;
     game.half = g.half;
@@ -478,14 +322,14 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
     // in part is stored with a problem naming how much of it is usable.
     std::vector<video::ChapterCandidate> files;
     for (const fs::path& v : g.videos) {
-      const auto& check = *read.videos.at(v.string()).check;
+      const auto& check = *read.video(gi, v.string()).check;
       if (!check) {
         skip(check.error());
         continue;
       }
       if (!check->warning.empty()) {
         summary.problems.push_back(check->warning);
-        if (options.report) options.report(check->warning);
+        if (storing.report) storing.report(check->warning);
       }
       files.push_back(check->candidate);
     }
@@ -495,16 +339,16 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
                                           : (*media::load())->groupChapters(files, &chapterNotes);
     for (const std::string& note : chapterNotes) {
       summary.problems.push_back(note);
-      if (options.report) options.report(note);
+      if (storing.report) storing.report(note);
     }
-    if (options.report) {
+    if (storing.report) {
       std::string line = "game " + g.name + ": " + std::to_string(g.robotLogs.size()) +
                          " robot logs, " + std::to_string(recordings.size()) + " videos";
       for (const auto& r : recordings)
         if (r.size() > 1)
           line += ", " + fs::path(r.front()).filename().string() + " in " +
                   std::to_string(r.size()) + " chapters";
-      options.report(line);
+      storing.report(line);
     }
     for (const auto& chapters : recordings) {
       // A chapter not copied off the card shifts the clock of every later one: say so.
@@ -518,7 +362,7 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
                                       " of this take is missing; " +
                                       "video times from here on are early by its length";
           summary.problems.push_back(problem);
-          if (options.report) options.report(problem);
+          if (storing.report) storing.report(problem);
         }
         expected = name->chapter + 1;
       }
@@ -526,7 +370,7 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
       video.gameId = *gameId;
       bool readable = true;
       for (const std::string& file : chapters) {
-        const ReadVideo& r = read.videos.at(file);
+        const detail::ReadVideo& r = read.video(gi, file);
         if (!r.error.empty()) {
           skip(r.error);
           readable = false;
@@ -549,7 +393,7 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
     }
     for (std::size_t i = 0; i < g.gcLogs.size(); ++i) {
       const fs::path& gc = g.gcLogs[i];
-      const ReadGcLog& r = read.gcLogs[gi][i];
+      const detail::ReadGcLog& r = read.gcLog(gi, i);
       if (!r.error.empty()) {
         skip(r.error);
         continue;
@@ -563,8 +407,8 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
       ++summary.gcLogs;
     }
     for (std::size_t i = 0; i < g.robotLogs.size(); ++i)
-      if (auto s = storeRobotLog(g.robotLogs[i], std::move(read.logs[gi][i]), *gameId, db, options,
-                                 summary);
+      if (auto s = storeRobotLog(g.robotLogs[i], std::move(read.robotLog(gi, i)), *gameId, db,
+                                 storing, summary);
           !s)
         skip(s.error());
     // Labels of this half imported from the labeling tool's archive before its logs: onto the
@@ -572,8 +416,9 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
     auto joined = joinLabelArchive(db, *gameId);
     if (!joined) return core::Error{joined.error()};
     for (const std::string& line : *joined)
-      if (options.report) options.report(line);
+      if (storing.report) storing.report(line);
   }
+  read.waitForAll();
   if (auto s = tx->commit(); !s) return core::Error{s.error()};
   return summary;
 }

@@ -110,6 +110,12 @@ class Media {
 /// Media, and no module is loaded.
 base::Result<const Media*> load();
 
+/// Begins load() on a thread of its own and returns at once; a later load() waits for it (the
+/// module maps FFmpeg's 136 libraries: about 50 ms, which a caller can spend on other work).
+/// When the module's file is not there, load() is done here, and its error returned at once.
+/// The thread is joined at exit.
+base::Status loadInBackground();
+
 /// Makes load() return `media` (in_process.h: a program that links FFmpeg and Qt itself). Call
 /// before anything calls load().
 void provide(const Media& media);
