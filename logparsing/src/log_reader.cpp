@@ -6,13 +6,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 
 namespace kicklab::log {
 using core::Error;
 
-// The bytes of a whole file, in a mapping: of the file itself, or anonymous memory the file was
-// read into. Unmaps in its destructor.
+// The bytes of a whole file: a read-only mapping of the file, or memory the file was read into
+// (`read`). Unmaps or frees in its destructor.
 struct LogReader::Mapping {
   struct FdCloser {
     void operator()(const int* fd) const {
@@ -22,22 +23,32 @@ struct LogReader::Mapping {
   };
   void* address = MAP_FAILED;
   std::size_t length = 0;
+  bool read = false;
   ~Mapping() {
-    if (address != MAP_FAILED) ::munmap(address, length);
+    if (address == MAP_FAILED) return;
+    if (read)
+      std::free(address);
+    else
+      ::munmap(address, length);
   }
 };
 
 namespace {
 
-// Reads the `size` bytes of `fd` into fresh anonymous memory asking for huge pages; "" or why
-// not. On a virtual machine a fault or TLB miss per 4 KiB page of a file mapping costs more
-// than copying the page (issue 28: import of 200 logs 1.24 s mapped, 1.10 s read).
-// `address` and `length` describe the anonymous mapping (to be unmapped) whenever it was made.
+// Reads the `size` bytes of `fd` into memory from the allocator, 2 MiB aligned and asking for
+// huge pages; "" or why not. On a virtual machine a fault or TLB miss per 4 KiB page of a file
+// mapping costs more than copying the page, and a block the allocator hands out again (replay
+// keeps freed blocks, base/batch_allocator.h) is neither faulted in nor zeroed again (issue 28:
+// import of 200 logs 1.24 s mapped, 1.10 s read into fresh memory, 1.0 s into reused memory).
+// `address` is the block (to be freed) whenever one was allocated, else MAP_FAILED.
 std::string readWhole(int fd, std::size_t size, void*& address, std::size_t& length) {
   constexpr std::size_t kHugePage = std::size_t{2} << 20;
   length = (size + kHugePage - 1) / kHugePage * kHugePage;
-  address = ::mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-  if (address == MAP_FAILED) return std::string("cannot allocate: ") + std::strerror(errno);
+  address = std::aligned_alloc(kHugePage, length);
+  if (address == nullptr) {
+    address = MAP_FAILED;
+    return "cannot allocate " + std::to_string(length) + " bytes";
+  }
   ::madvise(address, length, MADV_HUGEPAGE);  // advisory: 4 KiB pages work too
   auto* bytes = static_cast<char*>(address);
   std::size_t got = 0;
@@ -50,7 +61,6 @@ std::string readWhole(int fd, std::size_t size, void*& address, std::size_t& len
              " bytes)";
     got += static_cast<std::size_t>(r);
   }
-  ::mprotect(address, length, PROT_READ);  // read-only, as a file mapping
   return {};
 }
 
@@ -110,6 +120,7 @@ core::Result<LogReader> LogReader::open(const std::filesystem::path& path,
   if (st.st_size > 0) {
     mapping = std::make_unique<Mapping>();
     if (whole) {
+      mapping->read = true;
       if (auto err = readWhole(fd, static_cast<std::size_t>(st.st_size), mapping->address,
                                mapping->length);
           !err.empty())
