@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <map>
 
+#include "kicklab/base/batch_allocator.h"
 #include "kicklab/base/content_hash.h"
 #include "kicklab/log/log_analysis.h"
 #include "synthetic_game.h"
@@ -68,11 +69,14 @@ void BM_BuildIndex(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildIndex)->Unit(benchmark::kMillisecond);
 
+// As replay's main() does, before any benchmark allocates.
+const bool kReusesFreedMemory = (base::keepFreedMemoryForReuse(), true);
+
 const char* benchLog() {
   return std::getenv("KICKLAB_BENCH_LOG");
 }
 
-// Opening (mapping and indexing) a log file, as every command that reads a log does.
+// Opening (reading and indexing) a log file, as every command that reads a log does.
 void BM_OpenLogFile(benchmark::State& state) {
   if (benchLog() == nullptr) return state.SkipWithError("KICKLAB_BENCH_LOG not set");
   std::size_t frames = 0;
@@ -86,7 +90,8 @@ void BM_OpenLogFile(benchmark::State& state) {
 BENCHMARK(BM_OpenLogFile)->Unit(benchmark::kMillisecond);
 
 // What `replay import` does with each robot log: open, analyse keeping the first and last
-// state, hash the mapped bytes.
+// state, hash the bytes read. With replay's allocator setting (base/batch_allocator.h, set
+// below for the whole benchmark), as in import.
 void BM_ImportLogFile(benchmark::State& state) {
   if (benchLog() == nullptr) return state.SkipWithError("KICKLAB_BENCH_LOG not set");
   const auto rules = KickRules::naoth2015();

@@ -1,9 +1,12 @@
 #include "kicklab/log/kick_events.h"
 
+#include <cassert>
+
 namespace kicklab::log {
 
 void KickEventBuilder::add(std::uint32_t frame, std::uint32_t timeMs,
                            std::optional<core::ActionType> action) {
+  assert(!startsEvent(action));
   open_ = action.has_value();
   if (!open_) return;
   events_.back().endFrame = frame;

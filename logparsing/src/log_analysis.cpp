@@ -162,8 +162,8 @@ LogAnalysis analyzeLog(const LogReader& reader, const KickRules& rules,
         }
         events.add(frame.number, behavior.timeMs, action);
         std::swap(pending.behavior, behavior);
-        pending.ball = ball;
-        pending.pose = pose;
+        pending.ball = std::move(ball);
+        pending.pose = std::move(pose);
         pending.waiting = true;
       },
       collect);

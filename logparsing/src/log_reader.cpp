@@ -12,8 +12,8 @@
 namespace kicklab::log {
 using core::Error;
 
-// The bytes of a whole file: a read-only mapping of the file, or memory the file was read into
-// (`read`). Unmaps or frees in its destructor.
+// The bytes of a whole file (`size` of them): a read-only mapping of the file, or memory the
+// file was read into (`read`; `length` may be larger). Unmaps or frees in its destructor.
 struct LogReader::Mapping {
   struct FdCloser {
     void operator()(const int* fd) const {
@@ -22,7 +22,7 @@ struct LogReader::Mapping {
     }
   };
   void* address = MAP_FAILED;
-  std::size_t length = 0;
+  std::size_t length = 0, size = 0;
   bool read = false;
   ~Mapping() {
     if (address == MAP_FAILED) return;
@@ -35,21 +35,23 @@ struct LogReader::Mapping {
 
 namespace {
 
-// Reads the `size` bytes of `fd` into memory from the allocator, 2 MiB aligned and asking for
-// huge pages; "" or why not. On a virtual machine a fault or TLB miss per 4 KiB page of a file
-// mapping costs more than copying the page, and a block the allocator hands out again (replay
-// keeps freed blocks, base/batch_allocator.h) is neither faulted in nor zeroed again (issue 28:
-// import of 200 logs 1.24 s mapped, 1.10 s read into fresh memory, 1.0 s into reused memory).
-// `address` is the block (to be freed) whenever one was allocated, else MAP_FAILED.
+// Reads the `size` bytes of `fd` into memory from the allocator; "" or why not. A log of 2 MiB
+// or more gets a 2 MiB-aligned block with huge pages asked for. On a virtual machine a fault or
+// TLB miss per 4 KiB page of a file mapping costs more than copying the page, and a block the
+// allocator hands out again (replay keeps freed blocks, base/batch_allocator.h) is neither
+// faulted in nor zeroed again (issue 28: import of 200 logs 1.24 s mapped, 1.10 s read into
+// fresh memory, 1.0 s into reused memory). `address` is the block (to be freed) whenever one was
+// allocated, else MAP_FAILED.
 std::string readWhole(int fd, std::size_t size, void*& address, std::size_t& length) {
   constexpr std::size_t kHugePage = std::size_t{2} << 20;
-  length = (size + kHugePage - 1) / kHugePage * kHugePage;
-  address = std::aligned_alloc(kHugePage, length);
+  const bool huge = size >= kHugePage;
+  length = huge ? (size + kHugePage - 1) / kHugePage * kHugePage : size;
+  address = huge ? std::aligned_alloc(kHugePage, length) : std::malloc(length);
   if (address == nullptr) {
     address = MAP_FAILED;
     return "cannot allocate " + std::to_string(length) + " bytes";
   }
-  ::madvise(address, length, MADV_HUGEPAGE);  // advisory: 4 KiB pages work too
+  if (huge) ::madvise(address, length, MADV_HUGEPAGE);  // advisory: 4 KiB pages work too
   auto* bytes = static_cast<char*>(address);
   std::size_t got = 0;
   while (got < size) {
@@ -69,7 +71,7 @@ std::string readWhole(int fd, std::size_t size, void*& address, std::size_t& len
 LogReader::LogReader(std::string file, std::unique_ptr<Mapping> mapping, std::string owned)
     : file_(std::move(file)), mapping_(std::move(mapping)), owned_(std::move(owned)) {
   if (mapping_) {
-    data_ = std::string_view(static_cast<const char*>(mapping_->address), mapping_->length);
+    data_ = std::string_view(static_cast<const char*>(mapping_->address), mapping_->size);
   } else {
     data_ = owned_;
   }
@@ -119,6 +121,7 @@ core::Result<LogReader> LogReader::open(const std::filesystem::path& path,
   std::unique_ptr<Mapping> mapping;
   if (st.st_size > 0) {
     mapping = std::make_unique<Mapping>();
+    mapping->size = static_cast<std::size_t>(st.st_size);
     if (whole) {
       mapping->read = true;
       if (auto err = readWhole(fd, static_cast<std::size_t>(st.st_size), mapping->address,
@@ -133,7 +136,6 @@ core::Result<LogReader> LogReader::open(const std::filesystem::path& path,
     }
   }
   LogReader reader(file, std::move(mapping), {});
-  reader.data_ = reader.data_.substr(0, static_cast<std::size_t>(st.st_size));  // not the padding
   reader.index_ =
       whole ? buildIndex(reader.data_, file, onProblem)
             : buildIndexFromFile(fd, static_cast<std::uint64_t>(st.st_size), file, onProblem);

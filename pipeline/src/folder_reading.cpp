@@ -154,7 +154,6 @@ void FolderReader::read(const log::KickRules& rules, const ImportOptions& option
   ImportProgress progress;
   progress.totalFiles = static_cast<int>(items_.size());
   for (const Item& i : items_) progress.totalBytes += i.bytes;
-  std::vector<std::optional<ReadVideo>> videos(items_.size());
   base::parallelFor(items_.size(), options.threads, [&](std::size_t k) {
     if (stop_) return;
     const Item& item = items_[k];

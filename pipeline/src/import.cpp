@@ -1,28 +1,18 @@
 #include "kicklab/pipeline/import.h"
 
-#include "kicklab/base/content_hash.h"
-#include "kicklab/base/parallel_for.h"
-#include "kicklab/pipeline/label_archive.h"
-
-#include "folder_reading.h"
-
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cstdio>
 #include <fstream>
-#include <map>
-#include <mutex>
 #include <optional>
 
+#include "folder_reading.h"
+#include "kicklab/base/content_hash.h"
 #include "kicklab/config/kick_rules_file.h"
 #include "kicklab/config/presets.h"
 #include "kicklab/db/database.h"
 #include "kicklab/db/transaction.h"
-#include "kicklab/log/log_analysis.h"
 #include "kicklab/media/media.h"
+#include "kicklab/pipeline/label_archive.h"
 
 namespace kicklab::pipeline {
 namespace fs = std::filesystem;
@@ -276,8 +266,8 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
   if (videoCount > 0)
     if (auto started = media::loadInBackground(); !started) return needed(started.error());
   // What is said of the stored games waits until every file is read, so that it does not break
-  // into the reading's progress (and comes as it did when reading came first); also when the
-  // import fails half way.
+  // into the reading's progress bar (and comes as it did when reading came first); also when the
+  // import fails half way. Without a progress display (the app) it is said at once.
   struct HeldLines {
     const ImportOptions& options;
     std::vector<std::string> lines;
@@ -286,10 +276,14 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
     }
   } held{options, {}};
   ImportOptions storing = options;
-  if (options.report)
+  if (options.report && options.progress)
     storing.report = [&held](const std::string& line) { held.lines.push_back(line); };
   // Declared after `held`: the reading has stopped before the held lines are said.
   detail::FolderReader read(*games, *rules, options);
+  // A module that is there but does not load stops the import before anything is stored or said
+  // (its loading overlaps the reading of the first logs).
+  if (videoCount > 0)
+    if (auto loaded = media::load(); !loaded) return needed(loaded.error());
 
   // The whole import is one transaction (each robot log a savepoint of it, so a skipped log
   // leaves nothing behind): an interrupted or failed import stores nothing.
@@ -304,9 +298,6 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
   for (std::size_t gi = 0; gi < games->size(); ++gi) {
     const DiscoveredGame& g = (*games)[gi];
     read.waitFor(gi);
-    // Its videos are read: the module's loading has ended (and stops the import if it failed).
-    if (!g.videos.empty())
-      if (auto loaded = media::load(); !loaded) return needed(loaded.error());
     db::Game game;
     game.name = g.name;
     game.half = g.half;

@@ -7,8 +7,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "expect_one_line.h"
 #include "run_replay.h"
@@ -140,6 +142,20 @@ TEST(Startup, AMissingModuleIsOneLineAndOnlyItsCommandsNeedIt) {
   expectOneLine(cli_test::replay("frame " + q(video) + " --frame 0 --out " + q(dir / "f.png"), dir,
                                  "KICKLAB_MEDIA_MODULE=" + q(dir / "fake.so")),
                 1, "cannot load the video and chart module " + (dir / "fake.so").string());
+  // Import finds it out while its first logs are read, and stops before anything is stored or
+  // said of a game (without -q too), also when its first game has no video.
+  fs::copy(dir / "games", dir / "mixed", fs::copy_options::recursive);
+  std::vector<fs::path> games;
+  for (const auto& e : fs::directory_iterator(dir / "mixed")) games.push_back(e.path());
+  ASSERT_EQ(games.size(), 2u);
+  ASSERT_GT(fs::remove_all(std::min(games[0], games[1]) / "videos"), 0u);
+  const auto fakeImport =
+      cli_test::replay("import " + q(dir / "mixed") + " --db " + q(dir / "fake.db"), dir,
+                       "KICKLAB_MEDIA_MODULE=" + q(dir / "fake.so"));
+  expectOneLine(
+      fakeImport, 1,
+      "replay import: cannot load the video and chart module " + (dir / "fake.so").string());
+  EXPECT_FALSE(fs::exists(dir / "fake.db"));
   // What needs no video or chart is unaffected.
   EXPECT_EQ(cli_test::replay("inspect " + q(log), dir, env).exitCode, 0);
   const auto md = cli_test::replay("report --db " + q(db), dir, env);

@@ -40,11 +40,13 @@ const Clip kClips[] = {
      "-f lavfi -i testsrc2=s=320x180:r=25:d=6 -c:v libx264 -preset veryfast -g 25 -bf 2 "
      "-pix_fmt yuv420p -movflags frag_keyframe+empty_moov",
      true},
-    // A variable frame rate (as phones record): here the decode times span 6.02 s, 0.06 s more
-    // than the 5.96 s announced, too far (over half the tolerance) to stand for the packets.
+    // A variable frame rate (as phones record): decode times that do not step evenly.
     {"check_vfr.mp4",
      "-f lavfi -i testsrc2=s=320x180:r=50:d=6 -vf select='not(mod(n\\,3))+not(mod(n\\,5))' "
      "-fps_mode vfr -c:v libx264 -preset veryfast -g 50 -bf 3 -pix_fmt yuv420p",
+     false},
+    // Another codec: only H.264 and HEVC packets are known to be the table's samples.
+    {"check_mpeg4.mp4", "-f lavfi -i testsrc2=s=320x180:r=25:d=4 -c:v mpeg4 -bf 2 -pix_fmt yuv420p",
      false},
     // MPEG-TS has no sample table.
     {"check_avchd.ts",

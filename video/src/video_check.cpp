@@ -54,24 +54,27 @@ constexpr std::int64_t kFirstPackets = 64;
 
 // What the container's own table of samples says of video stream `vs`, when it can stand for
 // reading every packet (issue 28: reading them was 70 % of import's video time). An MP4/MOV
-// file lists every sample (stts, stsz, stco), the demuxer reads that table on opening, and a
-// packet is read from exactly the bytes its entry names. So when every entry's bytes lie within
-// the file, its decode times never go back, and the table spans the announced duration well
-// within the truncation tolerance, reading the packets finds what the table tells. Anything
-// else (another container, a fragmented file whose table grows while reading, a cut file, a
-// duration near the tolerance) is nullopt: every packet is read. Discarded samples (before an
-// edit list's start) are not frames, as in the index. The span is of decode times, which for a
-// constant frame rate equals that of presentation times.
+// file lists every sample (stts, stsz, stco), the demuxer reads that table on opening, and for
+// H.264 and HEVC (no parser splits or joins them in MP4) a packet is read from exactly the bytes
+// its entry names. So when every entry's bytes lie within the file, its decode times step evenly
+// (a constant frame rate: the presentation times then span the same), and the table spans the
+// announced duration well within the truncation tolerance, reading the packets finds what the
+// table tells. Anything else (another container or codec, a fragmented file whose table grows
+// while reading, a cut file, a variable frame rate, a duration near the tolerance) is nullopt:
+// every packet is read. Discarded samples (before an edit list's start) are not frames, as in
+// the index. What the table cannot tell: bytes that cannot be read (a failing card); reading
+// every packet would have counted the frames before them.
 std::optional<SampleTable> completeSampleTable(AVFormatContext* fmt, int vs, double announced) {
-  if (fmt->iformat == nullptr || fmt->pb == nullptr ||
-      std::string_view(fmt->iformat->name).find("mp4") == std::string_view::npos)
+  if (fmt->iformat == nullptr || fmt->pb == nullptr || fmt->iformat != av_find_input_format("mov"))
     return std::nullopt;
   AVStream* st = fmt->streams[vs];
+  const AVCodecID codec = st->codecpar->codec_id;
+  if (codec != AV_CODEC_ID_H264 && codec != AV_CODEC_ID_HEVC) return std::nullopt;
   const int n = avformat_index_get_entries_count(st);
   const std::int64_t fileSize = avio_size(fmt->pb);
   if (n < 2 || fileSize <= 0 || announced <= 0 || st->time_base.num <= 0 || st->time_base.den <= 0)
     return std::nullopt;
-  std::int64_t frames = 0, first = 0, last = 0, lastDelta = 0, previous = INT64_MIN;
+  std::int64_t frames = 0, first = 0, last = 0, step = 0, previous = INT64_MIN;
   for (int i = 0; i < n; ++i) {
     const AVIndexEntry* e = avformat_index_get_entry(st, i);
     if (e == nullptr || e->pos < 0 || e->size <= 0 || e->size > fileSize - e->pos ||
@@ -79,13 +82,14 @@ std::optional<SampleTable> completeSampleTable(AVFormatContext* fmt, int vs, dou
       return std::nullopt;
     previous = e->timestamp;
     if (e->flags & AVINDEX_DISCARD_FRAME) continue;
-    if (frames == 0)
-      first = e->timestamp;
-    else
-      lastDelta = e->timestamp - last;
+    if (frames == 1) step = e->timestamp - last;
+    // Even steps, within a tick (a rate such as 30000/1001 in a coarse time base rounds).
+    if (frames > 1 && std::abs(e->timestamp - last - step) > 1) return std::nullopt;
+    if (frames == 0) first = e->timestamp;
     last = e->timestamp;
     ++frames;
   }
+  const std::int64_t lastDelta = step;
   if (frames < 2) return std::nullopt;
   SampleTable table;
   table.frames = frames;

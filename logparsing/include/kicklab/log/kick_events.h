@@ -33,8 +33,8 @@ class KickEventBuilder {
   bool startsEvent(std::optional<core::ActionType> action) const {
     return action && !(open_ && events_.back().action == *action);
   }
-  /// add() of a frame that begins no event (precondition: !startsEvent(action)): extends the
-  /// running event to it, or ends it.
+  /// add() of a frame that begins no event (precondition: !startsEvent(action), asserted in
+  /// debug builds): extends the running event to it, or ends it.
   void add(std::uint32_t frame, std::uint32_t timeMs, std::optional<core::ActionType> action);
   void interrupt();
   /// Closes a running event and returns all events; the builder is empty afterwards.

@@ -25,7 +25,7 @@ std::size_t forEachBehaviorFrame(const LogReader& reader, const BehaviorVisitor&
                                  const ProblemSink& onProblem = {});
 
 /// Which states analyzeLog keeps: every one, or only the first and the last (what import stores:
-/// the log's span; memory independent of the log's length). Events are built from every state
+/// the log's span; memory independent of the log's length). Events are built from every frame
 /// either way.
 enum class KeepStates { kEvery, kFirstAndLast };
 

@@ -24,8 +24,7 @@ class LogReader {
   static constexpr std::uint64_t kInMemoryLimit = std::uint64_t{64} << 20;
 
   /// Reads (or maps) and indexes the file. Fails only when the file cannot be opened, read or
-  /// mapped; format
-  /// problems are reported to `onProblem` (and kept in index().problems()).
+  /// mapped; format problems are reported to `onProblem` (and kept in index().problems()).
   static core::Result<LogReader> open(const std::filesystem::path& path,
                                       const ProblemSink& onProblem = {});
   /// Indexes an in-memory log (tests, fuzzing); `name` names it in problems.

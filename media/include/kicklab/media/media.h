@@ -113,7 +113,8 @@ base::Result<const Media*> load();
 /// Begins load() on a thread of its own and returns at once; a later load() waits for it (the
 /// module maps FFmpeg's 136 libraries: about 50 ms, which a caller can spend on other work).
 /// When the module's file is not there, load() is done here, and its error returned at once.
-/// The thread is joined at exit.
+/// A caller that began it calls load() before it returns (so that the loading never outlasts
+/// the work it was for; the thread is joined at exit at the latest).
 base::Status loadInBackground();
 
 /// Makes load() return `media` (in_process.h: a program that links FFmpeg and Qt itself). Call

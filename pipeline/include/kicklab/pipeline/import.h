@@ -44,10 +44,12 @@ struct ImportOptions {
   std::string group;  ///< group tag for the games ("" keeps a stored tag)
   std::string event;  ///< competition name; "" = guessed from the game name (e.g. "RC15")
   /// Progress and problems, one line each (file and place named), e.g. to stderr; called on
-  /// the calling thread, in the folder's order, whatever `threads` is.
+  /// the calling thread, in the folder's order, whatever `threads` is. With `progress` set, the
+  /// lines about stored games come once every file is read (they would break into a bar).
   std::function<void(const std::string&)> report;
   /// Files are read (indexed, analysed, checked, hashed) on this many threads; 0 = all cores.
-  /// What is stored does not depend on it: the database is written afterwards, in order.
+  /// What is stored does not depend on it: the games are written in the folder's order (each
+  /// once its files are read, while later ones are being read).
   int threads = 0;
   /// After each file read, from any reading thread (calls are serialised).
   std::function<void(const ImportProgress&)> progress;

@@ -13,10 +13,11 @@
 namespace kicklab::video {
 
 struct VideoCheck {
-  std::int64_t frameCount = 0;   ///< frames of the index (frame_index.h)
+  std::int64_t frameCount = 0;   ///< frames, as the frame index (frame_index.h) counts them
   double durationSeconds = 0.0;  ///< frame 0 to the end of the last frame, s
-  /// How the frames were counted: from the container's sample table (its entries' bytes all in
-  /// the file, spanning the announced duration), or by reading every packet.
+  /// How the frames were counted: from the container's sample table (an MP4/MOV of H.264 or
+  /// HEVC at a constant frame rate, its entries' bytes all in the file, spanning the announced
+  /// duration), or by reading every packet.
   bool fromSampleTable = false;
   /// The video stream's (else the container's) duration as its header announces it, s; 0 when
   /// the header does not say.
