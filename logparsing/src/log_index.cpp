@@ -338,7 +338,6 @@ class LogIndexBuilder {
     const std::uint32_t frame = load32(w.data());
     std::string_view name;
     std::uint32_t size = 0;
-    if (frame < floor || frame - floor > kMaxResyncJump) return false;
     if (parseHeader(w, n - at, name, size) != Header::Ok) return false;
     return plausibleWith(source, at, floor, frame, name, size, needed);
   }

@@ -141,7 +141,6 @@ FolderReader::FolderReader(const std::vector<DiscoveredGame>& games, const log::
                      });
     left_[g] = items_.size() - first;
   }
-  leftInAll_ = items_.size();
   thread_ = std::thread([this, &rules, &options] { read(rules, options); });
 }
 
@@ -168,19 +167,13 @@ void FolderReader::read(const log::KickRules& rules, const ImportOptions& option
       progress.bytes += item.bytes;
       options.progress(progress);
     }
-    --leftInAll_;
-    if (--left_[item.game] == 0 || leftInAll_ == 0) readGame_.notify_all();
+    if (--left_[item.game] == 0) readGame_.notify_all();
   });
 }
 
 void FolderReader::waitFor(std::size_t g) {
   std::unique_lock<std::mutex> lock(mutex_);
   readGame_.wait(lock, [&] { return left_[g] == 0; });
-}
-
-void FolderReader::waitForAll() {
-  std::unique_lock<std::mutex> lock(mutex_);
-  readGame_.wait(lock, [&] { return leftInAll_ == 0; });
 }
 
 const ReadVideo& FolderReader::video(std::size_t g, const std::string& path) const {

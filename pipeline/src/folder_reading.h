@@ -64,8 +64,6 @@ class FolderReader {
 
   /// Waits until every file of game `g` has been read.
   void waitFor(std::size_t g);
-  /// Waits until every file has been read (the progress reported is then complete).
-  void waitForAll();
 
   /// What reading them found; valid once waitFor(g) returned. The robot log's may be moved from.
   ReadLog& robotLog(std::size_t g, std::size_t i) { return logs_[g][i]; }
@@ -88,7 +86,6 @@ class FolderReader {
   std::mutex mutex_;
   std::condition_variable readGame_;
   std::vector<std::size_t> left_;  // [game] files not yet read; guarded by mutex_
-  std::size_t leftInAll_ = 0;      // guarded by mutex_
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

@@ -409,7 +409,6 @@ core::Result<ImportSummary> importGames(const fs::path& dir, db::Database& db,
     for (const std::string& line : *joined)
       if (storing.report) storing.report(line);
   }
-  read.waitForAll();
   if (auto s = tx->commit(); !s) return core::Error{s.error()};
   return summary;
 }

@@ -14,6 +14,10 @@ ActiveOptionRecord under(ActiveOptionRecord child) {
   return {"play_soccer", "playing", {{"attack", "kick", {std::move(child)}, 0, 0}}, 0, 0};
 }
 
+// Approaching the ball: no kick option active.
+const ActiveOptionRecord kApproach{
+    "play_soccer", "playing", {{"attack", "approach", {}, 0, 0}}, 0, 0};
+
 // (frames, active sub-option of attack or none, best action)
 struct Step {
   int frames;
@@ -43,8 +47,7 @@ std::string scriptedLog(const std::vector<Step>& script) {
 }
 
 TEST(KickEvents, ScriptedSequence) {
-  const ActiveOptionRecord approach{
-      "play_soccer", "playing", {{"attack", "approach", {}, 0, 0}}, 0, 0};
+  const ActiveOptionRecord& approach = kApproach;
   const std::vector<Step> script = {
       {3, {approach}, "none"},
       {4, {under({"sidekick", "sidekick_left_foot", {}, 0, 0})}, "sidekick_right"},
@@ -91,8 +94,7 @@ TEST(KickEvents, ScriptedSequence) {
 // What import keeps (KeepStates::kFirstAndLast): the same events and problems, the first and the
 // last state, and the count of every state.
 TEST(KickEvents, KeepingFirstAndLastStateGivesTheSameEvents) {
-  const ActiveOptionRecord approach{
-      "play_soccer", "playing", {{"attack", "approach", {}, 0, 0}}, 0, 0};
+  const ActiveOptionRecord& approach = kApproach;
   const std::vector<Step> script = {
       {3, {approach}, "none"},
       {4, {under({"sidekick", "sidekick_left_foot", {}, 0, 0})}, "sidekick_right"},

@@ -65,8 +65,7 @@ constexpr std::int64_t kFirstPackets = 64;
 // the index. What the table cannot tell: bytes that cannot be read (a failing card); reading
 // every packet would have counted the frames before them.
 std::optional<SampleTable> completeSampleTable(AVFormatContext* fmt, int vs, double announced) {
-  if (fmt->iformat == nullptr || fmt->pb == nullptr || fmt->iformat != av_find_input_format("mov"))
-    return std::nullopt;
+  if (fmt->pb == nullptr || fmt->iformat != av_find_input_format("mov")) return std::nullopt;
   AVStream* st = fmt->streams[vs];
   const AVCodecID codec = st->codecpar->codec_id;
   if (codec != AV_CODEC_ID_H264 && codec != AV_CODEC_ID_HEVC) return std::nullopt;
